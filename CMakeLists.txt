@@ -1,0 +1,112 @@
+cmake_minimum_required(VERSION 3.16)
+project(vbi_monitor VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the simulator must keep up with the wall clock.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(VBI_BUILD_TESTS "Build the unit tests" ON)
+option(VBI_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Spectra CONFIG REQUIRED)
+find_package(yaml-cpp REQUIRED)
+# SuiteSparse 5.x ships neither a CMake config nor a .pc file.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES vbi_monitor_core
+)
+
+# ---------------------------------------------------------------------------
+# The ROS-free core: numerics, vehicles, VBI coupling, integrators, solvers,
+# eigen-analysis, scenario loading. No ROS header may appear in it.
+add_library(vbi_monitor_core
+  src/core/beam_element.cpp
+  src/core/structural_model.cpp
+  src/core/vehicle_model.cpp
+  src/core/vehicle_library.cpp
+  src/core/time_integrator.cpp
+  src/core/sparse_cholesky.cpp
+  src/core/vehicle_condensation.cpp
+  src/core/bridge_solver.cpp
+  src/core/vbi_simulation.cpp
+  src/core/eigen_analysis.cpp
+  src/core/rail_irregularity.cpp
+  src/core/sensor.cpp
+  src/core/scenario.cpp
+  src/core/scenario_loader.cpp
+  src/core/scenario_runner.cpp
+  src/core/csv_writer.cpp
+  src/core/yaml_reader.cpp
+)
+target_include_directories(vbi_monitor_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(vbi_monitor_core PUBLIC Eigen3::Eigen Spectra::Spectra yaml-cpp
+  ${CHOLMOD_LIBRARY})
+target_compile_options(vbi_monitor_core PRIVATE -Wall -Wextra)
+set_target_properties(vbi_monitor_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Command-line simulator (no ROS): rosrun vbi_monitor vbi_simulate, or from the build tree.
+add_executable(vbi_simulate src/tools/vbi_simulate.cpp)
+target_link_libraries(vbi_simulate vbi_monitor_core)
+target_compile_options(vbi_simulate PRIVATE -Wall -Wextra)
+# Also at the top of the build tree, for direct use.
+add_custom_command(TARGET vbi_simulate POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:vbi_simulate>
+          ${CMAKE_BINARY_DIR}/vbi_simulate)
+
+install(TARGETS vbi_monitor_core vbi_simulate
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---------------------------------------------------------------------------
+# Core unit tests: plain gtest, no ROS master. One file per concept: test/core/*_test.cpp.
+if(VBI_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB VBI_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/core/*_test.cpp)
+  add_executable(vbi_core_tests ${VBI_CORE_TESTS})
+  target_link_libraries(vbi_core_tests vbi_monitor_core GTest::gtest GTest::gtest_main)
+  target_include_directories(vbi_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_compile_options(vbi_core_tests PRIVATE -Wall -Wextra)
+  target_compile_definitions(vbi_core_tests PRIVATE
+    VBI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    VBI_SIMULATE_EXE="$<TARGET_FILE:vbi_simulate>")
+  add_dependencies(vbi_core_tests vbi_simulate)
+  include(GoogleTest)
+  gtest_discover_tests(vbi_core_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS core)
+  # 'tests' is the target catkin's conventions (and our test command) build before ctest.
+  if(NOT TARGET tests)
+    add_custom_target(tests)
+  endif()
+  add_dependencies(tests vbi_core_tests)
+endif()
+
+# ---------------------------------------------------------------------------
+# Benchmarks (Google Benchmark): speed is measured here, never asserted in tests.
+if(VBI_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB VBI_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
+  foreach(src ${VBI_BENCHES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} vbi_monitor_core benchmark::benchmark)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
+    target_compile_definitions(${name} PRIVATE VBI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    target_compile_options(${name} PRIVATE -Wall -Wextra)
+  endforeach()
+endif()

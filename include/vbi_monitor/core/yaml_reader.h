@@ -1,0 +1,82 @@
+// Strict, path-aware reading of YAML configuration: every error names the file, the key path,
+// the value and what is accepted; unknown keys are errors, not silently ignored.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace vbi {
+
+/// A configuration error: what() is "FILE:LINE: KEY.PATH: message".
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Accepted range of a number.
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_inclusive = true;
+  bool max_inclusive = true;
+  bool allow_infinite = false;
+
+  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
+  static Range nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), true, true}; }
+  static Range any() { return {}; }
+  static Range closed(double lo, double hi) { return {lo, hi, true, true}; }
+  std::string describe() const;
+  bool contains(double v) const;
+};
+
+/// A view of one YAML map, tracking which keys were read.
+class YamlMap {
+ public:
+  /// node must be a map (else ConfigError). file and path are used in messages.
+  YamlMap(const YAML::Node& node, std::string file, std::string path);
+
+  bool has(const std::string& key) const;
+  double number(const std::string& key, const Range& range, const std::string& unit = "") const;
+  double number(const std::string& key, double fallback, const Range& range,
+                const std::string& unit = "") const;
+  int integer(const std::string& key, int fallback, int min, int max) const;
+  int integer(const std::string& key, int min, int max) const;
+  std::string string(const std::string& key) const;
+  std::string string(const std::string& key, const std::string& fallback) const;
+  /// One of `choices`.
+  std::string choice(const std::string& key, const std::vector<std::string>& choices) const;
+  std::string choice(const std::string& key, const std::vector<std::string>& choices,
+                     const std::string& fallback) const;
+  /// A number or, if the value is one of `words`, that word (e.g. "rigid", "auto").
+  /// Returns the word or an empty string with `out` set.
+  std::string numberOrWord(const std::string& key, const std::vector<std::string>& words,
+                           const Range& range, double& out, const std::string& unit = "") const;
+  std::vector<double> numbers(const std::string& key, const Range& each) const;
+  YamlMap map(const std::string& key) const;
+  /// Elements of a sequence of maps.
+  std::vector<YamlMap> maps(const std::string& key, bool allow_empty = false) const;
+  /// Throws if the map holds a key not in `known`.
+  void requireOnly(const std::vector<std::string>& known) const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  std::string keyPath(const std::string& key) const;
+  const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }
+  const YAML::Node& node() const { return node_; }
+
+ private:
+  YAML::Node get(const std::string& key) const;  // throws if missing
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+};
+
+/// Loads a YAML file; syntax errors and a missing file become ConfigError naming the file.
+YAML::Node loadYamlFile(const std::string& path);
+
+}  // namespace vbi

@@ -1,0 +1,23 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>vbi_monitor</name>
+  <version>0.1.0</version>
+  <description>
+    Vehicle-bridge interaction (VBI) simulation and vibration monitoring of railway bridges:
+    a ROS-free finite-element core (Euler-Bernoulli beams, Yang-Wu VBI element, Newmark/HHT-alpha,
+    CHOLMOD, eigen-analysis), a command-line simulator, and ROS 1 nodes that publish virtual
+    sensor streams, schedule train passages and identify modal frequencies from free decay.
+  </description>
+  <maintainer email="dev@example.com">vbi_monitor developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>eigen</depend>
+  <depend>suitesparse</depend>
+  <depend>yaml-cpp</depend>
+  <build_depend>libspectra-dev</build_depend>
+
+  <test_depend>gtest</test_depend>
+  <test_depend>benchmark</test_depend>
+</package>

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages vbi_monitor needs to build, test and run its demo.
+# Idempotent: packages already present are skipped; run as root (or with sudo).
+set -euo pipefail
+
+PACKAGES=(
+  # toolchain
+  g++ make cmake pkg-config
+  # numerics
+  libeigen3-dev libsuitesparse-dev libspectra-dev libyaml-cpp-dev
+  # tests and benchmarks
+  libgtest-dev libbenchmark-dev
+  # ROS 1 (Debian's own packages)
+  catkin ros-message-generation ros-message-runtime
+  libroscpp-dev libstd-msgs-dev ros-std-msgs libsensor-msgs-dev libgeometry-msgs-dev
+  libros-rosgraph-msgs-dev librosbag-dev librostest-dev
+  libdiagnostic-updater-dev ros-diagnostic-msgs
+  python3-roslaunch rosout python3-rosbag python3-rostest
+  python3-rostopic rosbash python3-rosnode python3-sensor-msgs
+  # plotting scripts
+  python3-numpy python3-matplotlib python3-yaml
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install_deps: installing ${#missing[@]} missing packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,143 @@
+// vbi_simulate: runs a scenario with the ROS-free core and writes the responses as CSV.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "vbi_monitor/core/csv_writer.h"
+#include "vbi_monitor/core/scenario_loader.h"
+#include "vbi_monitor/core/scenario_runner.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: vbi_simulate SCENARIO.yaml [--output FILE.csv] [--dt S] [--duration S]\n"
+    "                    [--modes] [--quiet]\n"
+    "  --output FILE.csv  write t, <sensor>.displacement/.velocity/.acceleration (m, m/s,\n"
+    "                     m/s^2, positive up) and wheel<j>.contact_force (N, compression > 0)\n"
+    "  --dt S             time step in s (overrides time.dt)\n"
+    "  --duration S       simulated time in s (overrides time.duration)\n"
+    "  --modes            print the model's lowest eigenfrequencies\n"
+    "  --quiet            no progress output\n";
+
+double parsePositive(const char* flag, const char* text) {
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(v) || !(v > 0.0)) {
+    std::cerr << "vbi_simulate: " << flag << " '" << text
+              << "' must be a finite number > 0 (seconds)\n";
+    std::exit(2);
+  }
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scenario_path, output;
+  double dt = 0.0, duration = 0.0;
+  bool quiet = false, modes = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) {
+        std::cerr << "vbi_simulate: " << a << " needs a value\n" << kUsage;
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--output" || a == "-o") {
+      output = value();
+    } else if (a == "--dt") {
+      dt = parsePositive("--dt", value());
+    } else if (a == "--duration") {
+      duration = parsePositive("--duration", value());
+    } else if (a == "--quiet" || a == "-q") {
+      quiet = true;
+    } else if (a == "--modes") {
+      modes = true;
+    } else if (!a.empty() && a[0] == '-') {
+      std::cerr << "vbi_simulate: unknown option '" << a << "'\n" << kUsage;
+      return 2;
+    } else if (scenario_path.empty()) {
+      scenario_path = a;
+    } else {
+      std::cerr << "vbi_simulate: more than one scenario given ('" << a << "')\n" << kUsage;
+      return 2;
+    }
+  }
+  if (scenario_path.empty()) {
+    std::cerr << kUsage;
+    return 2;
+  }
+
+  try {
+    vbi::ScenarioRunner runner(vbi::loadScenario(scenario_path), dt, duration);
+    const auto& sc = runner.scenario();
+    std::printf("scenario   %s (%s)\n", sc.name.c_str(), scenario_path.c_str());
+    std::printf("model      %d DOFs, %zu vehicle(s), %d wheel(s), %s, %s\n",
+                runner.simulation().model().numDofs(), runner.simulation().vehicles().size(),
+                runner.numWheels(), runner.simulation().integrator().describe().c_str(),
+                sc.solver == vbi::CouplingSolver::kFactorOnce ? "factor once + Woodbury"
+                                                              : "refactor every step");
+    std::printf("duration   %.4f s (%ld steps)\n", runner.duration(),
+                static_cast<long>(std::ceil(runner.duration() / sc.dt - 1e-9)));
+    if (modes) {
+      const vbi::ModalResult m = runner.eigenAnalysis();
+      std::printf("modes     ");
+      for (int i = 0; i < m.frequencies_hz.size(); ++i) std::printf(" %.4f", m.frequencies_hz[i]);
+      std::printf(" Hz\n");
+    }
+
+    std::unique_ptr<vbi::CsvWriter> csv;
+    if (!output.empty()) csv = std::make_unique<vbi::CsvWriter>(output, runner.columnNames());
+    const auto start = std::chrono::steady_clock::now();
+    int last_decile = 0;
+    const vbi::RunSummary sum = runner.run(
+        [&](const std::vector<double>& row) {
+          if (csv) csv->write(row);
+        },
+        [&](double fraction) {
+          if (quiet) return;
+          const double wall =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          const int decile = static_cast<int>(fraction * 10.0 + 1e-9);
+          if (wall > 2.0 && decile > last_decile) {
+            last_decile = decile;
+            std::fprintf(stderr, "  %3d %%  %.1f s wall, about %.0f s left\n", decile * 10, wall,
+                         wall * (1.0 - fraction) / fraction);
+          }
+        });
+    if (csv) csv->close();
+
+    for (const auto& s : sum.sensors) {
+      std::printf("sensor     %-12s peak displacement %+.6e m at %.3f s, velocity %+.6e m/s at "
+                  "%.3f s, acceleration %+.6e m/s^2 at %.3f s\n",
+                  s.name.c_str(), s.displacement.value, s.displacement.time, s.velocity.value,
+                  s.velocity.time, s.acceleration.value, s.acceleration.time);
+    }
+    if (runner.numWheels() > 0) {
+      std::printf("contact    force range [%.6e, %.6e] N; lift-off: %ld event(s), %ld wheel-step(s) "
+                  "in tension\n",
+                  sum.min_contact_force, sum.max_contact_force, sum.lift_off_events,
+                  sum.lift_off_steps);
+    }
+    std::printf("timing     %ld steps, %.4f s simulated in %.4f s wall, real-time factor %.1f\n",
+                sum.steps, sum.simulated_time, sum.wall_time, sum.realTimeFactor());
+    if (csv) std::printf("output     %s\n", output.c_str());
+    return 0;
+  } catch (const vbi::ConfigError& e) {
+    std::cerr << "vbi_simulate: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "vbi_simulate: error: " << e.what() << "\n";
+    return 1;
+  }
+}
