@@ -60,10 +60,8 @@ set_target_properties(vbi_monitor_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_executable(vbi_simulate src/tools/vbi_simulate.cpp)
 target_link_libraries(vbi_simulate vbi_monitor_core)
 target_compile_options(vbi_simulate PRIVATE -Wall -Wextra)
-# Also at the top of the build tree, for direct use.
-add_custom_command(TARGET vbi_simulate POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:vbi_simulate>
-          ${CMAKE_BINARY_DIR}/vbi_simulate)
+# It lands in .build/devel/lib/vbi_monitor/ (catkin's devel space), where rosrun finds it.
+# No second copy or link elsewhere in the package folder: rosrun would see two candidates.
 
 install(TARGETS vbi_monitor_core vbi_simulate
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -94,6 +92,9 @@ if(VBI_BUILD_TESTS)
     add_custom_target(tests)
   endif()
   add_dependencies(tests vbi_core_tests)
+  # The simulator is reachable with rosrun from the devel space.
+  add_test(NAME vbi_simulate_rosrun COMMAND bash -c
+    "source '${CATKIN_DEVEL_PREFIX}/setup.bash' && rosrun vbi_monitor vbi_simulate --help < /dev/null | grep -q '^usage: vbi_simulate'")
 endif()
 
 # ---------------------------------------------------------------------------

@@ -7,8 +7,8 @@ cd "$here"
 bash scripts/install_deps.sh
 bash scripts/build.sh
 mkdir -p .build/demo
-./.build/vbi_simulate config/scenarios/paper_sprung_mass.yaml --modes \
+./.build/devel/lib/vbi_monitor/vbi_simulate config/scenarios/paper_sprung_mass.yaml --modes \
   --output .build/demo/paper_sprung_mass.csv
-./.build/vbi_simulate config/scenarios/paper_rigid_bar.yaml --modes \
+./.build/devel/lib/vbi_monitor/vbi_simulate config/scenarios/paper_rigid_bar.yaml --modes \
   --output .build/demo/paper_rigid_bar.csv
 echo "demo: CSV files in .build/demo/"

@@ -52,6 +52,16 @@ std::vector<std::string> ScenarioRunner::columnNames() const {
     c.push_back(s.name() + ".acceleration");
   }
   for (int j = 0; j < numWheels(); ++j) c.push_back("wheel" + std::to_string(j) + ".contact_force");
+  if (record_vehicle_dofs_) {
+    int i = 0;
+    for (const auto& v : sim_->vehicles()) {
+      const std::string prefix = "vehicle" + std::to_string(i++) + ".";
+      for (const auto& name : v.model.fullDofNames()) {
+        c.push_back(prefix + name + ".displacement");
+        c.push_back(prefix + name + ".acceleration");
+      }
+    }
+  }
   return c;
 }
 
@@ -66,6 +76,15 @@ void ScenarioRunner::currentRow(std::vector<double>& row) const {
   }
   for (const auto& v : sim_->vehicles())
     for (int j = 0; j < v.contact_force.size(); ++j) row.push_back(v.contact_force[j]);
+  if (record_vehicle_dofs_) {
+    for (const auto& v : sim_->vehicles()) {
+      const Eigen::VectorXd u = v.fullDisplacement(), a = v.fullAcceleration();
+      for (int k = 0; k < u.size(); ++k) {
+        row.push_back(u[k]);
+        row.push_back(a[k]);
+      }
+    }
+  }
 }
 
 RunSummary ScenarioRunner::run(const std::function<void(const std::vector<double>&)>& on_row,
@@ -74,6 +93,7 @@ RunSummary ScenarioRunner::run(const std::function<void(const std::vector<double
   for (const auto& s : sensors_) sum.sensors.push_back({s.name(), {}, {}, {}});
   const long n_steps = static_cast<long>(std::ceil(duration_ / scenario_.dt - 1e-9));
   std::vector<double> row;
+  const int num_wheels = numWheels();
   auto record = [&]() {
     currentRow(row);
     const double t = row[0];
@@ -82,7 +102,8 @@ RunSummary ScenarioRunner::run(const std::function<void(const std::vector<double
       sum.sensors[i].velocity.update(row[2 + 3 * i], t);
       sum.sensors[i].acceleration.update(row[3 + 3 * i], t);
     }
-    for (size_t k = 1 + 3 * sensors_.size(); k < row.size(); ++k) {
+    const size_t first_force = 1 + 3 * sensors_.size();
+    for (size_t k = first_force; k < first_force + static_cast<size_t>(num_wheels); ++k) {
       sum.max_contact_force = std::max(sum.max_contact_force, row[k]);
       sum.min_contact_force = std::min(sum.min_contact_force, row[k]);
     }

@@ -16,11 +16,13 @@ namespace {
 
 const char* kUsage =
     "usage: vbi_simulate SCENARIO.yaml [--output FILE.csv] [--dt S] [--duration S]\n"
-    "                    [--modes] [--quiet]\n"
+    "                    [--vehicle-dofs] [--modes] [--quiet]\n"
     "  --output FILE.csv  write t, <sensor>.displacement/.velocity/.acceleration (m, m/s,\n"
     "                     m/s^2, positive up) and wheel<j>.contact_force (N, compression > 0)\n"
     "  --dt S             time step in s (overrides time.dt)\n"
     "  --duration S       simulated time in s (overrides time.duration)\n"
+    "  --vehicle-dofs     also write vehicle<i>.<dof>.displacement/.acceleration for every\n"
+    "                     vehicle DOF (body bounce m, pitch rad, wheels m)\n"
     "  --modes            print the model's lowest eigenfrequencies\n"
     "  --quiet            no progress output\n";
 
@@ -40,7 +42,7 @@ double parsePositive(const char* flag, const char* text) {
 int main(int argc, char** argv) {
   std::string scenario_path, output;
   double dt = 0.0, duration = 0.0;
-  bool quiet = false, modes = false;
+  bool quiet = false, modes = false, vehicle_dofs = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* {
@@ -61,6 +63,8 @@ int main(int argc, char** argv) {
       duration = parsePositive("--duration", value());
     } else if (a == "--quiet" || a == "-q") {
       quiet = true;
+    } else if (a == "--vehicle-dofs") {
+      vehicle_dofs = true;
     } else if (a == "--modes") {
       modes = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -80,6 +84,7 @@ int main(int argc, char** argv) {
 
   try {
     vbi::ScenarioRunner runner(vbi::loadScenario(scenario_path), dt, duration);
+    runner.setRecordVehicleDofs(vehicle_dofs);
     const auto& sc = runner.scenario();
     std::printf("scenario   %s (%s)\n", sc.name.c_str(), scenario_path.c_str());
     std::printf("model      %d DOFs, %zu vehicle(s), %d wheel(s), %s, %s\n",

@@ -53,6 +53,10 @@ class ScenarioRunner {
   double duration() const { return duration_; }
   int numWheels() const;
 
+  /// Adds vehicle<i>.<dof>.displacement and .acceleration columns (m or rad, and rates) for
+  /// every vehicle DOF (body bounce/pitch, wheels) after the contact forces.
+  void setRecordVehicleDofs(bool on) { record_vehicle_dofs_ = on; }
+
   /// CSV columns: t, <sensor>.displacement/.velocity/.acceleration, wheel<j>.contact_force.
   std::vector<std::string> columnNames() const;
   /// The current values in the order of columnNames().
@@ -71,6 +75,7 @@ class ScenarioRunner {
   std::unique_ptr<VbiSimulation> sim_;
   std::vector<SensorPoint> sensors_;
   double duration_ = 0.0;
+  bool record_vehicle_dofs_ = false;
 };
 
 }  // namespace vbi

@@ -1,0 +1,107 @@
+// The command-line simulator as a user runs it: exit codes, CSV layout, determinism.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(VBI_SIMULATE_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (p && fgets(buf, sizeof(buf), p)) out += buf;
+  const int status = p ? pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+const std::string kScenario = std::string(VBI_SOURCE_DIR) +
+                              "/config/scenarios/paper_sprung_mass.yaml";
+
+TEST(VbiSimulateCli, WritesCsvWithDocumentedHeaderAndOneRowPerStep) {
+  const std::string csv = ::testing::TempDir() + "/cli_sprung.csv";
+  const Result r = run(kScenario + " --output " + csv + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("real-time factor"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("lift-off: 0 event(s)"), std::string::npos) << r.out;
+  std::istringstream in(slurp(csv));
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header,
+            "t,midspan.displacement,midspan.velocity,midspan.acceleration,wheel0.contact_force");
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 900 + 1);  // ceil((25 / 27.78) / 1e-3) steps plus the initial state
+}
+
+TEST(VbiSimulateCli, SameScenarioGivesBitIdenticalOutput) {
+  const std::string a = ::testing::TempDir() + "/cli_a.csv";
+  const std::string b = ::testing::TempDir() + "/cli_b.csv";
+  ASSERT_EQ(run(kScenario + " -q -o " + a).code, 0);
+  ASSERT_EQ(run(kScenario + " -q -o " + b).code, 0);
+  const std::string sa = slurp(a);
+  EXPECT_GT(sa.size(), 1000u);
+  EXPECT_EQ(sa, slurp(b));
+}
+
+TEST(VbiSimulateCli, OverridesDtAndDuration) {
+  const std::string csv = ::testing::TempDir() + "/cli_dt.csv";
+  ASSERT_EQ(run(kScenario + " -q --dt 0.002 --duration 0.1 -o " + csv).code, 0);
+  std::istringstream in(slurp(csv));
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  EXPECT_EQ(lines, 1 + 50 + 1);
+}
+
+TEST(VbiSimulateCli, VehicleDofColumnsFollowTheContactForces) {
+  const std::string csv = ::testing::TempDir() + "/cli_dofs.csv";
+  const std::string bar = std::string(VBI_SOURCE_DIR) + "/config/scenarios/paper_rigid_bar.yaml";
+  ASSERT_EQ(run(bar + " -q --vehicle-dofs --duration 0.01 -o " + csv).code, 0);
+  std::istringstream in(slurp(csv));
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header,
+            "t,midspan.displacement,midspan.velocity,midspan.acceleration,wheel0.contact_force,"
+            "wheel1.contact_force,vehicle0.body.bounce.displacement,"
+            "vehicle0.body.bounce.acceleration,vehicle0.body.pitch.displacement,"
+            "vehicle0.body.pitch.acceleration,vehicle0.wheel0.displacement,"
+            "vehicle0.wheel0.acceleration,vehicle0.wheel1.displacement,"
+            "vehicle0.wheel1.acceleration");
+}
+
+TEST(VbiSimulateCli, BadInputExitsWithUsageErrorAndAMessage) {
+  Result r = run("");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("usage:"), std::string::npos);
+  r = run(kScenario + " --dt -1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--dt '-1' must be a finite number > 0"), std::string::npos) << r.out;
+  r = run(kScenario + " --frobnicate");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("unknown option '--frobnicate'"), std::string::npos);
+  r = run("/nonexistent.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("/nonexistent.yaml: cannot open"), std::string::npos) << r.out;
+  r = run(kScenario + " -q -o /nonexistent/dir/out.csv");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("/nonexistent/dir/out.csv: cannot open for writing"), std::string::npos);
+}
+
+}  // namespace
