@@ -47,6 +47,8 @@ add_library(vbi_monitor_core
   src/core/scenario_runner.cpp
   src/core/csv_writer.cpp
   src/core/yaml_reader.cpp
+  src/core/butterworth.cpp
+  src/core/spectrum.cpp
 )
 target_include_directories(vbi_monitor_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
