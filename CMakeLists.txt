@@ -49,6 +49,7 @@ add_library(vbi_monitor_core
   src/core/yaml_reader.cpp
   src/core/butterworth.cpp
   src/core/spectrum.cpp
+  src/core/modal_identification.cpp
 )
 target_include_directories(vbi_monitor_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
