@@ -50,6 +50,11 @@ add_library(vbi_monitor_core
   src/core/butterworth.cpp
   src/core/spectrum.cpp
   src/core/modal_identification.cpp
+  src/core/mode_description.cpp
+  src/core/free_decay_detector.cpp
+  src/core/sample_buffer.cpp
+  src/core/passage_manager.cpp
+  src/core/train_library.cpp
 )
 target_include_directories(vbi_monitor_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,0 +1,20 @@
+// Plain-words description of mode shapes: which line moves most and how many half-waves.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "vbi_monitor/core/eigen_analysis.h"
+#include "vbi_monitor/core/structural_model.h"
+
+namespace vbi {
+
+struct ModeDescription {
+  std::string line;       ///< the line with the largest vertical amplitude
+  int half_waves = 0;     ///< sign changes + 1 of w along that line (amplitudes < 2 % ignored)
+  std::string text;       ///< e.g. "vertical bending of 'girder_2', 1 half-wave"
+};
+
+std::vector<ModeDescription> describeModes(StructuralModel& model, const ModalResult& modes);
+
+}  // namespace vbi

@@ -1,0 +1,50 @@
+// A time-stamped stream of one sensor quantity, guarded against bad samples, from which
+// uniformly sampled windows are cut for analysis.
+#pragma once
+
+#include <Eigen/Core>
+#include <deque>
+#include <string>
+
+namespace vbi {
+
+struct SampleStats {
+  long accepted = 0;
+  long rejected_non_finite = 0;  ///< NaN or Inf values, or stamps
+  long rejected_backwards = 0;   ///< stamp earlier than the last accepted one
+  long rejected_duplicate = 0;   ///< same stamp as the last accepted one
+  long dropped_old = 0;          ///< fell out of the buffer's time span
+  long gaps_bridged = 0;         ///< gaps interpolated over in extracted windows
+  long windows_refused = 0;      ///< windows not covered or with a gap too long
+};
+
+class SampleBuffer {
+ public:
+  enum class PushResult { kAccepted, kNonFinite, kBackwards, kDuplicate };
+
+  /// keep_seconds: how much history is kept.
+  explicit SampleBuffer(double keep_seconds = 120.0);
+
+  PushResult push(double t, double value);
+
+  /// Samples of [t0, t1] resampled at fs (linear interpolation). Gaps longer than 1.5 nominal
+  /// periods and up to max_gap are bridged (counted); a longer gap or a window not covered by
+  /// the buffer refuses the window with `reason`.
+  bool extract(double t0, double t1, double fs, double max_gap, Eigen::VectorXd& out,
+               std::string& reason);
+
+  bool empty() const { return t_.empty(); }
+  double earliest() const { return t_.front(); }
+  double latest() const { return t_.back(); }
+  /// Median sample interval of the buffer (s), 0 if fewer than 2 samples.
+  double medianInterval() const;
+  const SampleStats& stats() const { return stats_; }
+  void clear();
+
+ private:
+  double keep_;
+  std::deque<double> t_, v_;
+  SampleStats stats_;
+};
+
+}  // namespace vbi

@@ -1,0 +1,14 @@
+# Identified frequencies of one free-decay window against the model's eigenfrequencies.
+Header header               # stamp: end of the window
+string sensor
+uint32 passage_id           # 0 if the window was found from the signal alone
+time window_start
+time window_end
+float64[] identified_frequencies  # Hz, dominant first
+float64[] damping_ratios          # NaN where not estimated
+int32[] model_indices             # matched model mode (index into ModalFrequencies), -1 none
+float64[] model_frequencies       # Hz, the matched model frequency of each
+float64[] relative_errors         # (identified - model) / model
+float64 tolerance                 # relative
+bool within_tolerance             # verdict on the dominant (first) mode
+string verdict                    # human-readable summary
