@@ -13,7 +13,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(VBI_BUILD_TESTS "Build the unit tests" ON)
 option(VBI_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS
+  roscpp std_msgs sensor_msgs geometry_msgs rosgraph_msgs diagnostic_msgs diagnostic_updater
+  message_generation)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Spectra CONFIG REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -21,9 +23,22 @@ find_package(yaml-cpp REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
+add_message_files(FILES
+  VehicleDescription.msg
+  TrainPassage.msg
+  PassageEvent.msg
+  ModalFrequencies.msg
+  SignalWindow.msg
+  Spectrum.msg
+  ModalComparison.msg
+)
+generate_messages(DEPENDENCIES std_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES vbi_monitor_core
+  LIBRARIES vbi_monitor_core vbi_monitor_ros
+  CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs rosgraph_msgs diagnostic_msgs
+                 diagnostic_updater message_runtime
 )
 
 # ---------------------------------------------------------------------------
@@ -64,6 +79,26 @@ target_link_libraries(vbi_monitor_core PUBLIC Eigen3::Eigen Spectra::Spectra yam
 target_compile_options(vbi_monitor_core PRIVATE -Wall -Wextra)
 set_target_properties(vbi_monitor_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# ---------------------------------------------------------------------------
+# ROS wrappers: message conversion and the node classes; mains are thin.
+add_library(vbi_monitor_ros
+  src/ros/message_conversion.cpp
+  src/ros/parameters.cpp
+  src/ros/simulator_node.cpp
+  src/ros/train_scheduler_node.cpp
+  src/ros/analysis_node.cpp
+)
+target_include_directories(vbi_monitor_ros PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(vbi_monitor_ros PUBLIC vbi_monitor_core ${catkin_LIBRARIES})
+add_dependencies(vbi_monitor_ros ${PROJECT_NAME}_generate_messages_cpp)
+target_compile_options(vbi_monitor_ros PRIVATE -Wall -Wextra)
+
+foreach(node vbi_simulator vbi_train_scheduler vbi_analysis)
+  add_executable(${node} src/nodes/${node}_node.cpp)
+  target_link_libraries(${node} vbi_monitor_ros)
+  target_compile_options(${node} PRIVATE -Wall -Wextra)
+endforeach()
+
 # Command-line simulator (no ROS): rosrun vbi_monitor vbi_simulate, or from the build tree.
 add_executable(vbi_simulate src/tools/vbi_simulate.cpp)
 target_link_libraries(vbi_simulate vbi_monitor_core)
@@ -71,7 +106,8 @@ target_compile_options(vbi_simulate PRIVATE -Wall -Wextra)
 # It lands in .build/devel/lib/vbi_monitor/ (catkin's devel space), where rosrun finds it.
 # No second copy or link elsewhere in the package folder: rosrun would see two candidates.
 
-install(TARGETS vbi_monitor_core vbi_simulate
+install(TARGETS vbi_monitor_core vbi_monitor_ros vbi_simulate vbi_simulator vbi_train_scheduler
+                vbi_analysis
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -67,6 +67,33 @@ PassageEventRecord PassageManager::submit(const PassageRequest& r) {
   return ev;
 }
 
+void PassageManager::track(const PassageRequest& r, const std::vector<int>& vehicle_ids) {
+  Active a;
+  a.request = r;
+  a.vehicle_ids = vehicle_ids;
+  TrainSpec spec;
+  spec.vehicles = r.vehicles;
+  spec.speed = r.speed;
+  a.offsets = spec.vehicleOffsets();
+  a.length = spec.length();
+  seen_ids_.insert(r.id);
+  active_.push_back(std::move(a));
+}
+
+void PassageManager::interruptAll(const std::string& reason,
+                                  std::vector<PassageEventRecord>& events) {
+  const double t = sim_.time();
+  for (const auto& p : pending_) {
+    events.push_back({p.id, p.train_id, PassageEventType::kInterrupted, t, reason});
+  }
+  for (const auto& a : active_) {
+    for (int id : a.vehicle_ids) sim_.removeVehicle(id);
+    events.push_back({a.request.id, a.request.train_id, PassageEventType::kInterrupted, t, reason});
+  }
+  pending_.clear();
+  active_.clear();
+}
+
 double PassageManager::frontPosition(const Active& a, double t) const {
   return o_.bridge_start - a.request.speed * (a.request.entry_time - t);
 }

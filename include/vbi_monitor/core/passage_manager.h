@@ -49,6 +49,13 @@ class PassageManager {
   /// Call after each step: ENTERED / LEFT / FREE_DECAY_ENDED, and removes trains off the model.
   void afterStep(std::vector<PassageEventRecord>& events);
 
+  /// Tracks a train already put on the rail by the caller (e.g. a scenario's own train) so its
+  /// ENTERED / LEFT events are reported. Its id counts as received.
+  void track(const PassageRequest& r, const std::vector<int>& vehicle_ids);
+  /// Drops every pending and active passage (removing their vehicles) and reports each as
+  /// INTERRUPTED with `reason`.
+  void interruptAll(const std::string& reason, std::vector<PassageEventRecord>& events);
+
   int pendingCount() const { return static_cast<int>(pending_.size()); }
   int activeCount() const { return static_cast<int>(active_.size()); }
   /// Trains on the rail or waiting for their free decay to end.

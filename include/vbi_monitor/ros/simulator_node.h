@@ -1,0 +1,80 @@
+// vbi_simulator: advances the VBI bridge model continuously and publishes virtual sensors.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vbi_monitor/TrainPassage.h"
+#include "vbi_monitor/core/passage_manager.h"
+#include "vbi_monitor/core/scenario_runner.h"
+
+namespace vbi_ros {
+
+/// Parameters (private, ~): see README "vbi_simulator".
+struct SimulatorParameters {
+  std::string scenario;              ///< path of the scenario YAML (required)
+  double sensor_rate = 100.0;        ///< Hz; 1/dt must be a whole multiple of it
+  double real_time_factor = 1.0;     ///< simulated s per wall s; 0 = as fast as possible (sim time)
+  bool include_gravity = false;      ///< add +g to linear_acceleration.z (specific force)
+  double acceleration_noise = 0.0;   ///< m/s^2, std of white noise on the Imu z
+  double velocity_noise = 0.0;       ///< m/s, std of white noise on the velocity
+  int noise_seed = 1;
+  double free_decay = 10.0;          ///< s after a train has left until FREE_DECAY_ENDED
+  double approach_distance = 1.0;    ///< m before the rail line where trains are put on
+  bool play_scenario_train = false;  ///< run the scenario's own train from t = 0, as vbi_simulate
+  int wait_for_passages = 0;         ///< hold the clock at its start until this many are accepted
+  double wait_timeout = 30.0;        ///< s (wall) to hold at most, then run anyway (a warning)
+  double max_duration = 0.0;         ///< s of simulated time, then exit; 0 = run until shutdown
+  std::string frame_prefix;          ///< frame_id = prefix + sensor name
+  double bridge_start = NAN, bridge_end = NAN;  ///< m; default: the rail line's extent
+};
+
+class SimulatorNode {
+ public:
+  /// Reads and checks the parameters and the scenario. Throws std::runtime_error with a message
+  /// naming the parameter or scenario key if anything is invalid.
+  SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  /// Runs until ros::ok() is false or max_duration is reached.
+  void run();
+
+ private:
+  void onPassage(const vbi_monitor::TrainPassage::ConstPtr& msg);
+  void publishEvents(const std::vector<vbi::PassageEventRecord>& events);
+  void publishSamples();
+  void publishModalFrequencies();
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  ros::Time stamp(double t_sim) const { return origin_ + ros::Duration(t_sim); }
+
+  ros::NodeHandle nh_, pnh_;
+  SimulatorParameters p_;
+  bool sim_time_ = false;
+  ros::Time origin_;
+  std::unique_ptr<vbi::ScenarioRunner> runner_;
+  std::unique_ptr<vbi::PassageManager> passages_;
+  int decimation_ = 1;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+
+  ros::Subscriber passage_sub_;
+  ros::Publisher clock_pub_, event_pub_, modal_pub_;
+  std::vector<ros::Publisher> imu_pubs_, velocity_pubs_;
+  diagnostic_updater::Updater updater_;
+
+  // statistics for diagnostics
+  long samples_published_ = 0, non_finite_samples_ = 0, state_resets_ = 0;
+  long passages_accepted_ = 0, passages_refused_ = 0;
+  double step_time_sum_ = 0.0;
+  long step_count_ = 0;
+  double lag_ = 0.0, max_lag_ = 0.0;
+  double rtf_achieved_ = 0.0;
+  ros::WallTime rtf_wall_mark_;
+  double rtf_sim_mark_ = 0.0;
+  std::string last_refusal_;
+};
+
+}  // namespace vbi_ros

@@ -1,0 +1,45 @@
+// vbi_train_scheduler: publishes train passages from a timetable or random traffic.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vbi_monitor/core/train_library.h"
+
+namespace vbi_ros {
+
+class TrainSchedulerNode {
+ public:
+  /// Reads parameters, library and timetable; throws std::runtime_error naming the parameter,
+  /// file, entry and field on bad input.
+  TrainSchedulerNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  void run();
+
+ private:
+  void publish(const vbi::TimetableEntry& e, const ros::Time& entry);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+
+  ros::NodeHandle nh_, pnh_;
+  vbi::TrainLibrary library_;
+  std::vector<vbi::TimetableEntry> timetable_;
+  std::unique_ptr<vbi::RandomTraffic> random_;
+  std::optional<vbi::TimetableEntry> next_random_;
+  int random_count_ = 0;   ///< 0: unlimited
+  int random_published_ = 0;
+  double lead_time_ = 5.0;
+  double start_delay_ = 0.0;
+  double wait_for_subscribers_ = 10.0;
+  bool exit_when_done_ = false;
+  std::uint32_t next_id_ = 1;
+  ros::Publisher pub_;
+  diagnostic_updater::Updater updater_;
+  long published_ = 0;
+  size_t next_entry_ = 0;
+};
+
+}  // namespace vbi_ros

@@ -1,0 +1,60 @@
+<!-- One monitored bridge: train scheduler -> VBI simulator -> analysis, under a namespace.
+     roslaunch vbi_monitor monitoring.launch [scenario:=...] [timetable:=...] [record:=true bag:=...] -->
+<launch>
+  <arg name="ns" default="bridge" doc="namespace of the bridge: all topics are relative to it"/>
+  <arg name="scenario" default="$(find vbi_monitor)/config/scenarios/paper_sprung_mass.yaml"/>
+  <arg name="timetable" default="$(find vbi_monitor)/config/timetables/paper_sprung_mass.yaml"/>
+  <arg name="train_library" default="$(find vbi_monitor)/config/trains"/>
+  <arg name="use_sim_time" default="true" doc="the simulator publishes /clock and may run faster"/>
+  <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0 = as fast as possible (sim time only)"/>
+  <arg name="sensor_rate" default="100" doc="Hz; must divide 1/dt of the scenario"/>
+  <arg name="sensor" default="midspan" doc="sensor the analysis node watches"/>
+  <arg name="quantity" default="velocity" doc="velocity | acceleration"/>
+  <arg name="free_decay" default="12" doc="s of free decay the simulator reports after each passage"/>
+  <arg name="window" default="10" doc="s, analysed free-decay window (the paper: 10 s)"/>
+  <arg name="decay_delay" default="0.5" doc="s after the last axle leaves before the window"/>
+  <arg name="highpass_hz" default="0.5"/>
+  <arg name="lowpass_hz" default="20"/>
+  <arg name="tolerance" default="0.01" doc="relative tolerance of the frequency verdict"/>
+  <arg name="wait_for_passages" default="0" doc="simulator holds its clock until this many passages"/>
+  <arg name="lead_time" default="5" doc="s: the scheduler publishes each passage this early"/>
+  <arg name="exit_after" default="0" doc="analysis exits (and ends the launch) after N windows; 0 never"/>
+  <arg name="record" default="false"/>
+  <arg name="bag" default="vbi_monitor.bag" doc="bag path (relative: in ROS_HOME)"/>
+  <arg name="acceleration_noise" default="0.0" doc="m/s^2"/>
+  <arg name="velocity_noise" default="0.0" doc="m/s"/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+
+  <group ns="$(arg ns)">
+    <node pkg="vbi_monitor" type="vbi_simulator" name="simulator" output="screen" required="true">
+      <param name="scenario" value="$(arg scenario)"/>
+      <param name="sensor_rate" value="$(arg sensor_rate)"/>
+      <param name="real_time_factor" value="$(arg real_time_factor)"/>
+      <param name="free_decay" value="$(arg free_decay)"/>
+      <param name="wait_for_passages" value="$(arg wait_for_passages)"/>
+      <param name="noise/acceleration_std" value="$(arg acceleration_noise)"/>
+      <param name="noise/velocity_std" value="$(arg velocity_noise)"/>
+      <param name="frame_prefix" value="$(arg ns)/"/>
+    </node>
+    <node pkg="vbi_monitor" type="vbi_train_scheduler" name="scheduler" output="screen">
+      <param name="timetable" value="$(arg timetable)"/>
+      <param name="train_library" value="$(arg train_library)"/>
+      <param name="lead_time" value="$(arg lead_time)"/>
+    </node>
+    <node pkg="vbi_monitor" type="vbi_analysis" name="analysis" output="screen"
+          required="$(eval arg('exit_after') != 0)">
+      <param name="sensor" value="$(arg sensor)"/>
+      <param name="quantity" value="$(arg quantity)"/>
+      <param name="window" value="$(arg window)"/>
+      <param name="decay_delay" value="$(arg decay_delay)"/>
+      <param name="highpass_hz" value="$(arg highpass_hz)"/>
+      <param name="lowpass_hz" value="$(arg lowpass_hz)"/>
+      <param name="tolerance" value="$(arg tolerance)"/>
+      <param name="exit_after" value="$(arg exit_after)"/>
+    </node>
+  </group>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record_$(arg ns)" output="screen"
+        args="-O $(arg bag) -e '/$(arg ns)/(sensors/.*|passages|passage_events|modal_frequencies|analysis/.*)' /diagnostics"/>
+</launch>

@@ -1,0 +1,22 @@
+<!-- The paper's section 3.1 case, monitored: one passage of the sprung mass, 10 s of free decay,
+     then the analysis compares the identified frequency with the eigen-analysis and the launch
+     ends by itself. roslaunch vbi_monitor paper_sprung_mass.launch [record:=true bag:=PATH] -->
+<launch>
+  <arg name="record" default="false"/>
+  <arg name="bag" default="paper_sprung_mass.bag"/>
+  <arg name="real_time_factor" default="10"/>
+  <arg name="ns" default="bridge"/>
+  <include file="$(find vbi_monitor)/launch/monitoring.launch">
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="scenario" value="$(find vbi_monitor)/config/scenarios/paper_sprung_mass.yaml"/>
+    <arg name="timetable" value="$(find vbi_monitor)/config/timetables/paper_sprung_mass.yaml"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="sensor_rate" value="200"/>
+    <arg name="lowpass_hz" value="30"/>
+    <arg name="wait_for_passages" value="1"/>
+    <arg name="lead_time" value="60"/>
+    <arg name="exit_after" value="1"/>
+    <arg name="record" value="$(arg record)"/>
+    <arg name="bag" value="$(arg bag)"/>
+  </include>
+</launch>

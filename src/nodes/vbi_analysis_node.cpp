@@ -1,0 +1,17 @@
+// vbi_analysis: modal identification from free-decay windows (see README, "vbi_analysis").
+#include <ros/ros.h>
+
+#include "vbi_monitor/ros/analysis_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "vbi_analysis");
+  ros::NodeHandle nh, pnh("~");  // kept alive: the error below must still reach /rosout
+  try {
+    vbi_ros::AnalysisNode node(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("vbi_analysis: %s", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,17 @@
+// vbi_train_scheduler: publishes train passages (see README, "vbi_train_scheduler").
+#include <ros/ros.h>
+
+#include "vbi_monitor/ros/train_scheduler_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "vbi_train_scheduler");
+  ros::NodeHandle nh, pnh("~");  // kept alive: the error below must still reach /rosout
+  try {
+    vbi_ros::TrainSchedulerNode node(nh, pnh);
+    node.run();
+  } catch (const std::exception& e) {
+    ROS_FATAL("vbi_train_scheduler: %s", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,112 @@
+#include "vbi_monitor/ros/message_conversion.h"
+
+#include <stdexcept>
+
+namespace vbi_ros {
+
+vbi_monitor::VehicleDescription toMessage(const vbi::VehicleSpec& v) {
+  vbi_monitor::VehicleDescription m;
+  m.type = vbi::vehicleTypeName(v.type);
+  m.name = v.name;
+  m.gap = v.gap;
+  m.load = v.load;
+  m.mass = v.mass;
+  m.body_mass = v.body_mass;
+  m.body_pitch_inertia = v.body_pitch_inertia;
+  m.wheel_mass = v.wheel_mass;
+  m.suspension_stiffness = v.suspension_stiffness;
+  m.suspension_damping = v.suspension_damping;
+  m.axle_spacing = v.axle_spacing;
+  m.axle_offsets = v.axle_offsets;
+  m.car_body_mass = v.car.car_body_mass;
+  m.car_body_pitch_inertia = v.car.car_body_pitch_inertia;
+  m.bogie_mass = v.car.bogie_mass;
+  m.bogie_pitch_inertia = v.car.bogie_pitch_inertia;
+  m.wheelset_mass = v.car.wheelset_mass;
+  m.bogie_spacing = v.car.bogie_spacing;
+  m.primary_stiffness = v.car.primary_stiffness;
+  m.primary_damping = v.car.primary_damping;
+  m.secondary_stiffness = v.car.secondary_stiffness;
+  m.secondary_damping = v.car.secondary_damping;
+  // railway_car keeps its axle spacing within a bogie in axle_spacing, too.
+  if (v.type == vbi::VehicleType::kRailwayCar) m.axle_spacing = v.car.axle_spacing;
+  return m;
+}
+
+vbi::VehicleSpec fromMessage(const vbi_monitor::VehicleDescription& m) {
+  vbi::VehicleSpec v;
+  const std::vector<std::pair<const char*, vbi::VehicleType>> types{
+      {"moving_force", vbi::VehicleType::kMovingForce},
+      {"moving_mass", vbi::VehicleType::kMovingMass},
+      {"sprung_mass", vbi::VehicleType::kSprungMass},
+      {"rigid_bar", vbi::VehicleType::kRigidBar},
+      {"suspended_car", vbi::VehicleType::kSuspendedCar},
+      {"railway_car", vbi::VehicleType::kRailwayCar}};
+  bool found = false;
+  for (const auto& [name, type] : types) {
+    if (m.type == name) {
+      v.type = type;
+      found = true;
+    }
+  }
+  if (!found) {
+    throw std::invalid_argument("vehicles[].type '" + m.type +
+                                "' is not one of moving_force, moving_mass, sprung_mass, "
+                                "rigid_bar, suspended_car, railway_car");
+  }
+  v.name = m.name;
+  v.gap = m.gap;
+  v.load = m.load;
+  v.mass = m.mass;
+  v.body_mass = m.body_mass;
+  v.body_pitch_inertia = m.body_pitch_inertia;
+  v.wheel_mass = m.wheel_mass;
+  v.suspension_stiffness = m.suspension_stiffness;
+  v.suspension_damping = m.suspension_damping;
+  v.axle_spacing = m.axle_spacing;
+  v.axle_offsets = m.axle_offsets;
+  v.car.car_body_mass = m.car_body_mass;
+  v.car.car_body_pitch_inertia = m.car_body_pitch_inertia;
+  v.car.bogie_mass = m.bogie_mass;
+  v.car.bogie_pitch_inertia = m.bogie_pitch_inertia;
+  v.car.wheelset_mass = m.wheelset_mass;
+  v.car.bogie_spacing = m.bogie_spacing;
+  v.car.axle_spacing = m.axle_spacing;
+  v.car.primary_stiffness = m.primary_stiffness;
+  v.car.primary_damping = m.primary_damping;
+  v.car.secondary_stiffness = m.secondary_stiffness;
+  v.car.secondary_damping = m.secondary_damping;
+  if (!(v.gap >= 0.0)) throw std::invalid_argument("vehicles[].gap must be >= 0 m");
+  return v;
+}
+
+vbi::PassageRequest fromMessage(const vbi_monitor::TrainPassage& m, const ros::Time& origin) {
+  vbi::PassageRequest r;
+  r.id = m.passage_id;
+  r.train_id = m.train_id;
+  r.speed = m.speed;
+  r.entry_time = (m.entry_time - origin).toSec();
+  for (const auto& v : m.vehicles) r.vehicles.push_back(fromMessage(v));
+  return r;
+}
+
+uint8_t toMessage(vbi::PassageEventType t) {
+  using E = vbi_monitor::PassageEvent;
+  switch (t) {
+    case vbi::PassageEventType::kScheduled: return E::SCHEDULED;
+    case vbi::PassageEventType::kEntered: return E::ENTERED;
+    case vbi::PassageEventType::kLeft: return E::LEFT;
+    case vbi::PassageEventType::kFreeDecayEnded: return E::FREE_DECAY_ENDED;
+    case vbi::PassageEventType::kRefused: return E::REFUSED;
+    case vbi::PassageEventType::kInterrupted: return E::INTERRUPTED;
+  }
+  return E::REFUSED;
+}
+
+const char* eventName(uint8_t e) {
+  static const char* names[] = {"scheduled", "entered", "left", "free decay ended", "refused",
+                                "interrupted"};
+  return e < 6 ? names[e] : "unknown";
+}
+
+}  // namespace vbi_ros

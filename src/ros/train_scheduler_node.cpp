@@ -1,0 +1,124 @@
+#include "vbi_monitor/ros/train_scheduler_node.h"
+
+#include "vbi_monitor/TrainPassage.h"
+#include "vbi_monitor/core/yaml_reader.h"
+#include "vbi_monitor/ros/message_conversion.h"
+#include "vbi_monitor/ros/parameters.h"
+
+namespace vbi_ros {
+
+TrainSchedulerNode::TrainSchedulerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh), pnh_(pnh) {
+  using vbi::Range;
+  const std::string lib_dir = existingDirectoryParam(pnh_, "train_library", "");
+  try {
+    library_ = vbi::TrainLibrary::fromDirectory(lib_dir);
+  } catch (const vbi::ConfigError& e) {
+    throw std::runtime_error(std::string("train library: ") + e.what());
+  }
+  const std::string timetable = existingFileParam(pnh_, "timetable", "", false);
+  const bool random = boolParam(pnh_, "random", false);
+  if (timetable.empty() == !random) {
+    throw std::runtime_error("give exactly one of " + paramName(pnh_, "timetable") +
+                             " (a file) or " + paramName(pnh_, "random") + ": true");
+  }
+  if (!timetable.empty()) {
+    try {
+      timetable_ = vbi::loadTimetable(timetable, library_);
+    } catch (const vbi::ConfigError& e) {
+      throw std::runtime_error(std::string("timetable: ") + e.what());
+    }
+  } else {
+    vbi::RandomTrafficOptions o;
+    o.rate_per_hour = numberParam(pnh_, "random/rate_per_hour", o.rate_per_hour,
+                                  Range::positive(), "1/h");
+    o.speed_min = numberParam(pnh_, "random/speed_min", o.speed_min, Range{0, 200, false, true}, "m/s");
+    o.speed_max = numberParam(pnh_, "random/speed_max", o.speed_max,
+                              Range{o.speed_min, 200, true, true}, "m/s");
+    o.min_headway = numberParam(pnh_, "random/min_headway", o.min_headway, Range::nonNegative(), "s");
+    o.seed = static_cast<std::uint64_t>(intParam(pnh_, "random/seed", 1, 0, 2147483647));
+    if (!pnh_.getParam("random/trains", o.trains) || o.trains.empty()) {
+      throw std::runtime_error("parameter " + paramName(pnh_, "random/trains") +
+                               " must be a non-empty list of train names");
+    }
+    random_count_ = intParam(pnh_, "random/count", 0, 0, 100000000);
+    try {
+      random_ = std::make_unique<vbi::RandomTraffic>(o, library_);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("parameter ") + paramName(pnh_, "random") + ": " + e.what());
+    }
+  }
+  lead_time_ = numberParam(pnh_, "lead_time", 5.0, Range::positive(), "s");
+  start_delay_ = numberParam(pnh_, "start_delay", 0.0, Range::nonNegative(), "s");
+  wait_for_subscribers_ = numberParam(pnh_, "wait_for_subscribers", 10.0, Range::nonNegative(), "s");
+  exit_when_done_ = boolParam(pnh_, "exit_when_done", false);
+  next_id_ = static_cast<std::uint32_t>(intParam(pnh_, "first_passage_id", 1, 1, 2147483647));
+  pub_ = nh_.advertise<vbi_monitor::TrainPassage>("passages", 100);
+  updater_.setHardwareID("vbi_train_scheduler");
+  updater_.add("schedule", this, &TrainSchedulerNode::diagnose);
+}
+
+void TrainSchedulerNode::publish(const vbi::TimetableEntry& e, const ros::Time& entry) {
+  const vbi::TrainDefinition* t = library_.find(e.train);
+  vbi_monitor::TrainPassage m;
+  m.header.stamp = ros::Time::now();
+  m.passage_id = next_id_++;
+  m.train_id = e.train;
+  m.speed = e.speed;
+  m.entry_time = entry;
+  for (const auto& v : t->vehicles) m.vehicles.push_back(toMessage(v));
+  pub_.publish(m);
+  ++published_;
+  ROS_INFO("vbi_train_scheduler: passage %u: '%s' at %.3f m/s, entry at %.3f s", m.passage_id,
+           e.train.c_str(), e.speed, entry.toSec());
+}
+
+void TrainSchedulerNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  stat.summary(diagnostic_msgs::DiagnosticStatus::OK, random_ ? "random traffic" : "timetable");
+  stat.add("passages published", published_);
+  stat.add("timetable entries left", static_cast<int>(timetable_.size() - next_entry_));
+  stat.add("next passage id", next_id_);
+}
+
+void TrainSchedulerNode::run() {
+  ros::Time::waitForValid();
+  // Passages published before the simulator listens would be lost: wait for it (bounded).
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(wait_for_subscribers_);
+  while (ros::ok() && pub_.getNumSubscribers() == 0 && ros::WallTime::now() < give_up) {
+    ros::WallDuration(0.05).sleep();
+  }
+  if (pub_.getNumSubscribers() == 0) {
+    ROS_WARN("vbi_train_scheduler: nobody subscribes to %s yet; publishing anyway",
+             pub_.getTopic().c_str());
+  }
+  const ros::Time start = ros::Time::now() + ros::Duration(start_delay_);
+  if (random_) next_random_ = random_->next();
+  ros::Rate rate(50.0);
+  while (ros::ok()) {
+    const ros::Time now = ros::Time::now();
+    while (next_entry_ < timetable_.size()) {
+      const ros::Time entry = start + ros::Duration(timetable_[next_entry_].time);
+      if ((entry - now).toSec() > lead_time_) break;  // (ros::Time cannot go negative)
+      publish(timetable_[next_entry_++], entry);
+    }
+    while (next_random_) {
+      const ros::Time entry = start + ros::Duration(next_random_->time);
+      if ((entry - now).toSec() > lead_time_) break;
+      publish(*next_random_, entry);
+      ++random_published_;
+      if (random_count_ > 0 && random_published_ >= random_count_) {
+        next_random_.reset();
+      } else {
+        next_random_ = random_->next();
+      }
+    }
+    updater_.update();
+    const bool done = next_entry_ >= timetable_.size() && !next_random_;
+    if (done && exit_when_done_) break;
+    ros::spinOnce();
+    rate.sleep();
+  }
+  updater_.force_update();
+}
+
+}  // namespace vbi_ros
