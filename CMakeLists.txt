@@ -136,6 +136,26 @@ if(VBI_BUILD_TESTS)
     add_custom_target(tests)
   endif()
   add_dependencies(tests vbi_core_tests)
+
+  # rostest suite: each test/ros/*.test starts its own master and runs a test node.
+  find_package(rostest REQUIRED)
+  find_package(rosbag REQUIRED)
+  catkin_add_executable_with_gtest(vbi_rostest_checks test/ros/checks.cpp EXCLUDE_FROM_ALL)
+  target_include_directories(vbi_rostest_checks PRIVATE ${catkin_INCLUDE_DIRS} ${rosbag_INCLUDE_DIRS})
+  target_link_libraries(vbi_rostest_checks vbi_monitor_ros ${rosbag_LIBRARIES})
+  add_dependencies(vbi_rostest_checks ${PROJECT_NAME}_generate_messages_cpp)
+  target_compile_definitions(vbi_rostest_checks PRIVATE
+    VBI_SIMULATE_EXE="$<TARGET_FILE:vbi_simulate>"
+    VBI_SIMULATOR_EXE="$<TARGET_FILE:vbi_simulator>")
+  add_dependencies(tests vbi_rostest_checks vbi_simulator vbi_train_scheduler vbi_analysis)
+  foreach(t end_to_end bag_replay sensor_rate cli_equivalence bad_input)
+    add_rostest(test/ros/${t}.test DEPENDENCIES vbi_rostest_checks)
+  endforeach()
+  # The replay needs the bag the end-to-end run records.
+  set_tests_properties(_ctest_vbi_monitor_rostest_test_ros_end_to_end.test PROPERTIES
+    FIXTURES_SETUP end_to_end_bag)
+  set_tests_properties(_ctest_vbi_monitor_rostest_test_ros_bag_replay.test PROPERTIES
+    FIXTURES_REQUIRED end_to_end_bag)
   # The simulator is reachable with rosrun from the devel space.
   add_test(NAME vbi_simulate_rosrun COMMAND bash -c
     "source '${CATKIN_DEVEL_PREFIX}/setup.bash' && rosrun vbi_monitor vbi_simulate --help < /dev/null | grep -q '^usage: vbi_simulate'")

@@ -33,6 +33,8 @@
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
       <param name="free_decay" value="$(arg free_decay)"/>
       <param name="wait_for_passages" value="$(arg wait_for_passages)"/>
+      <!-- with a recorder, hold the clock until it listens: the bag holds every sample -->
+      <param name="min_subscribers" value="$(eval 1 if arg('record') else 0)"/>
       <param name="noise/acceleration_std" value="$(arg acceleration_noise)"/>
       <param name="noise/velocity_std" value="$(arg velocity_noise)"/>
       <param name="frame_prefix" value="$(arg ns)/"/>

@@ -55,6 +55,8 @@ AnalysisNode::AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   spectrum_pub_ = nh_.advertise<vbi_monitor::Spectrum>("analysis/spectrum", 10);
   updater_.setHardwareID("vbi_analysis: " + p_.sensor);
   updater_.add("analysis", this, &AnalysisNode::diagnose);
+  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(0.25),
+                                           [this](const ros::WallTimerEvent&) { updater_.update(); });
   ROS_INFO("vbi_analysis: %s of sensor '%s', %.3g s windows %.3g s after each passage",
            p_.quantity.c_str(), p_.sensor.c_str(), p_.window, p_.decay_delay);
 }

@@ -35,6 +35,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   p_.free_decay = numberParam(pnh_, "free_decay", 10.0, Range::nonNegative(), "s");
   p_.approach_distance = numberParam(pnh_, "approach_distance", 1.0, Range::positive(), "m");
   p_.play_scenario_train = boolParam(pnh_, "play_scenario_train", false);
+  p_.min_subscribers = intParam(pnh_, "min_subscribers", 0, 0, 1000);
   p_.wait_for_passages = intParam(pnh_, "wait_for_passages", 0, 0, 1000000);
   p_.wait_timeout = numberParam(pnh_, "wait_timeout", 30.0, Range::nonNegative(), "s");
   p_.max_duration = numberParam(pnh_, "max_duration", 0.0, Range::nonNegative(), "s");
@@ -244,6 +245,26 @@ void SimulatorNode::run() {
   // A finite timetable can be handed over before the clock starts, so no passage races a
   // fast simulation: hold at the start until enough passages are accepted (bounded).
   const ros::WallTime hold_until = ros::WallTime::now() + ros::WallDuration(p_.wait_timeout);
+  auto listeners_missing = [&]() {
+    const uint32_t n = static_cast<uint32_t>(p_.min_subscribers);
+    if (event_pub_.getNumSubscribers() < n) return true;
+    for (size_t i = 0; i < imu_pubs_.size(); ++i) {
+      if (imu_pubs_[i].getNumSubscribers() < n || velocity_pubs_[i].getNumSubscribers() < n) {
+        return true;
+      }
+    }
+    return false;
+  };
+  // First the listeners (a recorder must not miss the start); passages wait in their queue.
+  while (ros::ok() && listeners_missing() && ros::WallTime::now() < hold_until) {
+    if (sim_time_) {
+      rosgraph_msgs::Clock c;
+      c.clock = origin_;
+      clock_pub_.publish(c);
+    }
+    ros::WallDuration(0.02).sleep();
+  }
+  if (p_.min_subscribers > 0) ros::WallDuration(0.5).sleep();  // let the last connections settle
   while (ros::ok() && passages_accepted_ < p_.wait_for_passages &&
          ros::WallTime::now() < hold_until) {
     if (sim_time_) {
@@ -253,6 +274,10 @@ void SimulatorNode::run() {
     }
     ros::spinOnce();
     ros::WallDuration(0.02).sleep();
+  }
+  if (listeners_missing()) {
+    ROS_WARN("vbi_simulator: a sensor topic has no subscriber after %.1f s; starting anyway",
+             p_.wait_timeout);
   }
   if (passages_accepted_ < p_.wait_for_passages) {
     ROS_WARN("vbi_simulator: %ld of %d passage(s) received within %.1f s; starting anyway",

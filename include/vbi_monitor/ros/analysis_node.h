@@ -65,6 +65,7 @@ class AnalysisNode {
   ros::Subscriber sample_sub_, event_sub_, modal_sub_;
   ros::Publisher comparison_pub_, highpass_pub_, lowpass_pub_, spectrum_pub_;
   diagnostic_updater::Updater updater_;
+  ros::WallTimer diagnostics_timer_;  // diagnostics go on when the stream stops
   long windows_analysed_ = 0, windows_discarded_ = 0, verdicts_failed_ = 0;
   std::string last_discard_, last_verdict_;
   double last_stamp_ = -1.0;

@@ -27,6 +27,8 @@ struct SimulatorParameters {
   double free_decay = 10.0;          ///< s after a train has left until FREE_DECAY_ENDED
   double approach_distance = 1.0;    ///< m before the rail line where trains are put on
   bool play_scenario_train = false;  ///< run the scenario's own train from t = 0, as vbi_simulate
+  int min_subscribers = 0;           ///< hold the clock until every sensor topic and passage_events
+                                     ///< have this many subscribers (e.g. 1 with a bag recorder)
   int wait_for_passages = 0;         ///< hold the clock at its start until this many are accepted
   double wait_timeout = 30.0;        ///< s (wall) to hold at most, then run anyway (a warning)
   double max_duration = 0.0;         ///< s of simulated time, then exit; 0 = run until shutdown

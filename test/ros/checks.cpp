@@ -1,0 +1,264 @@
+// Test nodes of the rostest suite (test/ros/*.test select them with --gtest_filter).
+#include <geometry_msgs/Vector3Stamped.h>
+#include <sensor_msgs/Imu.h>
+#include <gtest/gtest.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ros/ros.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "vbi_monitor/ModalComparison.h"
+#include "vbi_monitor/ModalFrequencies.h"
+#include "vbi_monitor/PassageEvent.h"
+
+namespace {
+
+template <class M>
+typename M::ConstPtr waitFor(const std::string& topic, double wall_timeout) {
+  typename M::ConstPtr got;
+  ros::NodeHandle nh;
+  ros::Subscriber s = nh.subscribe<M>(topic, 10, [&](const typename M::ConstPtr& m) {
+    if (!got) got = m;
+  });
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_timeout);
+  while (ros::ok() && !got && ros::WallTime::now() < end) {
+    ros::spinOnce();
+    ros::WallDuration(0.01).sleep();
+  }
+  return got;
+}
+
+double privateDouble(const std::string& key, double fallback) {
+  double v = fallback;
+  ros::NodeHandle("~").getParam(key, v);
+  return v;
+}
+
+std::string privateString(const std::string& key, const std::string& fallback = "") {
+  std::string v = fallback;
+  ros::NodeHandle("~").getParam(key, v);
+  return v;
+}
+
+// 1. Scheduler -> simulator -> analysis in sim time: the first frequency matches the model.
+TEST(EndToEnd, IdentifiedFirstFrequencyMatchesTheModel) {
+  const auto c = waitFor<vbi_monitor::ModalComparison>("/bridge/analysis/modal_comparison",
+                                                       privateDouble("timeout", 120.0));
+  ASSERT_TRUE(c) << "no modal comparison published";
+  ASSERT_FALSE(c->identified_frequencies.empty());
+  EXPECT_TRUE(c->within_tolerance) << c->verdict;
+  EXPECT_EQ(c->model_indices[0], 0) << c->verdict;
+  EXPECT_LT(std::abs(c->relative_errors[0]), c->tolerance) << c->verdict;
+  EXPECT_NEAR(c->window_end.toSec() - c->window_start.toSec(), privateDouble("window", 10.0), 1e-6);
+  // Keep the record (if any) running long enough to take this message too.
+  ros::WallDuration(1.0).sleep();
+}
+
+// 3. The simulator's midspan velocity equals vbi_simulate's for the same scenario.
+TEST(CliEquivalence, PublishedVelocityEqualsTheCommandLineOutput) {
+  std::map<long, double> published;  // key: time in microseconds of simulated time
+  ros::NodeHandle nh;
+  const double origin = 1.0;  // the simulator's sim-time origin
+  ros::Subscriber s = nh.subscribe<geometry_msgs::Vector3Stamped>(
+      "/bridge/sensors/midspan/velocity", 100000,
+      [&](const geometry_msgs::Vector3Stamped::ConstPtr& m) {
+        published[std::lround((m->header.stamp.toSec() - origin) * 1e6)] = m->vector.z;
+      });
+  // The simulator holds its clock until someone listens to its events, too.
+  ros::Subscriber imu = nh.subscribe<sensor_msgs::Imu>(
+      "/bridge/sensors/midspan/imu", 100000, [](const sensor_msgs::Imu::ConstPtr&) {});
+  int events_seen = 0;
+  ros::Subscriber events = nh.subscribe<vbi_monitor::PassageEvent>(
+      "/bridge/passage_events", 10,
+      [&](const vbi_monitor::PassageEvent::ConstPtr&) { ++events_seen; });
+  const double duration = privateDouble("duration", 0.8);
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(60.0);
+  while (ros::ok() && ros::WallTime::now() < end &&
+         (published.empty() || published.rbegin()->first < std::lround(duration * 1e6))) {
+    ros::spinOnce();
+    ros::WallDuration(0.005).sleep();
+  }
+  ASSERT_FALSE(published.empty());
+  const std::string csv = privateString("csv", "/tmp/vbi_cli_equivalence.csv");
+  const std::string cmd = std::string(VBI_SIMULATE_EXE) + " " + privateString("scenario") +
+                          " --quiet --output " + csv + " > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  ASSERT_EQ(line.rfind("t,midspan.displacement,midspan.velocity", 0), 0u) << line;
+  int compared = 0;
+  double max_diff = 0.0;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string t, d, v;
+    std::getline(ss, t, ',');
+    std::getline(ss, d, ',');
+    std::getline(ss, v, ',');
+    auto it = published.find(std::lround(std::stod(t) * 1e6));
+    if (it == published.end()) continue;
+    max_diff = std::max(max_diff, std::abs(it->second - std::stod(v)));
+    ++compared;
+  }
+  // Same core, same steps: identical to the last bit (CSV keeps 17 significant digits).
+  EXPECT_GE(compared, static_cast<int>(duration * 1000) - 1);
+  EXPECT_EQ(max_diff, 0.0);
+}
+
+// 4. A recorded bag replayed into the analysis node alone gives the live comparison again.
+TEST(BagReplay, ReplayedAnalysisEqualsTheRecordedOne) {
+  const std::string bag_path = privateString("bag");
+  rosbag::Bag bag;
+  ASSERT_NO_THROW(bag.open(bag_path, rosbag::bagmode::Read)) << bag_path;
+  vbi_monitor::ModalComparison::ConstPtr recorded;
+  rosbag::View view(bag, rosbag::TopicQuery(std::string("/bridge/analysis/modal_comparison")));
+  for (const auto& m : view) {
+    if (auto c = m.instantiate<vbi_monitor::ModalComparison>()) recorded = c;
+  }
+  ASSERT_TRUE(recorded) << "the bag holds no modal comparison";
+  const auto replayed = waitFor<vbi_monitor::ModalComparison>("/replay/analysis/modal_comparison",
+                                                              privateDouble("timeout", 120.0));
+  ASSERT_TRUE(replayed);
+  EXPECT_EQ(replayed->passage_id, recorded->passage_id);
+  EXPECT_EQ(replayed->window_start, recorded->window_start);
+  ASSERT_EQ(replayed->identified_frequencies.size(), recorded->identified_frequencies.size());
+  for (size_t i = 0; i < recorded->identified_frequencies.size(); ++i) {
+    EXPECT_DOUBLE_EQ(replayed->identified_frequencies[i], recorded->identified_frequencies[i]);
+  }
+  EXPECT_EQ(replayed->within_tolerance, recorded->within_tolerance);
+}
+
+// 5a. A missing or invalid scenario: the simulator exits with a clear error.
+struct Exit {
+  int code;
+  std::string output;
+};
+Exit runSimulator(const std::string& args) {
+  const std::string cmd = std::string(VBI_SIMULATOR_EXE) + " __name:=bad_simulator " + args +
+                          " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (p && fgets(buf, sizeof(buf), p)) out += buf;
+  const int status = p ? pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST(BadInput, MissingOrInvalidScenarioStopsTheSimulatorWithAClearError) {
+  Exit e = runSimulator("_scenario:=/nonexistent/bridge.yaml");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("/bad_simulator/scenario = '/nonexistent/bridge.yaml' is not a readable file"),
+            std::string::npos)
+      << e.output;
+  const std::string bad = "/tmp/vbi_bad_scenario_" + std::to_string(getpid()) + ".yaml";
+  {
+    std::ifstream src(privateString("scenario"));
+    std::ofstream dst(bad);
+    std::string l;
+    while (std::getline(src, l)) {
+      const auto p = l.find("E: 2.87e9");
+      if (p != std::string::npos) l.replace(p, 9, "E: -2.87e9");
+      dst << l << "\n";
+    }
+  }
+  e = runSimulator("_scenario:=" + bad);
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("structure.lines[0].E: value -2870000000 is out of range"),
+            std::string::npos)
+      << e.output;
+  e = runSimulator("_scenario:=" + privateString("scenario") + " _sensor_rate:=300");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("sensor_rate = 300 Hz must divide"), std::string::npos) << e.output;
+  std::remove(bad.c_str());
+}
+
+// 5b. NaN samples into the analysis node are counted and reported; the next window is analysed.
+TEST(BadInput, NanSamplesAreCountedAndTheNextWindowIsStillAnalysed) {
+  ros::NodeHandle nh;
+  auto vel = nh.advertise<geometry_msgs::Vector3Stamped>("/probe/sensors/midspan/velocity", 10000);
+  auto events = nh.advertise<vbi_monitor::PassageEvent>("/probe/passage_events", 10, true);
+  auto modal = nh.advertise<vbi_monitor::ModalFrequencies>("/probe/modal_frequencies", 1, true);
+  std::vector<vbi_monitor::ModalComparison> results;
+  ros::Subscriber sub = nh.subscribe<vbi_monitor::ModalComparison>(
+      "/probe/analysis/modal_comparison", 10,
+      [&](const vbi_monitor::ModalComparison::ConstPtr& m) { results.push_back(*m); });
+  long nan_reported = -1;
+  ros::Subscriber diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& a) {
+        for (const auto& s : a->status) {
+          if (s.name.find("probe/analysis") == std::string::npos) continue;
+          for (const auto& kv : s.values) {
+            if (kv.key == "samples rejected: non-finite") nan_reported = std::stol(kv.value);
+          }
+        }
+      });
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (ros::ok() && vel.getNumSubscribers() == 0 && ros::WallTime::now() < until) {
+    ros::WallDuration(0.05).sleep();
+  }
+  ASSERT_GT(vel.getNumSubscribers(), 0u);
+  vbi_monitor::ModalFrequencies mf;
+  mf.frequencies = {3.0, 9.0};
+  mf.descriptions = {"first", "second"};
+  modal.publish(mf);
+  ros::WallDuration(0.3).sleep();
+  const double fs = 100.0, f = 3.0, zeta = 0.01;
+  int nan_sent = 0;
+  for (int passage = 1; passage <= 2; ++passage) {
+    const double t_left = 10.0 * passage;
+    vbi_monitor::PassageEvent ev;
+    ev.header.stamp = ros::Time(t_left);
+    ev.passage_id = passage;
+    ev.event = vbi_monitor::PassageEvent::LEFT;
+    events.publish(ev);
+    ros::WallDuration(0.2).sleep();
+    for (int i = 0; i < 700; ++i) {
+      geometry_msgs::Vector3Stamped m;
+      const double t = t_left + i / fs;
+      m.header.stamp = ros::Time(t);
+      const double tau = t - t_left;
+      m.vector.z = std::exp(-zeta * 2 * M_PI * f * tau) * std::sin(2 * M_PI * f * tau);
+      if (passage == 1 && i % 97 == 13) {
+        m.vector.z = std::nan("");  // bad samples in the first window
+        ++nan_sent;
+      }
+      vel.publish(m);
+      if (i % 50 == 0) ros::WallDuration(0.01).sleep();
+    }
+    const ros::WallTime wait = ros::WallTime::now() + ros::WallDuration(10.0);
+    while (ros::ok() && results.size() < static_cast<size_t>(passage) && ros::WallTime::now() < wait) {
+      ros::spinOnce();
+      ros::WallDuration(0.02).sleep();
+    }
+  }
+  ASSERT_EQ(results.size(), 2u);
+  for (const auto& r : results) {
+    ASSERT_FALSE(r.identified_frequencies.empty());
+    EXPECT_NEAR(r.identified_frequencies[0], 3.0, 0.01) << r.verdict;
+    EXPECT_TRUE(r.within_tolerance) << r.verdict;
+  }
+  EXPECT_EQ(results[1].passage_id, 2u);
+  const ros::WallTime wait = ros::WallTime::now() + ros::WallDuration(5.0);
+  while (ros::ok() && nan_reported < nan_sent && ros::WallTime::now() < wait) {
+    ros::spinOnce();
+    ros::WallDuration(0.05).sleep();
+  }
+  EXPECT_EQ(nan_reported, nan_sent);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "vbi_rostest_checks");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
