@@ -73,9 +73,9 @@ TEST(CliEquivalence, PublishedVelocityEqualsTheCommandLineOutput) {
         published[std::lround((m->header.stamp.toSec() - origin) * 1e6)] = m->vector.z;
       });
   // The simulator holds its clock until someone listens to its events, too.
+  int events_seen = 0;  // (counts imu samples and events: only their subscriptions matter)
   ros::Subscriber imu = nh.subscribe<sensor_msgs::Imu>(
-      "/bridge/sensors/midspan/imu", 100000, [](const sensor_msgs::Imu::ConstPtr&) {});
-  int events_seen = 0;
+      "/bridge/sensors/midspan/imu", 100000, [&](const sensor_msgs::Imu::ConstPtr&) { ++events_seen; });
   ros::Subscriber events = nh.subscribe<vbi_monitor::PassageEvent>(
       "/bridge/passage_events", 10,
       [&](const vbi_monitor::PassageEvent::ConstPtr&) { ++events_seen; });
