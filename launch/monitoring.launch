@@ -21,13 +21,16 @@
   <arg name="exit_after" default="0" doc="analysis exits (and ends the launch) after N windows; 0 never"/>
   <arg name="record" default="false"/>
   <arg name="bag" default="vbi_monitor.bag" doc="bag path (relative: in ROS_HOME)"/>
+  <arg name="machine" default="" doc="roslaunch machine to run the three nodes on (fleet.launch); empty: this one"/>
+  <arg name="set_use_sim_time" default="true" doc="false when an including file sets /use_sim_time"/>
   <arg name="acceleration_noise" default="0.0" doc="m/s^2"/>
   <arg name="velocity_noise" default="0.0" doc="m/s"/>
 
-  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <param if="$(arg set_use_sim_time)" name="/use_sim_time" value="$(arg use_sim_time)"/>
 
   <group ns="$(arg ns)">
-    <node pkg="vbi_monitor" type="vbi_simulator" name="simulator" output="screen" required="true">
+    <node pkg="vbi_monitor" type="vbi_simulator" name="simulator" output="screen" required="true"
+          machine="$(arg machine)">
       <param name="scenario" value="$(arg scenario)"/>
       <param name="sensor_rate" value="$(arg sensor_rate)"/>
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -39,12 +42,13 @@
       <param name="noise/velocity_std" value="$(arg velocity_noise)"/>
       <param name="frame_prefix" value="$(arg ns)/"/>
     </node>
-    <node pkg="vbi_monitor" type="vbi_train_scheduler" name="scheduler" output="screen">
+    <node pkg="vbi_monitor" type="vbi_train_scheduler" name="scheduler" output="screen"
+          machine="$(arg machine)">
       <param name="timetable" value="$(arg timetable)"/>
       <param name="train_library" value="$(arg train_library)"/>
       <param name="lead_time" value="$(arg lead_time)"/>
     </node>
-    <node pkg="vbi_monitor" type="vbi_analysis" name="analysis" output="screen"
+    <node pkg="vbi_monitor" type="vbi_analysis" name="analysis" output="screen" machine="$(arg machine)"
           required="$(eval arg('exit_after') != 0)">
       <param name="sensor" value="$(arg sensor)"/>
       <param name="quantity" value="$(arg quantity)"/>

@@ -1,0 +1,49 @@
+<!-- Two monitored bridges in one ROS graph, each in its own namespace, each on a machine of its
+     own if you say so:
+       roslaunch vbi_monitor fleet.launch machine_a:=host-a machine_b:=host-b
+     Remote machines are reached with roslaunch's ssh mechanism and prepared by the env-loader
+     (scripts/env_loader.sh, which sources this package's setup on that host: install the package
+     there at the same path, or pass env_loader:=/path/on/the/host). ROS 1 has no authentication:
+     exposing a graph to other hosts lets anyone on that network publish and call into it; see
+     README "Network exposure". Two simulators cannot both own /clock, so a fleet runs on the
+     wall clock (use_sim_time false, real-time factor 1). -->
+<launch>
+  <arg name="machine_a" default="localhost" doc="host of bridge A's nodes"/>
+  <arg name="machine_b" default="localhost" doc="host of bridge B's nodes"/>
+  <arg name="user" default="$(optenv USER root)" doc="ssh user on the remote hosts"/>
+  <arg name="env_loader" default="$(find vbi_monitor)/scripts/env_loader.sh"/>
+  <arg name="scenario_a" default="$(find vbi_monitor)/config/scenarios/paper_sprung_mass.yaml"/>
+  <arg name="scenario_b" default="$(find vbi_monitor)/config/scenarios/paper_rigid_bar.yaml"/>
+  <arg name="timetable_a" default="$(find vbi_monitor)/config/timetables/paper_sprung_mass.yaml"/>
+  <arg name="timetable_b" default="$(find vbi_monitor)/config/timetables/paper_rigid_bar.yaml"/>
+  <arg name="record" default="false"/>
+
+  <param name="/use_sim_time" value="false"/>
+  <machine name="bridge_a_host" address="$(arg machine_a)" user="$(arg user)"
+           env-loader="$(arg env_loader)"/>
+  <machine name="bridge_b_host" address="$(arg machine_b)" user="$(arg user)"
+           env-loader="$(arg env_loader)"/>
+
+  <include file="$(find vbi_monitor)/launch/monitoring.launch">
+    <arg name="ns" value="bridge_a"/>
+    <arg name="machine" value="bridge_a_host"/>
+    <arg name="set_use_sim_time" value="false"/>
+    <arg name="use_sim_time" value="false"/>
+    <arg name="real_time_factor" value="1.0"/>
+    <arg name="scenario" value="$(arg scenario_a)"/>
+    <arg name="timetable" value="$(arg timetable_a)"/>
+    <arg name="record" value="$(arg record)"/>
+    <arg name="bag" value="bridge_a.bag"/>
+  </include>
+  <include file="$(find vbi_monitor)/launch/monitoring.launch">
+    <arg name="ns" value="bridge_b"/>
+    <arg name="machine" value="bridge_b_host"/>
+    <arg name="set_use_sim_time" value="false"/>
+    <arg name="use_sim_time" value="false"/>
+    <arg name="real_time_factor" value="1.0"/>
+    <arg name="scenario" value="$(arg scenario_b)"/>
+    <arg name="timetable" value="$(arg timetable_b)"/>
+    <arg name="record" value="$(arg record)"/>
+    <arg name="bag" value="bridge_b.bag"/>
+  </include>
+</launch>
