@@ -18,6 +18,7 @@
 #include "vbi_monitor/ModalComparison.h"
 #include "vbi_monitor/ModalFrequencies.h"
 #include "vbi_monitor/PassageEvent.h"
+#include "vbi_monitor/TrainPassage.h"
 
 namespace {
 
@@ -178,6 +179,61 @@ TEST(BadInput, MissingOrInvalidScenarioStopsTheSimulatorWithAClearError) {
   EXPECT_EQ(e.code, 2) << e.output;
   EXPECT_NE(e.output.find("sensor_rate = 300 Hz must divide"), std::string::npos) << e.output;
   std::remove(bad.c_str());
+}
+
+// 5c. Passages the simulator cannot accept are refused with a reason; it goes on running.
+TEST(BadInput, UnacceptablePassagesAreRefusedAndTheSimulationGoesOn) {
+  ros::NodeHandle nh;
+  auto pub = nh.advertise<vbi_monitor::TrainPassage>("/probe_sim/passages", 10);
+  std::vector<vbi_monitor::PassageEvent> events;
+  ros::Subscriber sub = nh.subscribe<vbi_monitor::PassageEvent>(
+      "/probe_sim/passage_events", 10,
+      [&](const vbi_monitor::PassageEvent::ConstPtr& e) { events.push_back(*e); });
+  int samples = 0;
+  ros::Subscriber vel = nh.subscribe<geometry_msgs::Vector3Stamped>(
+      "/probe_sim/sensors/midspan/velocity", 1000,
+      [&](const geometry_msgs::Vector3Stamped::ConstPtr&) { ++samples; });
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(15.0);
+  while (ros::ok() && (pub.getNumSubscribers() == 0 || samples == 0) &&
+         ros::WallTime::now() < until) {
+    ros::spinOnce();
+    ros::WallDuration(0.05).sleep();
+  }
+  ASSERT_GT(pub.getNumSubscribers(), 0u);
+  auto passage = [&](std::uint32_t id, double speed, const std::string& type) {
+    vbi_monitor::TrainPassage p;
+    p.passage_id = id;
+    p.train_id = "probe";
+    p.speed = speed;
+    p.entry_time = ros::Time::now() + ros::Duration(5.0);
+    vbi_monitor::VehicleDescription v;
+    v.type = type;
+    v.mass = 1000.0;
+    p.vehicles.push_back(v);
+    pub.publish(p);
+  };
+  passage(1, -10.0, "moving_mass");
+  passage(2, std::nan(""), "moving_mass");
+  passage(3, 20.0, "hovercraft");
+  passage(4, 20.0, "moving_mass");  // a good one, after the bad ones
+  const ros::WallTime wait = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (ros::ok() && events.size() < 4 && ros::WallTime::now() < wait) {
+    ros::spinOnce();
+    ros::WallDuration(0.02).sleep();
+  }
+  ASSERT_EQ(events.size(), 4u);
+  using E = vbi_monitor::PassageEvent;
+  EXPECT_EQ(events[0].event, E::REFUSED);
+  EXPECT_NE(events[0].detail.find("speed -10 m/s out of range"), std::string::npos) << events[0].detail;
+  EXPECT_EQ(events[1].event, E::REFUSED);
+  EXPECT_NE(events[1].detail.find("speed"), std::string::npos) << events[1].detail;
+  EXPECT_EQ(events[2].event, E::REFUSED);
+  EXPECT_NE(events[2].detail.find("'hovercraft'"), std::string::npos) << events[2].detail;
+  EXPECT_EQ(events[3].event, E::SCHEDULED) << events[3].detail;
+  const int before = samples;
+  ros::WallDuration(0.5).sleep();
+  ros::spinOnce();
+  EXPECT_GT(samples, before);  // still running
 }
 
 // 5b. NaN samples into the analysis node are counted and reported; the next window is analysed.
