@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 
 #include "vbi_monitor/core/yaml_reader.h"
 
@@ -19,7 +21,12 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
     const auto& t = *scenario_.train;
     const auto offsets = t.vehicleOffsets();
     for (size_t i = 0; i < t.vehicles.size(); ++i) {
-      sim_->addVehicle(buildVehicle(t.vehicles[i]), t.first_axle_x - offsets[i], t.speed);
+      try {
+        sim_->addVehicle(buildVehicle(t.vehicles[i]), t.first_axle_x - offsets[i], t.speed);
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(scenario_.source + ": train.vehicles[" + std::to_string(i) +
+                          "] with integrator '" + scenario_.integrator + "': " + e.what());
+      }
     }
   }
   for (const auto& sp : scenario_.sensors) {
@@ -115,6 +122,13 @@ RunSummary ScenarioRunner::run(const std::function<void(const std::vector<double
   const long progress_every = std::max(1L, n_steps / 100);
   for (long i = 0; i < n_steps; ++i) {
     sim_->step();
+    if (!sim_->displacement().allFinite()) {
+      std::ostringstream os;
+      os << "the simulation diverged at t = " << sim_->time()
+         << " s (non-finite bridge state); try a smaller dt or more algorithmic damping "
+            "(integrator.alpha closer to -1/3)";
+      throw std::runtime_error(os.str());
+    }
     record();
     if (on_progress && (i + 1) % progress_every == 0) {
       on_progress(static_cast<double>(i + 1) / n_steps);

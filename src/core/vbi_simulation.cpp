@@ -64,6 +64,18 @@ int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed
   }
   if (!std::isfinite(x_front)) throw std::invalid_argument("vehicle position must be finite");
   vehicle.finalize();
+  // The wheels' velocities and accelerations follow from the Newmark differences of their
+  // constrained displacements; without algorithmic damping (alpha = 0, gamma = 1/2) the errors
+  // of a wheel that carries mass alternate at the Nyquist frequency and grow without bound.
+  const int nw_new = vehicle.numWheels();
+  const bool dissipative = integrator_.alpha() < 0.0 || integrator_.gamma() > 0.5;
+  if (!dissipative && vehicle.mass().bottomRightCorner(nw_new, nw_new).norm() > 0.0) {
+    throw std::invalid_argument(
+        "vehicle '" + vehicle.typeName() +
+        "' has mass on a wheel in rigid contact (a wheel mass, or a rigid suspension), which "
+        "Newmark average acceleration (gamma = 1/2) cannot integrate stably: use HHT-alpha "
+        "(alpha -0.05, the default) or Newmark with gamma > 1/2");
+  }
   VehicleCondensation cond(vehicle, integrator_);
 
   MovingVehicle mv;

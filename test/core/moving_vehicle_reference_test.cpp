@@ -290,8 +290,8 @@ constexpr int kManyModes = 12;
 // The FE integrator. Vehicles whose inertia sits on a wheel in rigid contact (moving mass,
 // rigid suspension, wheel mass > 0) use HHT-alpha with alpha = -0.05 (the paper's ABAQUS
 // default): with Newmark average acceleration the displacement-level contact constraint makes
-// the wheel acceleration grow at the Nyquist frequency (see vbi_simulation_test.cpp,
-// DISABLED_NewmarkAverageAccelerationStaysBoundedWithWheelInertia). HHT's algorithmic damping
+// the wheel acceleration grow at the Nyquist frequency, so the core refuses that combination
+// (vbi_simulation_test.cpp, NewmarkAverageAccelerationRefusesAWheelCarryingMass). HHT's algorithmic damping
 // is third order in omega dt: 1.5e-7 of critical at mode 1 (omega dt = 0.03), 1e-4 at mode 3,
 // so it changes nothing measurable here (Newmark vs HHT: 1.5e-4 of the peak).
 enum class Scheme { kNewmark, kHht };

@@ -112,6 +112,22 @@ TEST(ScenarioLoader, VehicleWithoutWheelsIsRejected) {
               {"train.vehicles[0].type", "'hovercraft'", "moving_force"});
 }
 
+TEST(ScenarioLoader, UndampedNewmarkWithAWheelCarryingMassIsRejected) {
+  const Scenario s = parseScenario(replaced("time: {dt: 0.001, duration: auto}",
+                                            "time: {dt: 0.001, duration: auto}\n"
+                                            "integrator: {type: newmark}"),
+                                   "bad.yaml");
+  try {
+    ScenarioRunner r(s);
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("bad.yaml: train.vehicles[0] with integrator 'newmark'"), std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("use HHT-alpha"), std::string::npos) << msg;
+  }
+}
+
 TEST(ScenarioLoader, SupportOffANodeIsRejected) {
   expectError(replaced("x: 25, type: roller", "x: 24.9, type: roller"),
               {"structure.supports[1].x", "node"});

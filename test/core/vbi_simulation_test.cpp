@@ -300,7 +300,10 @@ TEST(VbiSimulation, ContactForcesBalanceWeightPlusInertiaAtEveryStep) {
     for (const Item& it : items) {
       auto model = simplySupported(kStiffBeam, 60);
       const TimeIntegrator ti =
-          alpha == 0.0 ? TimeIntegrator::newmark(dt) : TimeIntegrator::hhtAlpha(dt, alpha);
+          // Newmark with gamma 0.6: wheels carrying mass need algorithmic damping (see the
+          // refusal test at the end of this file).
+          alpha == 0.0 ? TimeIntegrator::newmark(dt, 0.3025, 0.6)
+                       : TimeIntegrator::hhtAlpha(dt, alpha);
       VbiSimulation sim(model, 0, ti, CouplingSolver::kFactorOnce, kG, irr);
       sim.addVehicle(it.v, -2.0, kSpeed);
       const double weight = it.m.sum() * kG;
@@ -369,7 +372,8 @@ TEST(VbiSimulation, VehicleStandingOnStaticallyDeflectedBeamStaysInEquilibrium) 
   for (double alpha : {0.0, -0.05}) {
     VbiSimulation sim(
         model, 0,
-        alpha == 0.0 ? TimeIntegrator::newmark(1e-3) : TimeIntegrator::hhtAlpha(1e-3, alpha),
+        alpha == 0.0 ? TimeIntegrator::newmark(1e-3, 0.3025, 0.6)
+                     : TimeIntegrator::hhtAlpha(1e-3, alpha),
         CouplingSolver::kFactorOnce, kG);
     sim.setBridgeState(d, Eigen::VectorXd::Zero(d.size()), Eigen::VectorXd::Zero(d.size()));
     sim.addVehicle(makeSprungMass(mv, mw, 1.595e6, 1e4), 0.5 * b.l, 1e-9);
@@ -578,19 +582,32 @@ TEST(VbiSimulation, HhtAlphaStaysBoundedWithHeavyWheelInertia) {
   }
 }
 
-// Known defect (reported, not fixed): with Newmark average acceleration (gamma = 1/2, no
-// algorithmic damping) the wheel's velocity and acceleration are obtained from the Newmark
-// differences of its constrained displacement w = N(x(t)) d + r, an index-3 constraint that
-// moves with the wheel. Its errors alternate in sign at the Nyquist frequency with no damping
-// and grow: here the contact force reaches 3.8e5 x the weight within one crossing at
-// dt = 1e-3 and 1e20 x at dt = 5e-4, and the paper's rigid bar (section 3.2) diverges to
-// ~250 m of midspan displacement. It grows faster for smaller dt, coarser meshes and heavier
-// wheels. HHT-alpha (-0.05) and Newmark with gamma > 1/2 are stable (the test above).
-// Enable once the core is fixed.
-TEST(VbiSimulation, DISABLED_NewmarkAverageAccelerationStaysBoundedWithWheelInertia) {
+// Known limitation: with Newmark average acceleration (gamma = 1/2, no algorithmic damping) the
+// wheel's velocity and acceleration are obtained from the Newmark differences of its
+// constrained displacement w = N(x(t)) d + r, a constraint that moves with the wheel. Their
+// errors alternate in sign at the Nyquist frequency, undamped, and grow (the contact force of
+// a 180 t mass reached 3.8e5 x its weight within one crossing at dt = 1e-3, 1e20 x at 5e-4;
+// the paper's rigid bar diverged to ~250 m). Such a vehicle is therefore refused with that
+// integrator, with a message saying what to use instead.
+TEST(VbiSimulation, NewmarkAverageAccelerationRefusesAWheelCarryingMass) {
+  auto model = std::make_shared<StructuralModel>();
+  const int l = model->addLine("beam", 0.0, 30.0, 30, {2.943e9, 8.65, 36000.0});
+  model->addSupport({l, 0.0}, SupportType::kPinned);
+  model->addSupport({l, 30.0}, SupportType::kRoller);
+  VbiSimulation sim(model, l, TimeIntegrator::newmark(1e-3), CouplingSolver::kFactorOnce, 9.81);
+  try {
+    sim.addVehicle(makeMovingMass(180e3), 0.0, 27.78);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("use HHT-alpha"), std::string::npos) << e.what();
+  }
+  // Massless wheels under a finite suspension and moving forces remain fine with it.
+  EXPECT_NO_THROW(sim.addVehicle(makeSprungMass(5750.0, 0.0, 1.595e6, 0.0), 0.0, 27.78));
+  EXPECT_NO_THROW(sim.addVehicle(makeMovingForce(1e5), 0.0, 27.78));
+  // With algorithmic damping (Newmark gamma 0.6) the same heavy mass stays bounded.
   for (double dt : {1e-3, 5e-4}) {
-    const double r = maxContactRatio(TimeIntegrator::newmark(dt), 180e3);
-    std::printf("[measured] Newmark dt %.0e: max contact force %.3e of weight\n", dt, r);
+    const double r = maxContactRatio(TimeIntegrator::newmark(dt, 0.3025, 0.6), 180e3);
+    std::printf("[measured] Newmark gamma 0.6, dt %.0e: max contact force %.3f of weight\n", dt, r);
     EXPECT_LT(r, 2.0) << dt;
   }
 }
