@@ -148,7 +148,7 @@ if(VBI_BUILD_TESTS)
     VBI_SIMULATE_EXE="$<TARGET_FILE:vbi_simulate>"
     VBI_SIMULATOR_EXE="$<TARGET_FILE:vbi_simulator>")
   add_dependencies(tests vbi_rostest_checks vbi_simulator vbi_train_scheduler vbi_analysis)
-  foreach(t end_to_end bag_replay sensor_rate cli_equivalence bad_input)
+  foreach(t end_to_end bag_replay sensor_rate cli_equivalence bad_input case_study)
     add_rostest(test/ros/${t}.test DEPENDENCIES vbi_rostest_checks)
   endforeach()
   # The replay needs the bag the end-to-end run records.

@@ -17,6 +17,7 @@
   <arg name="lowpass_hz" default="20"/>
   <arg name="tolerance" default="0.01" doc="relative tolerance of the frequency verdict"/>
   <arg name="wait_for_passages" default="0" doc="simulator holds its clock until this many passages"/>
+  <arg name="approach_distance" default="1.0" doc="m before the bridge where trains are put on the track"/>
   <arg name="lead_time" default="5" doc="s: the scheduler publishes each passage this early"/>
   <arg name="exit_after" default="0" doc="analysis exits (and ends the launch) after N windows; 0 never"/>
   <arg name="record" default="false"/>
@@ -35,6 +36,7 @@
       <param name="sensor_rate" value="$(arg sensor_rate)"/>
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
       <param name="free_decay" value="$(arg free_decay)"/>
+      <param name="approach_distance" value="$(arg approach_distance)"/>
       <param name="wait_for_passages" value="$(arg wait_for_passages)"/>
       <!-- with a recorder, hold the clock until it listens: the bag holds every sample -->
       <param name="min_subscribers" value="$(eval 1 if arg('record') else 0)"/>

@@ -20,8 +20,7 @@ PassageManager::PassageManager(VbiSimulation& sim, const PassageManagerOptions& 
 }
 
 double PassageManager::insertTime(const PassageRequest& r) const {
-  const double x_insert = std::min(rail_start_, o_.bridge_start) - o_.approach_distance;
-  return r.entry_time - (o_.bridge_start - x_insert) / r.speed;
+  return r.entry_time - o_.approach_distance / r.speed;
 }
 
 PassageEventRecord PassageManager::submit(const PassageRequest& r) {
@@ -114,6 +113,8 @@ void PassageManager::beforeStep(std::vector<PassageEventRecord>&) {
       a.vehicle_ids.push_back(
           sim_.addVehicle(buildVehicle(spec.vehicles[i]), x0 - a.offsets[i], spec.speed));
     }
+    // On a flexible approach track, start from static equilibrium (superposed on the motion).
+    sim_.placeInStaticEquilibrium(a.vehicle_ids);
     active_.push_back(std::move(a));
   }
 }

@@ -131,11 +131,16 @@ RailIrregularity Scenario::buildIrregularity() const {
   return RailIrregularity::fromSpectrum(irregularity.options);
 }
 
-double Scenario::autoDuration(const StructuralModel& model) const {
-  if (!train || train->vehicles.empty()) return 0.0;
+std::pair<double, double> Scenario::bridgeExtent(const StructuralModel& model) const {
   const auto li = model.findLine(rail_line);
   if (!li) throw ConfigError(source + ": track.rail_line: no line named '" + rail_line + "'");
-  const double x_end = model.lines()[*li].xEnd();
+  const auto& line = model.lines()[*li];
+  return {bridge_start.value_or(line.xStart()), bridge_end.value_or(line.xEnd())};
+}
+
+double Scenario::autoDuration(const StructuralModel& model) const {
+  if (!train || train->vehicles.empty()) return 0.0;
+  const double x_end = bridgeExtent(model).second;
   return (x_end + train->length() - train->first_axle_x) / train->speed;
 }
 

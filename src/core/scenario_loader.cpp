@@ -1,5 +1,7 @@
 #include "vbi_monitor/core/scenario_loader.h"
 
+#include "vbi_monitor/core/train_library.h"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -300,8 +302,16 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   }
 
   const YamlMap tr = top.map("track");
-  tr.requireOnly({"rail_line", "irregularity"});
-  s.rail_line = lineRef(tr, "rail_line", s.lines).name;
+  tr.requireOnly({"rail_line", "bridge_start", "bridge_end", "irregularity"});
+  const LineSpec& rail = lineRef(tr, "rail_line", s.lines);
+  s.rail_line = rail.name;
+  if (tr.has("bridge_start")) s.bridge_start = pointOnLine(tr, "bridge_start", rail);
+  if (tr.has("bridge_end")) {
+    s.bridge_end = pointOnLine(tr, "bridge_end", rail);
+    if (!(*s.bridge_end > s.bridge_start.value_or(rail.x_start))) {
+      tr.fail("bridge_end", "must exceed bridge_start");
+    }
+  }
   if (tr.has("irregularity")) {
     const YamlMap ir = tr.map("irregularity");
     ir.requireOnly({"type", "fra_class", "seed", "scale", "min_wavelength", "max_wavelength",
@@ -331,14 +341,31 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
 
   if (top.has("train")) {
     const YamlMap tm = top.map("train");
-    tm.requireOnly({"speed", "first_axle_x", "vehicles"});
+    tm.requireOnly({"speed", "first_axle_x", "static_start", "vehicles", "vehicles_file"});
     TrainSpec t;
     t.speed = tm.number("speed", Range{0.0, 200.0, false, true}, "m/s");
     t.first_axle_x = tm.number("first_axle_x", 0.0, Range::any(), "m");
-    for (const auto& vm : tm.maps("vehicles")) {
-      const VehicleSpec v = parseVehicleSpec(vm);
-      const int repeat = vm.integer("repeat", 1, 1, 1000);
-      for (int k = 0; k < repeat; ++k) t.vehicles.push_back(v);
+    if (tm.has("static_start")) {
+      const std::string v = tm.choice("static_start", {"true", "false"});
+      t.static_start = v == "true";
+    }
+    if (tm.has("vehicles") == tm.has("vehicles_file")) {
+      tm.fail("vehicles", "give exactly one of 'vehicles' (a list) or 'vehicles_file' (a train "
+                          "definition, relative to this file)");
+    }
+    if (tm.has("vehicles_file")) {
+      std::string path = tm.string("vehicles_file");
+      const auto slash = source.find_last_of('/');
+      if (!path.empty() && path[0] != '/' && slash != std::string::npos) {
+        path = source.substr(0, slash + 1) + path;
+      }
+      t.vehicles = loadTrainDefinition(path).vehicles;
+    } else {
+      for (const auto& vm : tm.maps("vehicles")) {
+        const VehicleSpec v = parseVehicleSpec(vm);
+        const int repeat = vm.integer("repeat", 1, 1, 1000);
+        for (int k = 0; k < repeat; ++k) t.vehicles.push_back(v);
+      }
     }
     s.train = t;
   }

@@ -20,14 +20,17 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
   if (scenario_.train) {
     const auto& t = *scenario_.train;
     const auto offsets = t.vehicleOffsets();
+    std::vector<int> ids;
     for (size_t i = 0; i < t.vehicles.size(); ++i) {
       try {
-        sim_->addVehicle(buildVehicle(t.vehicles[i]), t.first_axle_x - offsets[i], t.speed);
+        ids.push_back(sim_->addVehicle(buildVehicle(t.vehicles[i]), t.first_axle_x - offsets[i],
+                                       t.speed));
       } catch (const std::invalid_argument& e) {
         throw ConfigError(scenario_.source + ": train.vehicles[" + std::to_string(i) +
                           "] with integrator '" + scenario_.integrator + "': " + e.what());
       }
     }
+    if (t.static_start) sim_->placeInStaticEquilibrium(ids);
   }
   for (const auto& sp : scenario_.sensors) {
     sensors_.emplace_back(sp.name, *model_, LinePoint{*model_->findLine(sp.line), sp.x});

@@ -112,6 +112,65 @@ int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed
   return vehicles_.back().id;
 }
 
+void VbiSimulation::placeInStaticEquilibrium(const std::vector<int>& ids) {
+  // Static condensation of each vehicle onto its wheels: f_c = S w - g with the static K.
+  std::vector<MovingVehicle*> chosen;
+  for (auto& mv : vehicles_)
+    for (int id : ids)
+      if (mv.id == id) chosen.push_back(&mv);
+  int nw_total = 0;
+  for (auto* mv : chosen) nw_total += mv->model.numWheels();
+  if (nw_total == 0) return;
+  std::vector<InterpolationRow> rows;
+  Eigen::MatrixXd s_all = Eigen::MatrixXd::Zero(nw_total, nw_total);
+  Eigen::VectorXd h_all(nw_total);
+  int off = 0;
+  for (auto* mv : chosen) {
+    const int nw = mv->model.numWheels(), nu = mv->model.numFreeBodyDofs();
+    const Eigen::MatrixXd& k = mv->model.stiffness();
+    const Eigen::VectorXd f = mv->model.externalLoad(gravity_);
+    Eigen::MatrixXd s = k.bottomRightCorner(nw, nw);
+    Eigen::VectorXd g = f.tail(nw);
+    if (nu > 0) {
+      const Eigen::LLT<Eigen::MatrixXd> kuu(k.topLeftCorner(nu, nu));
+      s -= k.bottomLeftCorner(nw, nu) * kuu.solve(k.topRightCorner(nu, nw));
+      g -= k.bottomLeftCorner(nw, nu) * kuu.solve(f.head(nu));
+    }
+    Eigen::VectorXd w0(nw);  // wheel heights on the rail as it is now
+    for (int j = 0; j < nw; ++j) {
+      const double x = mv->wheelPosition(j, t_);
+      rows.push_back(wheelRow(x));
+      w0[j] = rows.back().dot(d_) + irregularity_.elevation(x);
+    }
+    s_all.block(off, off, nw, nw) = s;
+    h_all.segment(off, nw) = g - s * w0;
+    off += nw;
+  }
+  // (K + N^T S N) d_s = N^T (g - S w0): the extra deflection under these vehicles.
+  BridgeSolver statics(k_, CouplingSolver::kRefactorEveryStep);
+  d_ += statics.solve(Eigen::VectorXd::Zero(d_.size()), rows, s_all, h_all);
+  for (auto* mv : chosen) {
+    const int nw = mv->model.numWheels(), nu = mv->model.numFreeBodyDofs();
+    Eigen::VectorXd w(nw);
+    for (int j = 0; j < nw; ++j) {
+      const double x = mv->wheelPosition(j, t_);
+      mv->wheel_rows[j] = wheelRow(x);
+      w[j] = mv->wheel_rows[j].dot(d_) + irregularity_.elevation(x);
+    }
+    const Eigen::MatrixXd& k = mv->model.stiffness();
+    const Eigen::VectorXd f = mv->model.externalLoad(gravity_);
+    mv->q.tail(nw) = w;
+    if (nu > 0) {
+      mv->q.head(nu) = k.topLeftCorner(nu, nu).llt().solve(f.head(nu) -
+                                                          k.topRightCorner(nu, nw) * w);
+    }
+    mv->qd.setZero();
+    mv->qdd.setZero();
+    mv->contact_force = (k * mv->q - f).tail(nw);
+    for (int j = 0; j < nw; ++j) mv->lift_off[j].min_force = mv->contact_force[j];
+  }
+}
+
 bool VbiSimulation::removeVehicle(int id) {
   for (size_t i = 0; i < vehicles_.size(); ++i) {
     if (vehicles_[i].id == id) {

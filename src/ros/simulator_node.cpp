@@ -74,9 +74,9 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
     throw std::runtime_error(os.str());
   }
 
-  const auto& rail = sim.model().lines()[sim.railLine()];
-  p_.bridge_start = numberParam(pnh_, "bridge_start", rail.xStart(), Range::any(), "m");
-  p_.bridge_end = numberParam(pnh_, "bridge_end", rail.xEnd(),
+  const auto [scenario_start, scenario_end] = sc.bridgeExtent(sim.model());
+  p_.bridge_start = numberParam(pnh_, "bridge_start", scenario_start, Range::any(), "m");
+  p_.bridge_end = numberParam(pnh_, "bridge_end", scenario_end,
                               Range{p_.bridge_start, INFINITY, false, true}, "m");
   passages_ = std::make_unique<vbi::PassageManager>(
       sim, vbi::PassageManagerOptions{p_.bridge_start, p_.bridge_end, p_.approach_distance,

@@ -56,7 +56,8 @@ TEST(EndToEnd, IdentifiedFirstFrequencyMatchesTheModel) {
   ASSERT_TRUE(c) << "no modal comparison published";
   ASSERT_FALSE(c->identified_frequencies.empty());
   EXPECT_TRUE(c->within_tolerance) << c->verdict;
-  EXPECT_EQ(c->model_indices[0], 0) << c->verdict;
+  // The dominant peak is the first vertical mode (of a span): one of the lowest model modes.
+  EXPECT_LT(c->model_indices[0], privateDouble("lowest_modes", 1.0)) << c->verdict;
   EXPECT_LT(std::abs(c->relative_errors[0]), c->tolerance) << c->verdict;
   EXPECT_NEAR(c->window_end.toSec() - c->window_start.toSec(), privateDouble("window", 10.0), 1e-6);
   // Keep the record (if any) running long enough to take this message too.
@@ -125,6 +126,21 @@ TEST(BagReplay, ReplayedAnalysisEqualsTheRecordedOne) {
     if (auto c = m.instantiate<vbi_monitor::ModalComparison>()) recorded = c;
   }
   ASSERT_TRUE(recorded) << "the bag holds no modal comparison";
+  // Nothing lost on the way into the bag: one sample per period from the first to the last.
+  rosbag::View samples(bag, rosbag::TopicQuery(std::string("/bridge/sensors/midspan/velocity")));
+  double first = -1.0, last = -1.0, max_gap = 0.0;
+  long count = 0;
+  for (const auto& m : samples) {
+    const double t = m.instantiate<geometry_msgs::Vector3Stamped>()->header.stamp.toSec();
+    if (first < 0.0) first = t;
+    if (last >= 0.0) max_gap = std::max(max_gap, t - last);
+    last = t;
+    ++count;
+  }
+  const double rate = privateDouble("sensor_rate", 200.0);
+  EXPECT_EQ(count, std::lround((last - first) * rate) + 1) << "samples missing from the bag";
+  EXPECT_NEAR(max_gap, 1.0 / rate, 1e-6);
+  EXPECT_NEAR(first, 1.0, 1e-9);  // from the simulator's first sample on
   const auto replayed = waitFor<vbi_monitor::ModalComparison>("/replay/analysis/modal_comparison",
                                                               privateDouble("timeout", 120.0));
   ASSERT_TRUE(replayed);

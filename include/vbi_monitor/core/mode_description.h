@@ -10,7 +10,8 @@
 namespace vbi {
 
 struct ModeDescription {
-  std::string line;       ///< the line with the largest vertical amplitude
+  std::string line;       ///< the line with the largest share of the mode's kinetic energy
+  double energy_share = 0.0;  ///< that share, 0..1
   int half_waves = 0;     ///< sign changes + 1 of w along that line (amplitudes < 2 % ignored)
   std::string text;       ///< e.g. "vertical bending of 'girder_2', 1 half-wave"
 };

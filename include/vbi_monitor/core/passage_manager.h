@@ -33,7 +33,8 @@ struct PassageEventRecord {
 struct PassageManagerOptions {
   double bridge_start = 0.0;       ///< m
   double bridge_end = 0.0;         ///< m
-  double approach_distance = 1.0;  ///< m before the rail line where a train is put on the track
+  double approach_distance = 1.0;  ///< m before the bridge where a train's leading axle is put on
+                                   ///< the track, in static equilibrium
   double free_decay = 10.0;        ///< s after LEFT until FREE_DECAY_ENDED
 };
 

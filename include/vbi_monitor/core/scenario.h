@@ -81,6 +81,7 @@ struct TrainSpec {
   std::vector<VehicleSpec> vehicles;
   double speed = 0.0;        ///< m/s
   double first_axle_x = 0.0; ///< m, leading axle at t = 0 (rail-line coordinate)
+  bool static_start = true;  ///< start with train and structure in static equilibrium
   /// Distance of each vehicle's leading axle behind the train's leading axle, m.
   std::vector<double> vehicleOffsets() const;
   /// Distance of the train's last axle behind its leading axle, m.
@@ -120,6 +121,7 @@ struct Scenario {
   std::vector<PointMassSpec> point_masses;
   std::optional<RayleighSpec> rayleigh;
   std::string rail_line;
+  std::optional<double> bridge_start, bridge_end;  ///< m; default: the rail line's extent
   IrregularitySpec irregularity;
   std::optional<TrainSpec> train;
   std::vector<SensorSpec> sensors;
@@ -128,7 +130,9 @@ struct Scenario {
   /// Builds the structural model. Throws ConfigError naming the scenario file on bad references.
   std::shared_ptr<StructuralModel> buildModel() const;
   RailIrregularity buildIrregularity() const;
-  /// The time at which the last wheel leaves the rail line (s), if there is a train.
+  /// The bridge's extent along the rail line (m): track.bridge_start/end or the rail line's.
+  std::pair<double, double> bridgeExtent(const StructuralModel& model) const;
+  /// The time at which the last wheel leaves the bridge (s), if there is a train.
   double autoDuration(const StructuralModel& model) const;
 };
 

@@ -56,6 +56,12 @@ class VbiSimulation {
   /// Adds a vehicle now, leading axle at x_front (m), in static equilibrium on the rail as it is.
   /// Returns its id.
   int addVehicle(VehicleModel vehicle, double x_front, double speed);
+  /// Puts the given vehicles and the structure under them in static equilibrium, by
+  /// superposition: the structure's static deflection under these vehicles' weight (with their
+  /// suspensions) is added to its current state, and the vehicles are set at rest on the rail
+  /// so deflected. A train placed on a flexible approach track then starts without the
+  /// transient (and the spurious lift-off) of loads applied suddenly.
+  void placeInStaticEquilibrium(const std::vector<int>& vehicle_ids);
   /// Removes a vehicle (e.g. once it has left); returns false if there is no such id.
   bool removeVehicle(int id);
 

@@ -1,0 +1,131 @@
+// Shared harness of the step benchmarks: a "case" builds a fresh simulation with its vehicles on
+// the bridge (warm-up steps done), the harness times VbiSimulation::step() and restarts the case
+// outside the timing (PauseTiming/ResumeTiming) before the vehicles would leave the bridge.
+#pragma once
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Core>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "vbi_monitor/core/vbi_simulation.h"
+
+namespace vbi_bench {
+
+/// One benchmarked configuration: a model, its vehicles and a coupling solver.
+class StepCase {
+ public:
+  virtual ~StepCase() = default;
+  /// Builds a fresh simulation with every wheel on the bridge and runs the warm-up steps.
+  virtual void reset() = 0;
+  virtual vbi::VbiSimulation& sim() = 0;
+  /// Timed steps available after reset() with every wheel still on the bridge.
+  virtual long stepsPerReset() const = 0;
+  /// True if every wheel is on the bridge at the simulation's current time.
+  virtual bool allWheelsOnBridge() = 0;
+};
+
+inline int numWheels(const vbi::VbiSimulation& sim) {
+  int n = 0;
+  for (const auto& v : sim.vehicles()) n += v.model.numWheels();
+  return n;
+}
+
+/// Wall time of one step (s): the mean over `steps` steps after `warmup` untimed ones on a fresh
+/// reset of the case, the smallest of `repeats` such means (robust to a busy machine). The
+/// in-process baseline the ratio counters are computed against.
+inline double meanStepSeconds(StepCase& c, long steps, int repeats = 3, long warmup = 3) {
+  double best = 0.0;
+  for (int r = 0; r < repeats; ++r) {
+    c.reset();
+    for (long i = 0; i < warmup; ++i) c.sim().step();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long i = 0; i < steps; ++i) c.sim().step();
+    const auto t1 = std::chrono::steady_clock::now();
+    const double mean = std::chrono::duration<double>(t1 - t0).count() / static_cast<double>(steps);
+    if (r == 0 || mean < best) best = mean;
+  }
+  return best;
+}
+
+/// Times one VbiSimulation::step() per iteration. Counters: rtf (simulated s per wall s), dofs,
+/// wheels, column solves per step (factor-once mode) and, if baseline_step_seconds > 0,
+/// "<baseline_name>" = baseline step time / this step time.
+inline void runStepBenchmark(benchmark::State& state, StepCase& c,
+                             const std::function<double()>& baseline_step_seconds = nullptr,
+                             const std::string& baseline_name = "") {
+  using clock = std::chrono::steady_clock;
+  c.reset();
+  long left = c.stepsPerReset();
+  if (left <= 0) {
+    state.SkipWithError("case has no timed steps with the wheels on the bridge");
+    return;
+  }
+  const double dt = c.sim().integrator().dt();
+  const int dofs = c.sim().model().numDofs();
+  const int wheels = numWheels(c.sim());
+  long column_solves = -c.sim().bridgeSolver().columnSolves();
+  long resets = 0;
+  bool off_bridge = false;
+  clock::duration paused{0};
+
+  const auto start = clock::now();
+  for (auto _ : state) {
+    if (left == 0) {
+      const auto p0 = clock::now();
+      state.PauseTiming();
+      if (!c.allWheelsOnBridge()) off_bridge = true;
+      column_solves += c.sim().bridgeSolver().columnSolves();
+      c.reset();
+      column_solves -= c.sim().bridgeSolver().columnSolves();
+      left = c.stepsPerReset();
+      ++resets;
+      state.ResumeTiming();
+      paused += clock::now() - p0;
+    }
+    c.sim().step();
+    --left;
+  }
+  const double wall = std::chrono::duration<double>(clock::now() - start - paused).count();
+  if (!c.allWheelsOnBridge()) off_bridge = true;
+  column_solves += c.sim().bridgeSolver().columnSolves();
+  if (off_bridge) {
+    state.SkipWithError("a wheel left the bridge during the timed steps");
+    return;
+  }
+
+  const auto iters = static_cast<double>(state.iterations());
+  state.counters["rtf"] = benchmark::Counter(dt * iters, benchmark::Counter::kIsRate);
+  state.counters["dofs"] = dofs;
+  state.counters["wheels"] = wheels;
+  state.counters["restarts"] = static_cast<double>(resets);
+  if (c.sim().bridgeSolver().mode() == vbi::CouplingSolver::kFactorOnce) {
+    state.counters["col_solves/step"] = static_cast<double>(column_solves) / iters;
+  }
+  if (baseline_step_seconds && iters > 0 && wall > 0.0) {
+    const double base = baseline_step_seconds();
+    state.counters[baseline_name] = base / (wall / iters);
+  }
+}
+
+/// Times one BridgeSolver::solveBase() (a forward/backward triangular-solve pair with the
+/// bridge's constant factor) on a fixed random right-hand side.
+inline void runSolveBaseBenchmark(benchmark::State& state, StepCase& c) {
+  c.reset();
+  const vbi::BridgeSolver& solver = c.sim().bridgeSolver();
+  const int n = c.sim().model().numDofs();
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
+  for (auto _ : state) {
+    Eigen::VectorXd x = solver.solveBase(b);
+    benchmark::DoNotOptimize(x.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["dofs"] = n;
+  state.counters["solves_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+}  // namespace vbi_bench

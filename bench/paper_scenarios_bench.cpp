@@ -1,0 +1,124 @@
+// The two paper scenarios (config/scenarios/paper_sprung_mass.yaml, paper_rigid_bar.yaml),
+// loaded with vbi::loadScenario and built by vbi::ScenarioRunner, at dt = 1 ms:
+//   - time per coupled step, VbiSimulation::step(), in factor-once and refactor-every-step mode;
+//   - time of one triangular-solve pair with the bridge factor, BridgeSolver::solveBase().
+// The vehicles start with every wheel on the beam, take a few warm-up steps, and are restarted
+// (outside the timing) before the leading wheel reaches the far support.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "bench_common.h"
+#include "vbi_monitor/core/scenario_loader.h"
+#include "vbi_monitor/core/scenario_runner.h"
+
+namespace {
+
+using vbi::CouplingSolver;
+
+constexpr double kDt = 1e-3;      // s
+constexpr long kWarmupSteps = 20;
+constexpr double kMargin = 0.25;  // m kept between the outermost wheels and the supports
+
+const vbi::Scenario& scenario(const std::string& name) {
+  static std::map<std::string, vbi::Scenario> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    it = cache.emplace(name, vbi::loadScenario(std::string(VBI_SOURCE_DIR) + "/config/scenarios/" +
+                                               name + ".yaml"))
+             .first;
+  }
+  return it->second;
+}
+
+class PaperCase : public vbi_bench::StepCase {
+ public:
+  PaperCase(const std::string& name, CouplingSolver mode) : scenario_(scenario(name)) {
+    scenario_.solver = mode;
+    const auto model = scenario_.buildModel();
+    const auto& rail = model->lines()[*model->findLine(scenario_.rail_line)];
+    x_begin_ = rail.xStart();
+    x_end_ = rail.xEnd();
+    // The train as the file gives it, but with its last axle just inside the near support.
+    scenario_.train->first_axle_x = x_begin_ + scenario_.train->length() + kMargin;
+    const double speed = scenario_.train->speed;
+    const double travel = (x_end_ - kMargin) - scenario_.train->first_axle_x;
+    steps_ = static_cast<long>(std::floor(travel / (speed * kDt))) - kWarmupSteps;
+  }
+
+  void reset() override {
+    runner_ = std::make_unique<vbi::ScenarioRunner>(scenario_, kDt);
+    for (long i = 0; i < kWarmupSteps; ++i) runner_->simulation().step();
+  }
+  vbi::VbiSimulation& sim() override { return runner_->simulation(); }
+  long stepsPerReset() const override { return steps_; }
+  bool allWheelsOnBridge() override {
+    const auto& s = runner_->simulation();
+    for (const auto& v : s.vehicles())
+      for (int j = 0; j < v.model.numWheels(); ++j) {
+        const double x = v.wheelPosition(j, s.time());
+        if (x < x_begin_ || x > x_end_) return false;
+      }
+    return true;
+  }
+
+ private:
+  vbi::Scenario scenario_;
+  std::unique_ptr<vbi::ScenarioRunner> runner_;
+  double x_begin_ = 0.0, x_end_ = 0.0;
+  long steps_ = 0;
+};
+
+/// Refactor-every-step step time of a scenario, measured once per process: the best of 5 means
+/// over up to 300 steps with the wheels on the beam.
+double refactorBaseline(const std::string& name) {
+  static std::map<std::string, double> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    PaperCase c(name, CouplingSolver::kRefactorEveryStep);
+    const long steps = std::min(300L, c.stepsPerReset() - 3);
+    it = cache.emplace(name, vbi_bench::meanStepSeconds(c, steps, 5)).first;
+  }
+  return it->second;
+}
+
+void BM_Step(benchmark::State& state, const std::string& name, CouplingSolver mode) {
+  PaperCase c(name, mode);
+  if (mode == CouplingSolver::kFactorOnce) {
+    vbi_bench::runStepBenchmark(state, c, [&] { return refactorBaseline(name); },
+                                "refactor/factor_once");
+  } else {
+    vbi_bench::runStepBenchmark(state, c);
+  }
+}
+
+void BM_SolveBase(benchmark::State& state, const std::string& name) {
+  PaperCase c(name, CouplingSolver::kFactorOnce);
+  vbi_bench::runSolveBaseBenchmark(state, c);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_Step, sprung_mass/factor_once, std::string("paper_sprung_mass"),
+                  CouplingSolver::kFactorOnce)
+    ->UseRealTime()->MinTime(1.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Step, sprung_mass/refactor, std::string("paper_sprung_mass"),
+                  CouplingSolver::kRefactorEveryStep)
+    ->UseRealTime()->MinTime(1.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SolveBase, sprung_mass, std::string("paper_sprung_mass"))
+    ->UseRealTime()->MinTime(0.5)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_CAPTURE(BM_Step, rigid_bar/factor_once, std::string("paper_rigid_bar"),
+                  CouplingSolver::kFactorOnce)
+    ->UseRealTime()->MinTime(1.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Step, rigid_bar/refactor, std::string("paper_rigid_bar"),
+                  CouplingSolver::kRefactorEveryStep)
+    ->UseRealTime()->MinTime(1.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SolveBase, rigid_bar, std::string("paper_rigid_bar"))
+    ->UseRealTime()->MinTime(0.5)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,30 @@
+<!-- The paper's case study (section 4), monitored end to end: the 4-car, 16-wheel train at
+     60 km/h over the three-span bridge with its floating-slab track and an irregular rail, then
+     the free decay at A2 analysed against the eigen-analysis. Ends by itself.
+     roslaunch vbi_monitor paper_case_study.launch [record:=true bag:=PATH] [real_time_factor:=1] -->
+<launch>
+  <arg name="record" default="false"/>
+  <arg name="bag" default="paper_case_study.bag"/>
+  <arg name="real_time_factor" default="0" doc="0: as fast as possible (about 3x real time here)"/>
+  <arg name="ns" default="bridge"/>
+  <include file="$(find vbi_monitor)/launch/monitoring.launch">
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="scenario" value="$(find vbi_monitor)/config/scenarios/paper_case_study.yaml"/>
+    <arg name="timetable" value="$(find vbi_monitor)/config/timetables/paper_case_study.yaml"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="sensor_rate" value="200"/>
+    <arg name="sensor" value="A2"/>
+    <arg name="highpass_hz" value="0.5"/>
+    <arg name="lowpass_hz" value="20"/>
+    <arg name="window" value="10"/>
+    <arg name="decay_delay" value="0.5"/>
+    <arg name="free_decay" value="12"/>
+    <!-- the paper's initial positions: the leading wheel 11 m before the bridge -->
+    <arg name="approach_distance" value="11"/>
+    <arg name="wait_for_passages" value="1"/>
+    <arg name="lead_time" value="60"/>
+    <arg name="exit_after" value="1"/>
+    <arg name="record" value="$(arg record)"/>
+    <arg name="bag" value="$(arg bag)"/>
+  </include>
+</launch>
