@@ -18,7 +18,7 @@ PACKAGES=(
   python3-roslaunch rosout python3-rosbag python3-rostest
   python3-rostopic rosbash python3-rosnode python3-sensor-msgs
   # plotting scripts
-  python3-numpy python3-matplotlib python3-yaml
+  python3-numpy python3-scipy python3-matplotlib python3-yaml
 )
 
 missing=()
