@@ -156,6 +156,10 @@ if(VBI_BUILD_TESTS)
     FIXTURES_SETUP end_to_end_bag)
   set_tests_properties(_ctest_vbi_monitor_rostest_test_ros_bag_replay.test PROPERTIES
     FIXTURES_REQUIRED end_to_end_bag)
+  # The plotting script on fresh CSVs (and its bad-input exit code).
+  add_test(NAME plot_results_smoke
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/plot_results_test.sh ${CMAKE_BINARY_DIR}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   # The simulator is reachable with rosrun from the devel space.
   add_test(NAME vbi_simulate_rosrun COMMAND bash -c
     "source '${CATKIN_DEVEL_PREFIX}/setup.bash' && rosrun vbi_monitor vbi_simulate --help < /dev/null | grep -q '^usage: vbi_simulate'")

@@ -17,12 +17,27 @@ BridgeSolver::BridgeSolver(const SparseMatrix& k, CouplingSolver mode) : k_(k), 
 const Eigen::VectorXd& BridgeSolver::column(int dof) {
   auto it = columns_.find(dof);
   if (it == columns_.end()) {
-    Eigen::VectorXd e = Eigen::VectorXd::Zero(k_.rows());
-    e[dof] = 1.0;
-    it = columns_.emplace(dof, Column{factor_.solve(e), step_}).first;
-    ++column_solves_;
+    // Wheels move towards +x and a line's DOFs are numbered along it: a wheel that needs the
+    // column of `dof` will soon need those after it. Solving several right-hand sides at once
+    // costs a fraction per column of solving them one by one (BLAS-3 in the supernodal solve).
+    std::vector<int> block;
+    const int n = static_cast<int>(k_.rows());
+    for (int d = dof; d < n && static_cast<int>(block.size()) < kPrefetchColumns; ++d) {
+      if (!columns_.count(d)) block.push_back(d);
+    }
+    Eigen::MatrixXd e = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(block.size()));
+    for (size_t c = 0; c < block.size(); ++c) e(block[c], static_cast<Eigen::Index>(c)) = 1.0;
+    const Eigen::MatrixXd cols = factor_.solve(e);
+    for (size_t c = 0; c < block.size(); ++c) {
+      // Prefetched columns are kept until used (or for kPrefetchGrace steps).
+      columns_.emplace(block[c], Column{cols.col(static_cast<Eigen::Index>(c)),
+                                        step_ + (c == 0 ? 0 : kPrefetchGrace)});
+    }
+    column_solves_ += static_cast<long>(block.size());
+    ++block_solves_;
+    it = columns_.find(dof);
   }
-  it->second.last_used = step_;
+  it->second.last_used = step_;  // used now (a prefetched column starts ageing)
   return it->second.values;
 }
 
@@ -64,32 +79,37 @@ Eigen::VectorXd BridgeSolver::solve(const Eigen::VectorXd& b,
     return f.solve(rhs);
   }
 
-  // Factor once + Woodbury. Z = K^-1 N^T from cached columns.
-  Eigen::MatrixXd z = Eigen::MatrixXd::Zero(n, nw);
-  for (int j = 0; j < nw; ++j)
-    for (int p = 0; p < 4; ++p)
-      if (rows[j].dof[p] >= 0) z.col(j) += rows[j].weight[p] * column(rows[j].dof[p]);
-  evictOldColumns();
+  // Factor once + Woodbury, with z_j = K^-1 N_j^T = sum_p w_jp col(d_jp) from cached columns
+  // (never formed as an n x n_wheels matrix).
   Eigen::VectorXd y = factor_.solve(b);
   if (nw == 0) return y;
-  y += z * h;
-  Eigen::MatrixXd nz(nw, nw);  // N Z = N K^-1 N^T
-  Eigen::VectorXd ny(nw);
+  struct Term {
+    const Eigen::VectorXd* col;
+    double w;
+    int wheel;
+  };
+  std::vector<Term> terms;
+  terms.reserve(4 * nw);
+  for (int j = 0; j < nw; ++j)
+    for (int p = 0; p < 4; ++p)
+      if (rows[j].dof[p] >= 0) terms.push_back({&column(rows[j].dof[p]), rows[j].weight[p], j});
+  evictOldColumns();
+  for (const Term& t : terms) y += (t.w * h[t.wheel]) * *t.col;  // y = K^-1 (b + N^T h)
+  Eigen::MatrixXd nz = Eigen::MatrixXd::Zero(nw, nw);  // N K^-1 N^T
+  Eigen::VectorXd ny = Eigen::VectorXd::Zero(nw);
   for (int i = 0; i < nw; ++i) {
-    Eigen::VectorXd zi_row = Eigen::VectorXd::Zero(nw);
-    double nyi = 0.0;
     for (int p = 0; p < 4; ++p) {
       const int d = rows[i].dof[p];
       if (d < 0) continue;
-      zi_row += rows[i].weight[p] * z.row(d).transpose();
-      nyi += rows[i].weight[p] * y[d];
+      const double wi = rows[i].weight[p];
+      ny[i] += wi * y[d];
+      for (const Term& t : terms) nz(i, t.wheel) += wi * t.w * (*t.col)[d];
     }
-    nz.row(i) = zi_row.transpose();
-    ny[i] = nyi;
   }
   const Eigen::MatrixXd small = Eigen::MatrixXd::Identity(nw, nw) + s * nz;
   const Eigen::VectorXd c = small.partialPivLu().solve(s * ny);
-  return y - z * c;
+  for (const Term& t : terms) y -= (t.w * c[t.wheel]) * *t.col;
+  return y;
 }
 
 }  // namespace vbi

@@ -37,6 +37,10 @@ class BridgeSolver {
   Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const { return factor_.solve(b); }
   int cachedColumns() const { return static_cast<int>(columns_.size()); }
   long columnSolves() const { return column_solves_; }
+  /// Block solves made for the columns (each solves up to kPrefetchColumns at once).
+  long blockSolves() const { return block_solves_; }
+  static constexpr int kPrefetchColumns = 8;
+  static constexpr long kPrefetchGrace = 2000;  ///< steps a prefetched column waits for use
 
  private:
   const Eigen::VectorXd& column(int dof);
@@ -52,6 +56,7 @@ class BridgeSolver {
   std::unordered_map<int, Column> columns_;
   long step_ = 0;
   long column_solves_ = 0;
+  long block_solves_ = 0;
   std::vector<Eigen::Triplet<double>> k_triplets_;  // for the refactor baseline
 };
 
