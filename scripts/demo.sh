@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# The demo command: installs what is missing, builds, runs the paper's verification case
-# monitored end to end (scheduler -> simulator -> analysis in simulated time; the launch ends by
-# itself with the frequency verdict), then the command-line simulator on both verification cases.
+# The demo command: installs what is missing, builds, and runs the paper's case study monitored
+# end to end: the scheduler sends the 4-car, 16-wheel train at 60 km/h over the three-span
+# bridge, the simulator runs it in simulated time (recording a bag), the analysis node compares
+# the free decay at A2 with the eigen-analysis, and the launch ends by itself. Then the
+# command-line simulator runs the same case and the two verification cases, and the plotting
+# script draws the paper's figures. Everything lands in .build/demo/.
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
@@ -11,15 +14,36 @@ export PATH=/usr/bin:$PATH
 export ROS_HOSTNAME=localhost
 unset ROS_IP
 export ROS_HOME="$here/.build/ros_home"
-mkdir -p "$ROS_HOME" .build/demo
-set +u
+export MPLCONFIGDIR="$here/.build/mpl"
+out="$here/.build/demo"
+mkdir -p "$ROS_HOME" "$out"
+rm -f "$out"/*.bag
 # shellcheck disable=SC1091
 source .build/devel/setup.bash
-roslaunch -p "${VBI_DEMO_PORT:-11411}" vbi_monitor paper_sprung_mass.launch \
-  record:=true bag:="$here/.build/demo/paper_sprung_mass.bag" 2>&1 |
+
+echo "== paper case study, monitored (roslaunch vbi_monitor paper_case_study.launch record:=true)"
+roslaunch -p "${VBI_DEMO_PORT:-11411}" vbi_monitor paper_case_study.launch \
+  record:=true bag:="$out/paper_case_study.bag" 2>&1 |
   grep --line-buffered -E "vbi_(simulator|train_scheduler|analysis):" || true
-./.build/devel/lib/vbi_monitor/vbi_simulate config/scenarios/paper_sprung_mass.yaml --modes \
-  --output .build/demo/paper_sprung_mass.csv
-./.build/devel/lib/vbi_monitor/vbi_simulate config/scenarios/paper_rigid_bar.yaml --modes \
-  --output .build/demo/paper_rigid_bar.csv
-echo "demo: bag and CSV files in .build/demo/"
+
+sim=./.build/devel/lib/vbi_monitor/vbi_simulate
+plot() { /usr/bin/python3 scripts/plot_results.py "$@"; }
+echo "== the same case with the command-line simulator"
+$sim config/scenarios/paper_case_study.yaml --modes --quiet --output "$out/paper_case_study.csv"
+echo "== the verification cases (sections 3.1 and 3.2)"
+$sim config/scenarios/paper_sprung_mass.yaml --quiet --output "$out/paper_sprung_mass.csv"
+$sim config/scenarios/paper_rigid_bar.yaml --quiet --output "$out/paper_rigid_bar.csv"
+
+echo "== figures"
+plot verification "$out/paper_sprung_mass.csv" --scenario config/scenarios/paper_sprung_mass.yaml \
+  --out "$out/figure3_sprung_mass.png"
+plot verification "$out/paper_rigid_bar.csv" --scenario config/scenarios/paper_rigid_bar.yaml \
+  --out "$out/figure5_rigid_bar.png"
+# The last wheel leaves the bridge (x = 104.7 m) at (104.7 + 66.45 + 11) / (60 / 3.6) s.
+plot passage "$out/paper_case_study.csv" --sensor A2 --highpass 0.5 --lowpass 20 \
+  --t-split 10.929 --out "$out/figure13_14_A2.png"
+plot spectrum "$out/paper_case_study.csv" --sensor A2 --start 11.429 --duration 10 \
+  --scenario config/scenarios/paper_case_study.yaml --max-frequency 20 \
+  --out "$out/figure15_A2.png"
+plot bag "$out/paper_case_study.bag" --out-dir "$out/bag_figures" --sensor A2
+echo "demo: results in $out"

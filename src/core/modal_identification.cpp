@@ -70,7 +70,9 @@ std::vector<IdentifiedMode> identifyModes(const Eigen::VectorXd& x, double fs,
 }
 
 std::vector<ModeMatch> matchModes(const std::vector<IdentifiedMode>& identified,
-                                  const std::vector<double>& model, double tol) {
+                                  const std::vector<double>& model, double tol,
+                                  const std::vector<double>& amplitudes) {
+  const bool use_amplitudes = amplitudes.size() == model.size() && !model.empty();
   std::vector<ModeMatch> out;
   for (const auto& m : identified) {
     ModeMatch r;
@@ -82,10 +84,21 @@ std::vector<ModeMatch> matchModes(const std::vector<IdentifiedMode>& identified,
       if (std::abs(e) < std::abs(best)) {
         best = e;
         r.model_index = static_cast<int>(i);
-        r.model_frequency_hz = model[i];
+      }
+    }
+    if (use_amplitudes && r.model_index >= 0 && std::abs(best) <= tol) {
+      double largest = std::abs(amplitudes[r.model_index]);
+      for (size_t i = 0; i < model.size(); ++i) {
+        const double e = (m.frequency_hz - model[i]) / model[i];
+        if (model[i] > 0.0 && std::abs(e) <= tol && std::abs(amplitudes[i]) > largest) {
+          largest = std::abs(amplitudes[i]);
+          best = e;
+          r.model_index = static_cast<int>(i);
+        }
       }
     }
     if (r.model_index >= 0) {
+      r.model_frequency_hz = model[r.model_index];
       r.relative_error = best;
       r.within_tolerance = std::abs(best) <= tol;
     }

@@ -133,6 +133,15 @@ void AnalysisNode::onEvent(const vbi_monitor::PassageEvent::ConstPtr& m) {
 void AnalysisNode::onModal(const vbi_monitor::ModalFrequencies::ConstPtr& m) {
   model_frequencies_ = m->frequencies;
   model_descriptions_ = m->descriptions;
+  model_amplitudes_.clear();
+  const size_t ns = m->sensor_names.size();
+  for (size_t k = 0; k < ns; ++k) {
+    if (m->sensor_names[k] != p_.sensor) continue;
+    if (m->sensor_amplitudes.size() != ns * m->frequencies.size()) break;
+    for (size_t i = 0; i < m->frequencies.size(); ++i) {
+      model_amplitudes_.push_back(m->sensor_amplitudes[i * ns + k]);
+    }
+  }
 }
 
 void AnalysisNode::discard(const Window& w, const std::string& reason) {
@@ -170,7 +179,7 @@ void AnalysisNode::analyse(const Window& w) {
   o.peaks.min_separation_hz = 2.0 / (w.end - w.start);
   const vbi::AmplitudeSpectrum spec = vbi::amplitudeSpectrum(band, fs, o.spectrum);
   const auto modes = vbi::identifyModes(band, fs, o);
-  const auto matches = vbi::matchModes(modes, model_frequencies_, p_.tolerance);
+  const auto matches = vbi::matchModes(modes, model_frequencies_, p_.tolerance, model_amplitudes_);
 
   const ros::Time t0(w.start), t1(w.end);
   auto window_msg = [&](const Eigen::VectorXd& s, const std::string& what) {

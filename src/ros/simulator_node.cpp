@@ -117,9 +117,14 @@ void SimulatorNode::publishModalFrequencies() {
   m.header.stamp = stamp(runner_->simulation().time());
   const vbi::ModalResult modes = runner_->eigenAnalysis();
   const auto desc = vbi::describeModes(runner_->simulation().model(), modes);
+  for (const auto& s : runner_->sensors()) m.sensor_names.push_back(s.name());
   for (int i = 0; i < modes.frequencies_hz.size(); ++i) {
     m.frequencies.push_back(modes.frequencies_hz[i]);
     m.descriptions.push_back(desc[i].text);
+    const Eigen::VectorXd phi = modes.shapes.col(i);
+    for (const auto& s : runner_->sensors()) {
+      m.sensor_amplitudes.push_back(s.read(phi, phi, phi).displacement);
+    }
   }
   modal_pub_.publish(m);
   std::ostringstream os;

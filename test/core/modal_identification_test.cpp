@@ -49,6 +49,22 @@ TEST(ModalIdentification, TwoModesWithDampingAreIdentifiedAndMatched) {
   EXPECT_FALSE(strict[0].within_tolerance);  // 6.7 % off
 }
 
+TEST(ModalIdentification, CloseModesAreToldApartByTheirShapeAtTheSensor) {
+  IdentifiedMode m;
+  m.frequency_hz = 3.530;
+  // Three spans' first modes within 0.3 %: nearest is mode 1, but the sensor sits on the span
+  // of mode 0 (largest amplitude there).
+  const std::vector<double> f{3.5257, 3.5329, 3.5356}, a{0.9, 0.2, -0.4};
+  EXPECT_EQ(matchModes({m}, f, 0.01)[0].model_index, 1);
+  const auto r = matchModes({m}, f, 0.01, a)[0];
+  EXPECT_EQ(r.model_index, 0);
+  EXPECT_NEAR(r.relative_error, 3.530 / 3.5257 - 1, 1e-15);
+  EXPECT_TRUE(r.within_tolerance);
+  // Outside the tolerance the shapes do not matter: the nearest is reported (and fails).
+  EXPECT_EQ(matchModes({m}, f, 1e-4, a)[0].model_index, 1);
+  EXPECT_FALSE(matchModes({m}, f, 1e-4, a)[0].within_tolerance);
+}
+
 TEST(ModalIdentification, PureNoiseGivesNoDampingEstimate) {
   const Eigen::VectorXd x = Eigen::VectorXd::Zero(500);
   EXPECT_TRUE(std::isnan(estimateDampingRatio(x, 100.0, 5.0)));

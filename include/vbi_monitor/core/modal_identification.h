@@ -39,9 +39,13 @@ struct ModeMatch {
   bool within_tolerance = false;
 };
 
-/// Matches each identified mode with the nearest model frequency (relative distance).
+/// Matches each identified mode with the nearest model frequency (relative distance). With
+/// `sensor_amplitudes` (one per model mode: its shape at the sensor), close modes are told apart:
+/// among the model modes within the tolerance, the one that moves the sensor most is taken (the
+/// first bending modes of equal spans lie within a fraction of a percent).
 std::vector<ModeMatch> matchModes(const std::vector<IdentifiedMode>& identified,
                                   const std::vector<double>& model_frequencies_hz,
-                                  double relative_tolerance);
+                                  double relative_tolerance,
+                                  const std::vector<double>& sensor_amplitudes = {});
 
 }  // namespace vbi

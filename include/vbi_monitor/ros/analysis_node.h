@@ -61,6 +61,7 @@ class AnalysisNode {
   std::deque<Window> pending_;
   std::vector<double> model_frequencies_;
   std::vector<std::string> model_descriptions_;
+  std::vector<double> model_amplitudes_;  ///< each mode's shape at this node's sensor, if known
   bool events_seen_ = false;
   ros::Subscriber sample_sub_, event_sub_, modal_sub_;
   ros::Publisher comparison_pub_, highpass_pub_, lowpass_pub_, spectrum_pub_;
