@@ -41,7 +41,9 @@ class PaperCase : public vbi_bench::StepCase {
     scenario_.solver = mode;
     const auto model = scenario_.buildModel();
     const auto& rail = model->lines()[*model->findLine(scenario_.rail_line)];
-    x_begin_ = rail.xStart();
+    // The train starts on the bridge (the case study's rail line also runs over approach
+    // tracks: the bridge is track.bridge_start..bridge_end) and may run on to the rail's end.
+    x_begin_ = scenario_.bridgeExtent(*model).first;
     x_end_ = rail.xEnd();
     // The train as the file gives it, but with its last axle just inside the near support.
     scenario_.train->first_axle_x = x_begin_ + scenario_.train->length() + kMargin;
@@ -119,6 +121,15 @@ BENCHMARK_CAPTURE(BM_Step, rigid_bar/refactor, std::string("paper_rigid_bar"),
                   CouplingSolver::kRefactorEveryStep)
     ->UseRealTime()->MinTime(1.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_SolveBase, rigid_bar, std::string("paper_rigid_bar"))
+    ->UseRealTime()->MinTime(0.5)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_CAPTURE(BM_Step, case_study/factor_once, std::string("paper_case_study"),
+                  CouplingSolver::kFactorOnce)
+    ->UseRealTime()->MinTime(2.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Step, case_study/refactor, std::string("paper_case_study"),
+                  CouplingSolver::kRefactorEveryStep)
+    ->UseRealTime()->Iterations(300)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SolveBase, case_study, std::string("paper_case_study"))
     ->UseRealTime()->MinTime(0.5)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
