@@ -10,13 +10,10 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 bash scripts/install_deps.sh
 bash scripts/build.sh
-export PATH=/usr/bin:$PATH
-export ROS_HOSTNAME=localhost
-unset ROS_IP
-export ROS_HOME="$here/.build/ros_home"
-export MPLCONFIGDIR="$here/.build/mpl"
+# shellcheck source=scripts/ros_env.sh
+source scripts/ros_env.sh
 out="$here/.build/demo"
-mkdir -p "$ROS_HOME" "$out"
+mkdir -p "$out"
 rm -f "$out"/*.bag
 # shellcheck disable=SC1091
 source .build/devel/setup.bash

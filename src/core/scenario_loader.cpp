@@ -171,15 +171,7 @@ VehicleSpec parseVehicleSpec(const YamlMap& m) {
 }
 
 Scenario parseScenario(const std::string& text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    std::ostringstream os;
-    os << source << ":" << e.mark.line + 1 << ": YAML syntax error: " << e.msg;
-    throw ConfigError(os.str());
-  }
-  const YamlMap top(root, source, "");
+  const YamlMap top(parseYamlText(text, source), source, "");
   top.requireOnly({"name", "description", "gravity", "time", "integrator", "solver",
                    "eigen_analysis", "structure", "track", "train", "sensors"});
   Scenario s;
@@ -361,11 +353,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
       }
       t.vehicles = loadTrainDefinition(path).vehicles;
     } else {
-      for (const auto& vm : tm.maps("vehicles")) {
-        const VehicleSpec v = parseVehicleSpec(vm);
-        const int repeat = vm.integer("repeat", 1, 1, 1000);
-        for (int k = 0; k < repeat; ++k) t.vehicles.push_back(v);
-      }
+      t.vehicles = parseVehicleList(tm, "vehicles");
     }
     s.train = t;
   }
@@ -387,11 +375,17 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
 }
 
 Scenario loadScenario(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw ConfigError(path + ": cannot open scenario file");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parseScenario(ss.str(), path);
+  return parseScenario(readTextFile(path, "scenario file"), path);
+}
+
+std::vector<VehicleSpec> parseVehicleList(const YamlMap& m, const std::string& key) {
+  std::vector<VehicleSpec> out;
+  for (const auto& vm : m.maps(key)) {
+    const VehicleSpec v = parseVehicleSpec(vm);
+    const int repeat = vm.integer("repeat", 1, 1, 1000);
+    for (int k = 0; k < repeat; ++k) out.push_back(v);
+  }
+  return out;
 }
 
 }  // namespace vbi

@@ -26,11 +26,7 @@ TrainDefinition loadTrainDefinition(const std::string& path) {
   TrainDefinition t;
   t.name = top.string("name", baseName(path));
   t.description = top.string("description", "");
-  for (const auto& vm : top.maps("vehicles")) {
-    const VehicleSpec v = parseVehicleSpec(vm);
-    const int repeat = vm.integer("repeat", 1, 1, 1000);
-    for (int k = 0; k < repeat; ++k) t.vehicles.push_back(v);
-  }
+  t.vehicles = parseVehicleList(top, "vehicles");
   return t;
 }
 
@@ -66,15 +62,7 @@ std::vector<std::string> TrainLibrary::names() const {
 
 std::vector<TimetableEntry> parseTimetable(const std::string& text, const std::string& source,
                                            const TrainLibrary& lib) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    std::ostringstream os;
-    os << source << ":" << e.mark.line + 1 << ": YAML syntax error: " << e.msg;
-    throw ConfigError(os.str());
-  }
-  const YamlMap top(root, source, "");
+  const YamlMap top(parseYamlText(text, source), source, "");
   top.requireOnly({"passages"});
   std::vector<TimetableEntry> out;
   double last = -1.0;
@@ -100,11 +88,7 @@ std::vector<TimetableEntry> parseTimetable(const std::string& text, const std::s
 }
 
 std::vector<TimetableEntry> loadTimetable(const std::string& path, const TrainLibrary& lib) {
-  std::ifstream f(path);
-  if (!f) throw ConfigError(path + ": cannot open timetable");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parseTimetable(ss.str(), path, lib);
+  return parseTimetable(readTextFile(path, "timetable"), path, lib);
 }
 
 RandomTraffic::RandomTraffic(const RandomTrafficOptions& o, const TrainLibrary& lib)

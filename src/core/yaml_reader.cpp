@@ -226,16 +226,26 @@ void YamlMap::requireOnly(const std::vector<std::string>& known) const {
   }
 }
 
-YAML::Node loadYamlFile(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw ConfigError(path + ": cannot open file");
+YAML::Node parseYamlText(const std::string& text, const std::string& source) {
   try {
-    return YAML::Load(f);
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     std::ostringstream os;
-    os << path << ":" << e.mark.line + 1 << ": YAML syntax error: " << e.msg;
+    os << source << ":" << e.mark.line + 1 << ": YAML syntax error: " << e.msg;
     throw ConfigError(os.str());
   }
+}
+
+std::string readTextFile(const std::string& path, const std::string& what) {
+  std::ifstream f(path);
+  if (!f) throw ConfigError(path + ": cannot open " + what);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+YAML::Node loadYamlFile(const std::string& path) {
+  return parseYamlText(readTextFile(path, "file"), path);
 }
 
 }  // namespace vbi

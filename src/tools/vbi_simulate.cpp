@@ -9,6 +9,7 @@
 #include <string>
 
 #include "vbi_monitor/core/csv_writer.h"
+#include "vbi_monitor/core/mode_description.h"
 #include "vbi_monitor/core/scenario_loader.h"
 #include "vbi_monitor/core/scenario_runner.h"
 
@@ -96,9 +97,13 @@ int main(int argc, char** argv) {
                 static_cast<long>(std::ceil(runner.duration() / sc.dt - 1e-9)));
     if (modes) {
       const vbi::ModalResult m = runner.eigenAnalysis();
+      const auto desc = vbi::describeModes(runner.simulation().model(), m);
       std::printf("modes     ");
       for (int i = 0; i < m.frequencies_hz.size(); ++i) std::printf(" %.4f", m.frequencies_hz[i]);
       std::printf(" Hz\n");
+      for (int i = 0; i < m.frequencies_hz.size(); ++i) {
+        std::printf("mode %-4d  %9.4f Hz  %s\n", i + 1, m.frequencies_hz[i], desc[i].text.c_str());
+      }
     }
 
     std::unique_ptr<vbi::CsvWriter> csv;

@@ -14,5 +14,7 @@ Scenario loadScenario(const std::string& path);
 Scenario parseScenario(const std::string& yaml_text, const std::string& source);
 /// One vehicle entry (also used by train libraries and timetables).
 VehicleSpec parseVehicleSpec(const YamlMap& m);
+/// A list of vehicle entries under `key`, each repeated as its `repeat` key says.
+std::vector<VehicleSpec> parseVehicleList(const YamlMap& m, const std::string& key);
 
 }  // namespace vbi

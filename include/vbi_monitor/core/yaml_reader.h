@@ -78,5 +78,9 @@ class YamlMap {
 
 /// Loads a YAML file; syntax errors and a missing file become ConfigError naming the file.
 YAML::Node loadYamlFile(const std::string& path);
+/// Parses YAML text; a syntax error becomes ConfigError naming `source` and the line.
+YAML::Node parseYamlText(const std::string& text, const std::string& source);
+/// Reads a whole text file (ConfigError "PATH: cannot open <what>" if it cannot).
+std::string readTextFile(const std::string& path, const std::string& what);
 
 }  // namespace vbi
