@@ -12,16 +12,27 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(VBI_BUILD_TESTS "Build the unit tests" ON)
 option(VBI_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
+# The ROS-free core, vbi_simulate and the unit tests alone, without catkin (sanitizer and fuzz
+# builds use this).
+option(VBI_CORE_ONLY "Build only the ROS-free core, vbi_simulate and its unit tests" OFF)
+option(VBI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VBI_BUILD_FUZZERS "Build the libFuzzer targets under test/fuzz (clang)" OFF)
+if(VBI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(VBI_BUILD_FUZZERS)
+  # Coverage instrumentation for the whole core; the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
+if(NOT VBI_CORE_ONLY)
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs sensor_msgs geometry_msgs rosgraph_msgs diagnostic_msgs diagnostic_updater
   message_generation)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Spectra CONFIG REQUIRED)
-find_package(yaml-cpp REQUIRED)
-# SuiteSparse 5.x ships neither a CMake config nor a .pc file.
-find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
-find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 add_message_files(FILES
   VehicleDescription.msg
@@ -40,6 +51,13 @@ catkin_package(
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs rosgraph_msgs diagnostic_msgs
                  diagnostic_updater message_runtime
 )
+endif()
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Spectra CONFIG REQUIRED)
+find_package(yaml-cpp REQUIRED)
+# SuiteSparse 5.x ships neither a CMake config nor a .pc file.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 # ---------------------------------------------------------------------------
 # The ROS-free core: numerics, vehicles, VBI coupling, integrators, solvers,
@@ -81,6 +99,7 @@ set_target_properties(vbi_monitor_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---------------------------------------------------------------------------
 # ROS wrappers: message conversion and the node classes; mains are thin.
+if(NOT VBI_CORE_ONLY)
 add_library(vbi_monitor_ros
   src/ros/message_conversion.cpp
   src/ros/parameters.cpp
@@ -98,6 +117,7 @@ foreach(node vbi_simulator vbi_train_scheduler vbi_analysis)
   target_link_libraries(${node} vbi_monitor_ros)
   target_compile_options(${node} PRIVATE -Wall -Wextra)
 endforeach()
+endif()
 
 # Command-line simulator (no ROS): rosrun vbi_monitor vbi_simulate, or from the build tree.
 add_executable(vbi_simulate src/tools/vbi_simulate.cpp)
@@ -106,6 +126,7 @@ target_compile_options(vbi_simulate PRIVATE -Wall -Wextra)
 # It lands in .build/devel/lib/vbi_monitor/ (catkin's devel space), where rosrun finds it.
 # No second copy or link elsewhere in the package folder: rosrun would see two candidates.
 
+if(NOT VBI_CORE_ONLY)
 install(TARGETS vbi_monitor_core vbi_monitor_ros vbi_simulate vbi_simulator vbi_train_scheduler
                 vbi_analysis
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -113,6 +134,7 @@ install(TARGETS vbi_monitor_core vbi_monitor_ros vbi_simulate vbi_simulator vbi_
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+endif()
 
 # ---------------------------------------------------------------------------
 # Core unit tests: plain gtest, no ROS master. One file per concept: test/core/*_test.cpp.
@@ -136,7 +158,9 @@ if(VBI_BUILD_TESTS)
     add_custom_target(tests)
   endif()
   add_dependencies(tests vbi_core_tests)
+endif()
 
+if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
   # rostest suite: each test/ros/*.test starts its own master and runs a test node.
   find_package(rostest REQUIRED)
   find_package(rosbag REQUIRED)
@@ -167,7 +191,7 @@ endif()
 
 # ---------------------------------------------------------------------------
 # Benchmarks (Google Benchmark): speed is measured here, never asserted in tests.
-if(VBI_BUILD_BENCHMARKS)
+if(VBI_BUILD_BENCHMARKS AND NOT VBI_CORE_ONLY)
   find_package(benchmark REQUIRED)
   file(GLOB VBI_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
   foreach(src ${VBI_BENCHES})
@@ -177,5 +201,18 @@ if(VBI_BUILD_BENCHMARKS)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
     target_compile_definitions(${name} PRIVATE VBI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     target_compile_options(${name} PRIVATE -Wall -Wextra)
+  endforeach()
+endif()
+
+# ---------------------------------------------------------------------------
+# Fuzz targets (libFuzzer): configure with CMAKE_CXX_COMPILER=clang++ and VBI_CORE_ONLY.
+if(VBI_BUILD_FUZZERS)
+  file(GLOB VBI_FUZZERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/fuzz/*_fuzz.cpp)
+  foreach(src ${VBI_FUZZERS})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} vbi_monitor_core)
+    target_compile_definitions(${name} PRIVATE VBI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

@@ -17,6 +17,8 @@ PACKAGES=(
   libdiagnostic-updater-dev ros-diagnostic-msgs
   python3-roslaunch rosout python3-rosbag python3-rostest
   python3-rostopic rosbash python3-rosnode python3-sensor-msgs
+  # sanitizer and fuzz builds
+  clang libclang-rt-14-dev
   # plotting scripts
   python3-numpy python3-scipy python3-matplotlib python3-yaml
 )

@@ -11,3 +11,8 @@ source scripts/ros_env.sh
 cmake --build .build --target tests -j"${VBI_JOBS:-2}"
 cd .build
 ctest --output-on-failure -j"${VBI_JOBS:-2}" --timeout 600
+cd "$here"
+# The core again under AddressSanitizer + UndefinedBehaviorSanitizer, then bounded fuzzing.
+bash scripts/sanitize.sh
+bash scripts/fuzz.sh
+echo "test: unit tests, rostests, sanitizer build and fuzzing passed"

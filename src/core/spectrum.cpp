@@ -39,6 +39,9 @@ AmplitudeSpectrum amplitudeSpectrum(const Eigen::VectorXd& x, double fs,
   for (Eigen::Index k = 0; k <= half; ++k) {
     s.frequency_hz.push_back(k * s.bin_hz);
     s.amplitude.push_back((k == 0 || k == half ? 1.0 : 2.0) * std::abs(spec[k]) / wsum);
+    if (!std::isfinite(s.amplitude.back())) {
+      throw std::invalid_argument("spectrum overflows: samples too large (|x| near 1e308)");
+    }
   }
   return s;
 }
@@ -51,7 +54,8 @@ double interpolatePeakFrequency(const AmplitudeSpectrum& s, int k) {
   const double b = std::log(std::max(s.amplitude[k], tiny));
   const double g = std::log(std::max(s.amplitude[k + 1], tiny));
   const double den = a - 2.0 * b + g;
-  const double p = den != 0.0 ? std::clamp(0.5 * (a - g) / den, -0.5, 0.5) : 0.0;
+  double p = den != 0.0 ? 0.5 * (a - g) / den : 0.0;
+  p = std::isfinite(p) ? std::clamp(p, -0.5, 0.5) : 0.0;  // flat or overflowing bins
   return (k + p) * s.bin_hz;
 }
 

@@ -11,6 +11,7 @@ VehicleCondensation::VehicleCondensation(const VehicleModel& v, const TimeIntegr
                                ti.stiffnessCoefficient() * v.stiffness();
   const Eigen::MatrixXd kww = khat.bottomRightCorner(nw_, nw_);
   if (nu_ == 0) {
+    kuu_.compute(Eigen::MatrixXd(0, 0));  // an empty but computed factor (copyable, no UB)
     p_.resize(0, nw_);
     s_ = kww;
     return;

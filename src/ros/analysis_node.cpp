@@ -177,8 +177,14 @@ void AnalysisNode::analyse(const Window& w) {
   o.peaks.max_hz = p_.max_frequency > 0.0 ? p_.max_frequency : p_.lowpass_hz;
   o.peaks.max_peaks = p_.max_peaks;
   o.peaks.min_separation_hz = 2.0 / (w.end - w.start);
-  const vbi::AmplitudeSpectrum spec = vbi::amplitudeSpectrum(band, fs, o.spectrum);
-  const auto modes = vbi::identifyModes(band, fs, o);
+  vbi::AmplitudeSpectrum spec;
+  std::vector<vbi::IdentifiedMode> modes;
+  try {
+    spec = vbi::amplitudeSpectrum(band, fs, o.spectrum);
+    modes = vbi::identifyModes(band, fs, o);
+  } catch (const std::invalid_argument& e) {
+    return discard(w, e.what());  // e.g. non-finite after filtering huge values
+  }
   const auto matches = vbi::matchModes(modes, model_frequencies_, p_.tolerance, model_amplitudes_);
 
   const ros::Time t0(w.start), t1(w.end);
