@@ -2,6 +2,8 @@
 // wheel loads, elimination of rigid suspensions, input validation.
 #include <gtest/gtest.h>
 
+#include "test_fixtures.h"
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
@@ -72,18 +74,7 @@ TEST(RigidBar, FiniteSuspensionMatricesEqualHandFormula) {
 }
 
 TEST(RailwayCar, StaticWheelLoadsEqualTheWeightDistribution) {
-  RailwayCarParameters p;
-  p.car_body_mass = 40000.0;
-  p.car_body_pitch_inertia = 2.0e6;
-  p.bogie_mass = 3200.0;
-  p.bogie_pitch_inertia = 3200.0;
-  p.wheelset_mass = 2400.0;
-  p.bogie_spacing = 17.5;
-  p.axle_spacing = 2.5;
-  p.primary_stiffness = 1.18e6;
-  p.primary_damping = 1.0e4;
-  p.secondary_stiffness = 5.3e5;
-  p.secondary_damping = 9.0e4;
+  RailwayCarParameters p = test::passengerCar();
   const VehicleModel v = makeRailwayCar(p);
   ASSERT_EQ(v.numWheels(), 4);
   ASSERT_EQ(v.numFreeBodyDofs(), 6);  // car body, two bogies: bounce + pitch each
