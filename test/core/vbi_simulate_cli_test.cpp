@@ -61,6 +61,18 @@ TEST(VbiSimulateCli, SameScenarioGivesBitIdenticalOutput) {
   EXPECT_EQ(sa, slurp(b));
 }
 
+TEST(VbiSimulateCli, SeededIrregularityAndSixteenWheelsGiveBitIdenticalOutput) {
+  // The case study: a seeded random rail profile, 4 cars, a sparse eigen-solve-free run.
+  const std::string cs = std::string(VBI_SOURCE_DIR) + "/config/scenarios/paper_case_study.yaml";
+  const std::string a = ::testing::TempDir() + "/cli_cs_a.csv";
+  const std::string b = ::testing::TempDir() + "/cli_cs_b.csv";
+  ASSERT_EQ(run(cs + " -q --duration 0.3 -o " + a).code, 0);
+  ASSERT_EQ(run(cs + " -q --duration 0.3 -o " + b).code, 0);
+  const std::string sa = slurp(a);
+  EXPECT_GT(sa.size(), 10000u);
+  EXPECT_EQ(sa, slurp(b));
+}
+
 TEST(VbiSimulateCli, OverridesDtAndDuration) {
   const std::string csv = ::testing::TempDir() + "/cli_dt.csv";
   ASSERT_EQ(run(kScenario + " -q --dt 0.002 --duration 0.1 -o " + csv).code, 0);
