@@ -5,10 +5,10 @@ uint32 passage_id           # 0 if the window was found from the signal alone
 time window_start
 time window_end
 float64[] identified_frequencies  # Hz, dominant first
-float64[] damping_ratios          # NaN where not estimated
+float64[] damping_ratios          # -1 where not estimated (too few cycles)
 int32[] model_indices             # matched model mode (index into ModalFrequencies), -1 none
-float64[] model_frequencies       # Hz, the matched model frequency of each
-float64[] relative_errors         # (identified - model) / model
+float64[] model_frequencies       # Hz, the matched model frequency of each (0 if none)
+float64[] relative_errors         # (identified - model) / model (0 if none)
 float64 tolerance                 # relative
 bool within_tolerance             # verdict on the dominant (first) mode
 string verdict                    # human-readable summary

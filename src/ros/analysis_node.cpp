@@ -224,10 +224,12 @@ void AnalysisNode::analyse(const Window& w) {
   c.tolerance = p_.tolerance;
   for (const auto& m : matches) {
     c.identified_frequencies.push_back(m.identified.frequency_hz);
-    c.damping_ratios.push_back(m.identified.damping_ratio);
+    // No NaN leaves the node: documented sentinels instead.
+    c.damping_ratios.push_back(std::isfinite(m.identified.damping_ratio) ? m.identified.damping_ratio
+                                                                         : -1.0);
     c.model_indices.push_back(m.model_index);
-    c.model_frequencies.push_back(m.model_index >= 0 ? m.model_frequency_hz : NAN);
-    c.relative_errors.push_back(m.model_index >= 0 ? m.relative_error : NAN);
+    c.model_frequencies.push_back(m.model_index >= 0 ? m.model_frequency_hz : 0.0);
+    c.relative_errors.push_back(m.model_index >= 0 ? m.relative_error : 0.0);
   }
   std::ostringstream v;
   if (matches.empty()) {
