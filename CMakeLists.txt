@@ -176,8 +176,10 @@ if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
     add_rostest(test/ros/${t}.test DEPENDENCIES vbi_rostest_checks)
   endforeach()
   # The replay needs the bag the end-to-end run records.
+  # It records a bag whose completeness is checked: run it alone, so the recorder (whose queue
+  # ROS fixes at 100 messages) is not starved of CPU by another test.
   set_tests_properties(_ctest_vbi_monitor_rostest_test_ros_end_to_end.test PROPERTIES
-    FIXTURES_SETUP end_to_end_bag)
+    FIXTURES_SETUP end_to_end_bag RUN_SERIAL TRUE)
   set_tests_properties(_ctest_vbi_monitor_rostest_test_ros_bag_replay.test PROPERTIES
     FIXTURES_REQUIRED end_to_end_bag)
   # The plotting script on fresh CSVs (and its bad-input exit code).
