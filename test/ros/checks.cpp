@@ -250,6 +250,29 @@ TEST(BadInput, UnacceptablePassagesAreRefusedAndTheSimulationGoesOn) {
   ros::WallDuration(0.5).sleep();
   ros::spinOnce();
   EXPECT_GT(samples, before);  // still running
+  // ... and its diagnostics say so: refusals counted, pace and step time reported.
+  std::map<std::string, std::string> values;
+  int level = -1;
+  ros::Subscriber diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& a) {
+        for (const auto& st : a->status) {
+          if (st.name.find("probe_sim/simulator") == std::string::npos) continue;
+          level = st.level;
+          for (const auto& kv : st.values) values[kv.key] = kv.value;
+        }
+      });
+  const ros::WallTime diag_wait = ros::WallTime::now() + ros::WallDuration(5.0);
+  while (ros::ok() && values["passages refused"] != "3" && ros::WallTime::now() < diag_wait) {
+    ros::spinOnce();
+    ros::WallDuration(0.05).sleep();
+  }
+  EXPECT_EQ(values["passages refused"], "3");
+  EXPECT_EQ(values["passages accepted"], "1");
+  EXPECT_EQ(level, diagnostic_msgs::DiagnosticStatus::WARN);  // refusals are a warning
+  EXPECT_GT(std::stod(values.count("real-time factor achieved") ? values["real-time factor achieved"] : "0"), 0.5);
+  EXPECT_TRUE(values.count("step time mean (us)"));
+  EXPECT_TRUE(values.count("lag behind wall clock (s)"));
+  EXPECT_EQ(values["non-finite samples withheld"], "0");
 }
 
 // 5b. NaN samples into the analysis node are counted and reported; the next window is analysed.
