@@ -57,7 +57,11 @@ double estimateDampingRatio(const Eigen::VectorXd& x, double fs, double f) {
 
 std::vector<IdentifiedMode> identifyModes(const Eigen::VectorXd& x, double fs,
                                           const ModalIdentificationOptions& o) {
-  const AmplitudeSpectrum s = amplitudeSpectrum(x, fs, o.spectrum);
+  return identifyModes(amplitudeSpectrum(x, fs, o.spectrum), x, fs, o);
+}
+
+std::vector<IdentifiedMode> identifyModes(const AmplitudeSpectrum& s, const Eigen::VectorXd& x,
+                                          double fs, const ModalIdentificationOptions& o) {
   std::vector<IdentifiedMode> out;
   for (const auto& p : findSpectralPeaks(s, o.peaks)) {
     IdentifiedMode m;

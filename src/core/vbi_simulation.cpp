@@ -84,32 +84,36 @@ int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed
   mv.x_front_start = x_front;
   mv.t_start = t_;
   mv.wheel_offsets = vehicle.wheelOffsets();
-  const int nw = vehicle.numWheels();
-  const int nu = vehicle.numFreeBodyDofs();
-  // Static equilibrium with the wheels on the rail as it is now: K q = f + L f_c, u_w given.
-  Eigen::VectorXd w(nw);
-  for (int j = 0; j < nw; ++j) {
-    const double x = x_front - mv.wheel_offsets[j];
-    mv.wheel_rows.push_back(wheelRow(x));
-    w[j] = mv.wheel_rows.back().dot(d_) + irregularity_.elevation(x);
-  }
-  const Eigen::VectorXd f = vehicle.externalLoad(gravity_);
-  mv.q.resize(nu + nw);
-  mv.q.tail(nw) = w;
-  if (nu > 0) {
-    const Eigen::MatrixXd& k = vehicle.stiffness();
-    mv.q.head(nu) = k.topLeftCorner(nu, nu).llt().solve(f.head(nu) -
-                                                        k.topRightCorner(nu, nw) * w);
-  }
-  mv.qd = Eigen::VectorXd::Zero(nu + nw);
-  mv.qdd = mv.qd;
-  mv.contact_force = (vehicle.stiffness() * mv.q - f).tail(nw);
-  mv.lift_off.assign(nw, LiftOffStats{});
-  for (int j = 0; j < nw; ++j) mv.lift_off[j].min_force = mv.contact_force[j];
+  mv.external_load = vehicle.externalLoad(gravity_);
+  mv.wheel_rows.resize(vehicle.numWheels());
+  mv.lift_off.assign(vehicle.numWheels(), LiftOffStats{});
   mv.model = std::move(vehicle);
+  restOnRail(mv);
   vehicles_.push_back(std::move(mv));
   condensations_.push_back(std::move(cond));
   return vehicles_.back().id;
+}
+
+void VbiSimulation::restOnRail(MovingVehicle& mv) const {
+  // Static equilibrium with the wheels on the rail as it is now: K q = f + L f_c, u_w given.
+  const int nw = mv.model.numWheels(), nu = mv.model.numFreeBodyDofs();
+  Eigen::VectorXd w(nw);
+  for (int j = 0; j < nw; ++j) {
+    const double x = mv.wheelPosition(j, t_);
+    mv.wheel_rows[j] = wheelRow(x);
+    w[j] = mv.wheel_rows[j].dot(d_) + irregularity_.elevation(x);
+  }
+  const Eigen::MatrixXd& k = mv.model.stiffness();
+  const Eigen::VectorXd& f = mv.external_load;
+  mv.q.resize(nu + nw);
+  mv.q.tail(nw) = w;
+  if (nu > 0) {
+    mv.q.head(nu) = k.topLeftCorner(nu, nu).llt().solve(f.head(nu) - k.topRightCorner(nu, nw) * w);
+  }
+  mv.qd = Eigen::VectorXd::Zero(nu + nw);
+  mv.qdd = mv.qd;
+  mv.contact_force = (k * mv.q - f).tail(nw);
+  for (int j = 0; j < nw; ++j) mv.lift_off[j].min_force = mv.contact_force[j];
 }
 
 void VbiSimulation::placeInStaticEquilibrium(const std::vector<int>& ids) {
@@ -128,7 +132,7 @@ void VbiSimulation::placeInStaticEquilibrium(const std::vector<int>& ids) {
   for (auto* mv : chosen) {
     const int nw = mv->model.numWheels(), nu = mv->model.numFreeBodyDofs();
     const Eigen::MatrixXd& k = mv->model.stiffness();
-    const Eigen::VectorXd f = mv->model.externalLoad(gravity_);
+    const Eigen::VectorXd& f = mv->external_load;
     Eigen::MatrixXd s = k.bottomRightCorner(nw, nw);
     Eigen::VectorXd g = f.tail(nw);
     if (nu > 0) {
@@ -149,26 +153,7 @@ void VbiSimulation::placeInStaticEquilibrium(const std::vector<int>& ids) {
   // (K + N^T S N) d_s = N^T (g - S w0): the extra deflection under these vehicles.
   BridgeSolver statics(k_, CouplingSolver::kRefactorEveryStep);
   d_ += statics.solve(Eigen::VectorXd::Zero(d_.size()), rows, s_all, h_all);
-  for (auto* mv : chosen) {
-    const int nw = mv->model.numWheels(), nu = mv->model.numFreeBodyDofs();
-    Eigen::VectorXd w(nw);
-    for (int j = 0; j < nw; ++j) {
-      const double x = mv->wheelPosition(j, t_);
-      mv->wheel_rows[j] = wheelRow(x);
-      w[j] = mv->wheel_rows[j].dot(d_) + irregularity_.elevation(x);
-    }
-    const Eigen::MatrixXd& k = mv->model.stiffness();
-    const Eigen::VectorXd f = mv->model.externalLoad(gravity_);
-    mv->q.tail(nw) = w;
-    if (nu > 0) {
-      mv->q.head(nu) = k.topLeftCorner(nu, nu).llt().solve(f.head(nu) -
-                                                          k.topRightCorner(nu, nw) * w);
-    }
-    mv->qd.setZero();
-    mv->qdd.setZero();
-    mv->contact_force = (k * mv->q - f).tail(nw);
-    for (int j = 0; j < nw; ++j) mv->lift_off[j].min_force = mv->contact_force[j];
-  }
+  for (auto* mv : chosen) restOnRail(*mv);
 }
 
 bool VbiSimulation::removeVehicle(int id) {
@@ -223,7 +208,7 @@ void VbiSimulation::step() {
     }
     Eigen::VectorXd vm, vc, vk;
     ti.history(mv.q, mv.qd, mv.qdd, vm, vc, vk);
-    Eigen::VectorXd rv = mv.model.externalLoad(gravity_) + mv.model.mass() * vm +
+    Eigen::VectorXd rv = mv.external_load + mv.model.mass() * vm +
                          mv.model.damping() * vc + mv.model.stiffness() * vk;
     rv.tail(nw) -= alpha * mv.contact_force;
     const Eigen::VectorXd g = cond.loadTerm(rv);

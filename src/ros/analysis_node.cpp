@@ -78,7 +78,6 @@ void AnalysisNode::onSample(const ros::Time& stamp, double value) {
                                                                        : "duplicate stamp";
     ROS_WARN_THROTTLE(5.0, "vbi_analysis: rejected sample at %.6f s (%s); counted on diagnostics",
                       t, what);
-    updater_.update();
     return;
   }
   last_stamp_ = t;
@@ -98,7 +97,6 @@ void AnalysisNode::onSample(const ros::Time& stamp, double value) {
     }
     analyse(w);
   }
-  updater_.update();
 }
 
 void AnalysisNode::onEvent(const vbi_monitor::PassageEvent::ConstPtr& m) {
@@ -181,7 +179,7 @@ void AnalysisNode::analyse(const Window& w) {
   std::vector<vbi::IdentifiedMode> modes;
   try {
     spec = vbi::amplitudeSpectrum(band, fs, o.spectrum);
-    modes = vbi::identifyModes(band, fs, o);
+    modes = vbi::identifyModes(spec, band, fs, o);
   } catch (const std::invalid_argument& e) {
     return discard(w, e.what());  // e.g. non-finite after filtering huge values
   }

@@ -235,14 +235,18 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
   stat.add("vehicles on the model", static_cast<int>(sim.vehicles().size()));
 }
 
+void SimulatorNode::publishClock(const ros::Time& t) {
+  rosgraph_msgs::Clock c;
+  c.clock = t;
+  clock_pub_.publish(c);
+}
+
 void SimulatorNode::run() {
   auto& sim = runner_->simulation();
   const double dt = sim.integrator().dt();
   if (sim_time_) {
     origin_ = kSimTimeOrigin;
-    rosgraph_msgs::Clock c;
-    c.clock = origin_;
-    clock_pub_.publish(c);
+    publishClock(origin_);
   } else {
     origin_ = ros::Time::now();
   }
@@ -262,21 +266,13 @@ void SimulatorNode::run() {
   };
   // First the listeners (a recorder must not miss the start); passages wait in their queue.
   while (ros::ok() && listeners_missing() && ros::WallTime::now() < hold_until) {
-    if (sim_time_) {
-      rosgraph_msgs::Clock c;
-      c.clock = origin_;
-      clock_pub_.publish(c);
-    }
+    if (sim_time_) publishClock(origin_);
     ros::WallDuration(0.02).sleep();
   }
   if (p_.min_subscribers > 0) ros::WallDuration(0.5).sleep();  // let the last connections settle
   while (ros::ok() && passages_accepted_ < p_.wait_for_passages &&
          ros::WallTime::now() < hold_until) {
-    if (sim_time_) {
-      rosgraph_msgs::Clock c;
-      c.clock = origin_;
-      clock_pub_.publish(c);
-    }
+    if (sim_time_) publishClock(origin_);
     ros::spinOnce();
     ros::WallDuration(0.02).sleep();
   }
@@ -313,11 +309,7 @@ void SimulatorNode::run() {
       const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sim.displacement().size());
       sim.setBridgeState(zero, zero, zero);
     }
-    if (sim_time_) {
-      rosgraph_msgs::Clock c;
-      c.clock = stamp(sim.time());
-      clock_pub_.publish(c);
-    }
+    if (sim_time_) publishClock(stamp(sim.time()));
     publishEvents(events);
     publishSamples();
     // Pace: stamps are acquisition times; falling behind delays publication, never drops.

@@ -30,6 +30,10 @@ struct ModalIdentificationOptions {
 /// Peaks of the free-decay spectrum, largest first, each with its damping estimate.
 std::vector<IdentifiedMode> identifyModes(const Eigen::VectorXd& x, double fs_hz,
                                           const ModalIdentificationOptions& o = {});
+/// The same when the spectrum of x (with o.spectrum) is already at hand.
+std::vector<IdentifiedMode> identifyModes(const AmplitudeSpectrum& spectrum,
+                                          const Eigen::VectorXd& x, double fs_hz,
+                                          const ModalIdentificationOptions& o = {});
 
 struct ModeMatch {
   IdentifiedMode identified;

@@ -76,7 +76,7 @@ class PassageManager {
 
   VbiSimulation& sim_;
   PassageManagerOptions o_;
-  double rail_start_, rail_end_;
+  double rail_end_;  ///< m: trains past it are removed
   std::vector<PassageRequest> pending_;
   std::vector<Active> active_;
   std::set<std::uint32_t> seen_ids_;

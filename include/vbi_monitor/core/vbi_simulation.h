@@ -36,6 +36,7 @@ struct MovingVehicle {
   std::vector<InterpolationRow> wheel_rows;  ///< at the current step
   std::vector<LiftOffStats> lift_off;        ///< per wheel
   std::vector<double> wheel_offsets;         ///< m behind the leading axle
+  Eigen::VectorXd external_load;             ///< reduced gravity + applied loads (constant)
 
   double frontPosition(double t) const { return x_front_start + speed * (t - t_start); }
   double wheelPosition(int j, double t) const { return frontPosition(t) - wheel_offsets[j]; }
@@ -86,6 +87,9 @@ class VbiSimulation {
 
  private:
   InterpolationRow wheelRow(double x) const;
+  /// Sets a vehicle at rest in static equilibrium on the rail as it is now (wheel rows, body
+  /// DOFs, zero rates, contact forces).
+  void restOnRail(MovingVehicle& mv) const;
 
   std::shared_ptr<StructuralModel> model_;
   int rail_line_;

@@ -49,6 +49,7 @@ class SimulatorNode {
   void publishEvents(const std::vector<vbi::PassageEventRecord>& events);
   void publishSamples();
   void publishModalFrequencies();
+  void publishClock(const ros::Time& t);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
   ros::Time stamp(double t_sim) const { return origin_ + ros::Duration(t_sim); }
 
