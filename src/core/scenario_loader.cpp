@@ -351,6 +351,9 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
       if (!path.empty() && path[0] != '/' && slash != std::string::npos) {
         path = source.substr(0, slash + 1) + path;
       }
+      if (!std::ifstream(path)) {
+        tm.fail("vehicles_file", "cannot open '" + path + "' (paths are relative to this file)");
+      }
       t.vehicles = loadTrainDefinition(path).vehicles;
     } else {
       t.vehicles = parseVehicleList(tm, "vehicles");

@@ -128,6 +128,13 @@ TEST(ScenarioLoader, UndampedNewmarkWithAWheelCarryingMassIsRejected) {
   }
 }
 
+TEST(ScenarioLoader, MissingVehiclesFileIsNamedWithItsKey) {
+  expectError(replaced("vehicles:\n    - {type: sprung_mass, body_mass: 5750, wheel_mass: 0, "
+                       "suspension_stiffness: rigid}",
+                       "vehicles_file: no_such_train.yaml"),
+              {"train.vehicles_file", "cannot open 'no_such_train.yaml'"});
+}
+
 TEST(ScenarioLoader, SupportOffANodeIsRejected) {
   expectError(replaced("x: 25, type: roller", "x: 24.9, type: roller"),
               {"structure.supports[1].x", "node"});
