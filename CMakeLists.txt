@@ -88,6 +88,8 @@ add_library(vbi_monitor_core
   src/core/sample_buffer.cpp
   src/core/passage_manager.cpp
   src/core/train_library.cpp
+  src/core/restart_checkpoint.cpp
+  src/core/sequence_gap_counter.cpp
 )
 target_include_directories(vbi_monitor_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -103,6 +105,7 @@ if(NOT VBI_CORE_ONLY)
 add_library(vbi_monitor_ros
   src/ros/message_conversion.cpp
   src/ros/parameters.cpp
+  src/ros/checkpoint_param.cpp
   src/ros/simulator_node.cpp
   src/ros/train_scheduler_node.cpp
   src/ros/analysis_node.cpp
@@ -171,10 +174,16 @@ if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
   target_compile_definitions(vbi_rostest_checks PRIVATE
     VBI_SIMULATE_EXE="$<TARGET_FILE:vbi_simulate>"
     VBI_SIMULATOR_EXE="$<TARGET_FILE:vbi_simulator>")
-  add_dependencies(tests vbi_rostest_checks vbi_simulator vbi_train_scheduler vbi_analysis)
+  catkin_add_executable_with_gtest(vbi_rostest_faults test/ros/fault_checks.cpp EXCLUDE_FROM_ALL)
+  target_include_directories(vbi_rostest_faults PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(vbi_rostest_faults ${catkin_LIBRARIES})
+  add_dependencies(vbi_rostest_faults ${PROJECT_NAME}_generate_messages_cpp)
+  add_dependencies(tests vbi_rostest_checks vbi_rostest_faults vbi_simulator vbi_train_scheduler
+                   vbi_analysis)
   foreach(t end_to_end bag_replay sensor_rate cli_equivalence bad_input case_study)
     add_rostest(test/ros/${t}.test DEPENDENCIES vbi_rostest_checks)
   endforeach()
+  add_rostest(test/ros/faults.test DEPENDENCIES vbi_rostest_faults)
   # The replay needs the bag the end-to-end run records.
   # It records a bag whose completeness is checked: run it alone, so the recorder (whose queue
   # ROS fixes at 100 messages) is not starved of CPU by another test.

@@ -26,12 +26,16 @@
   <arg name="set_use_sim_time" default="true" doc="false when an including file sets /use_sim_time"/>
   <arg name="acceleration_noise" default="0.0" doc="m/s^2"/>
   <arg name="velocity_noise" default="0.0" doc="m/s"/>
+  <arg name="respawn" default="false"
+       doc="roslaunch restarts a node that dies; the simulator then resumes at rest from its checkpoint (the launch no longer ends when it dies)"/>
+  <arg name="respawn_delay" default="1.0" doc="s before a dead node is restarted"/>
 
   <param if="$(arg set_use_sim_time)" name="/use_sim_time" value="$(arg use_sim_time)"/>
 
   <group ns="$(arg ns)">
-    <node pkg="vbi_monitor" type="vbi_simulator" name="simulator" output="screen" required="true"
-          machine="$(arg machine)">
+    <node pkg="vbi_monitor" type="vbi_simulator" name="simulator" output="screen"
+          required="$(eval not arg('respawn'))" respawn="$(arg respawn)"
+          respawn_delay="$(arg respawn_delay)" machine="$(arg machine)">
       <param name="scenario" value="$(arg scenario)"/>
       <param name="sensor_rate" value="$(arg sensor_rate)"/>
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -45,13 +49,14 @@
       <param name="frame_prefix" value="$(arg ns)/"/>
     </node>
     <node pkg="vbi_monitor" type="vbi_train_scheduler" name="scheduler" output="screen"
-          machine="$(arg machine)">
+          respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)" machine="$(arg machine)">
       <param name="timetable" value="$(arg timetable)"/>
       <param name="train_library" value="$(arg train_library)"/>
       <param name="lead_time" value="$(arg lead_time)"/>
     </node>
     <node pkg="vbi_monitor" type="vbi_analysis" name="analysis" output="screen" machine="$(arg machine)"
-          required="$(eval arg('exit_after') != 0)">
+          required="$(eval arg('exit_after') != 0)"
+          respawn="$(eval arg('respawn') and arg('exit_after') == 0)" respawn_delay="$(arg respawn_delay)">
       <param name="sensor" value="$(arg sensor)"/>
       <param name="quantity" value="$(arg quantity)"/>
       <param name="window" value="$(arg window)"/>

@@ -11,4 +11,6 @@ float64[] model_frequencies       # Hz, the matched model frequency of each (0 i
 float64[] relative_errors         # (identified - model) / model (0 if none)
 float64 tolerance                 # relative
 bool within_tolerance             # verdict on the dominant (first) mode
+bool discarded                    # the window could not be analysed (verdict says why; no
+                                  # frequencies): every passage gets a result, analysed or not
 string verdict                    # human-readable summary

@@ -2,24 +2,25 @@
 # Builds the libFuzzer targets of test/fuzz with clang (ASan + UBSan), replays the inputs that
 # once crashed (test/fuzz/regressions/<target>/), then fuzzes each target for a bounded time from
 # its seed corpus (test/fuzz/corpus/<target>/; new inputs go to a scratch copy, the repository
-# is not changed). Any crash, hang or sanitizer report fails. Build folder: .build-fuzz/.
+# is not changed). Any crash, hang or sanitizer report fails. Build folder: build/fuzz/ (rosrun
+# never searches build/).
 # VBI_FUZZ_SECONDS sets the time per target (default 30).
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 export PATH=/usr/bin:$PATH
 seconds="${VBI_FUZZ_SECONDS:-30}"
-cmake -S . -B .build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DVBI_CORE_ONLY=ON -DVBI_BUILD_FUZZERS=ON -DVBI_BUILD_TESTS=OFF -DVBI_BUILD_BENCHMARKS=OFF \
   >/dev/null
 targets=(scenario_loader timetable analysis_stream)
-cmake --build .build-fuzz -j"${VBI_JOBS:-2}" --target "${targets[@]/%/_fuzz}"
+cmake --build build/fuzz -j"${VBI_JOBS:-2}" --target "${targets[@]/%/_fuzz}"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 for t in "${targets[@]}"; do
-  exe=".build-fuzz/${t}_fuzz"
+  exe="build/fuzz/${t}_fuzz"
   reg="test/fuzz/regressions/$t"
   if compgen -G "$reg/*" >/dev/null; then
     echo "fuzz: $t: replaying $(ls "$reg" | wc -l) regression input(s)"

@@ -1004,7 +1004,8 @@ def cmd_bag(args):
     base = os.path.basename(args.bag)
     written = []
 
-    comparisons = [c for c in data["comparison"] if c.sensor == args.sensor]
+    comparisons = [c for c in data["comparison"]
+                   if c.sensor == args.sensor and not getattr(c, "discarded", False)]
     modes = list(data["modes"][-1].frequencies) if data["modes"] else []
 
     # Figure 13-like: the whole velocity stream with the passage events.

@@ -92,6 +92,13 @@ void PassageManager::interruptAll(const std::string& reason,
   active_.clear();
 }
 
+std::vector<OpenPassage> PassageManager::openPassages() const {
+  std::vector<OpenPassage> out;
+  for (const auto& a : active_) out.push_back({a.request.id, a.request.train_id});
+  for (const auto& p : pending_) out.push_back({p.id, p.train_id});
+  return out;
+}
+
 double PassageManager::frontPosition(const Active& a, double t) const {
   return o_.bridge_start - a.request.speed * (a.request.entry_time - t);
 }

@@ -174,6 +174,12 @@ bool VbiSimulation::anyWheelOnRail() const {
   return false;
 }
 
+void VbiSimulation::resetClock(double t) {
+  if (!vehicles_.empty()) throw std::logic_error("resetClock: vehicles are on the model");
+  if (!std::isfinite(t) || t < 0.0) throw std::invalid_argument("resetClock: time must be finite and >= 0");
+  t_ = t;
+}
+
 void VbiSimulation::step() {
   const TimeIntegrator& ti = integrator_;
   const double alpha = ti.alpha();

@@ -62,15 +62,19 @@ AnalysisNode::AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
 }
 
 void AnalysisNode::onVelocity(const geometry_msgs::Vector3Stamped::ConstPtr& m) {
-  onSample(m->header.stamp, m->vector.z);
+  onSample(m->header, m->vector.z);
 }
 
 void AnalysisNode::onImu(const sensor_msgs::Imu::ConstPtr& m) {
-  onSample(m->header.stamp, m->linear_acceleration.z);
+  onSample(m->header, m->linear_acceleration.z);
 }
 
-void AnalysisNode::onSample(const ros::Time& stamp, double value) {
-  const double t = stamp.toSec();
+void AnalysisNode::onSample(const std_msgs::Header& header, double value) {
+  const double t = header.stamp.toSec();
+  if (const auto lost = sequence_.push(header.seq)) {
+    ROS_WARN_THROTTLE(5.0, "vbi_analysis: %lu sample(s) missing before seq %u (%.6f s); "
+                      "counted on diagnostics", static_cast<unsigned long>(lost), header.seq, t);
+  }
   const auto r = buffer_.push(t, value);
   if (r != vbi::SampleBuffer::PushResult::kAccepted) {
     const char* what = r == vbi::SampleBuffer::PushResult::kNonFinite ? "non-finite value"
@@ -106,13 +110,21 @@ void AnalysisNode::onEvent(const vbi_monitor::PassageEvent::ConstPtr& m) {
   if (m->event == E::LEFT) {
     pending_.push_back({m->passage_id, t + p_.decay_delay, t + p_.decay_delay + p_.window});
   } else if (m->event == E::INTERRUPTED) {
+    ++passages_interrupted_;
+    bool had_window = false;
     for (auto it = pending_.begin(); it != pending_.end();) {
       if (it->passage_id == m->passage_id) {
+        had_window = true;
         discard(*it, "passage interrupted: " + m->detail);
         it = pending_.erase(it);
       } else {
         ++it;
       }
+    }
+    // Interrupted before its free decay began (or its window was lost with a restart of this
+    // node): it still gets a result, so no passage goes without one.
+    if (!had_window && !resolved_.count(m->passage_id)) {
+      discard({m->passage_id, t, t}, "passage interrupted before its free-decay window: " + m->detail);
     }
   } else if (m->event == E::ENTERED) {
     // A train on the bridge during a window means it is no free decay.
@@ -142,9 +154,27 @@ void AnalysisNode::onModal(const vbi_monitor::ModalFrequencies::ConstPtr& m) {
   }
 }
 
+void AnalysisNode::resolved(std::uint32_t passage_id) {
+  if (passage_id == 0) return;
+  resolved_.insert(passage_id);
+  while (resolved_.size() > 1000) resolved_.erase(resolved_.begin());  // ids increase
+}
+
 void AnalysisNode::discard(const Window& w, const std::string& reason) {
   ++windows_discarded_;
   last_discard_ = reason;
+  vbi_monitor::ModalComparison c;
+  c.header.stamp = ros::Time(w.end);
+  c.sensor = p_.sensor;
+  c.passage_id = w.passage_id;
+  c.window_start = ros::Time(w.start);
+  c.window_end = ros::Time(w.end);
+  c.tolerance = p_.tolerance;
+  c.within_tolerance = false;
+  c.discarded = true;
+  c.verdict = "DISCARDED: " + reason;
+  comparison_pub_.publish(c);
+  resolved(w.passage_id);
   ROS_WARN("vbi_analysis: window [%.3f, %.3f] s of passage %u discarded: %s", w.start, w.end,
            w.passage_id, reason.c_str());
 }
@@ -255,6 +285,7 @@ void AnalysisNode::analyse(const Window& w) {
   last_verdict_ = c.verdict;
   if (!c.within_tolerance) ++verdicts_failed_;
   comparison_pub_.publish(c);
+  resolved(w.passage_id);
   ++windows_analysed_;
   ROS_INFO("vbi_analysis: passage %u, window [%.3f, %.3f] s: %s", w.passage_id, w.start, w.end,
            c.verdict.c_str());
@@ -269,9 +300,9 @@ void AnalysisNode::analyse(const Window& w) {
 void AnalysisNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   const auto& s = buffer_.stats();
   const long rejected = s.rejected_non_finite + s.rejected_backwards + s.rejected_duplicate;
-  if (rejected > 0 || windows_discarded_ > 0) {
+  if (rejected > 0 || windows_discarded_ > 0 || sequence_.missing() > 0) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
-                 "bad samples rejected or windows discarded" +
+                 "samples rejected or missing, or windows discarded" +
                      (last_discard_.empty() ? "" : ": " + last_discard_));
   } else if (verdicts_failed_ > 0) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "a comparison was out of tolerance");
@@ -284,6 +315,10 @@ void AnalysisNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("samples rejected: duplicate stamp", s.rejected_duplicate);
   stat.add("samples dropped: older than the buffer", s.dropped_old);
   stat.add("gaps bridged", s.gaps_bridged);
+  stat.add("samples missing (sequence gaps)", sequence_.missing());
+  stat.add("sequence gaps", sequence_.gaps());
+  stat.add("sequence restarts", sequence_.restarts());
+  stat.add("passages interrupted", passages_interrupted_);
   stat.add("windows analysed", windows_analysed_);
   stat.add("windows discarded", windows_discarded_);
   stat.add("windows pending", static_cast<int>(pending_.size()));

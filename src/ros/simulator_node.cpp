@@ -4,13 +4,17 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/Imu.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
+#include <sstream>
 
 #include "vbi_monitor/ModalFrequencies.h"
 #include "vbi_monitor/PassageEvent.h"
 #include "vbi_monitor/core/mode_description.h"
 #include "vbi_monitor/core/scenario_loader.h"
+#include "vbi_monitor/ros/checkpoint_param.h"
 #include "vbi_monitor/ros/message_conversion.h"
 #include "vbi_monitor/ros/parameters.h"
 
@@ -20,6 +24,8 @@ namespace {
 constexpr double kGravity = 9.80665;  // standard gravity for the specific force, m/s^2
 // Simulated time starts here under /use_sim_time: ros::Time 0 means "no clock yet" in ROS.
 const ros::Time kSimTimeOrigin(1.0);
+// The restart checkpoint, under the node's private namespace.
+const char* const kCheckpointKey = "checkpoint";
 }  // namespace
 
 SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
@@ -40,6 +46,8 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   p_.wait_timeout = numberParam(pnh_, "wait_timeout", 30.0, Range::nonNegative(), "s");
   p_.max_duration = numberParam(pnh_, "max_duration", 0.0, Range::nonNegative(), "s");
   p_.frame_prefix = stringParam(pnh_, "frame_prefix", "");
+  p_.resume = boolParam(pnh_, "resume", true);
+  p_.checkpoint_period = numberParam(pnh_, "checkpoint_period", 0.5, Range{0.05, 60, true, true}, "s");
 
   sim_time_ = false;
   ros::param::get("/use_sim_time", sim_time_);
@@ -110,6 +118,45 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   ROS_INFO("vbi_simulator: scenario '%s' (%s), %d DOFs, %zu sensor(s) at %.6g Hz, dt %.6g s, %s",
            sc.name.c_str(), p_.scenario.c_str(), sim.model().numDofs(), runner_->sensors().size(),
            p_.sensor_rate, dt, sim_time_ ? "publishing /clock" : "on the wall clock");
+}
+
+double SimulatorNode::samplePeriod() const {
+  return decimation_ * runner_->simulation().integrator().dt();
+}
+
+void SimulatorNode::writeCheckpoint() {
+  auto& sim = runner_->simulation();
+  vbi::SimulatorCheckpoint c;
+  c.origin = origin_.toSec();
+  c.last_stamp = stamp(sim.time()).toSec();
+  const ros::WallTime now = ros::WallTime::now();
+  c.wall_time = now.toSec();
+  if (sim_time_) {
+    // An upper bound of how fast it runs: requested, last measured, and average so far.
+    const double elapsed = (now - run_wall0_).toSec();
+    const double run = sim.time() - run_t0_;
+    c.pace = std::max({p_.real_time_factor, rtf_achieved_, elapsed > 0.0 ? run / elapsed : 0.0});
+  } else {
+    c.pace = 1.0;
+  }
+  if (holding_) {
+    // Not yet running: the listeners still awaited are the ones to wait for again.
+    c.event_subscribers = event_listeners_;
+    c.sample_subscribers = sample_listeners_;
+  } else {
+    c.event_subscribers = static_cast<int>(event_pub_.getNumSubscribers());
+    c.sample_subscribers = 1000000;
+    for (size_t i = 0; i < imu_pubs_.size(); ++i) {
+      c.sample_subscribers = std::min<int>(c.sample_subscribers, imu_pubs_[i].getNumSubscribers());
+      c.sample_subscribers = std::min<int>(c.sample_subscribers, velocity_pubs_[i].getNumSubscribers());
+    }
+    if (imu_pubs_.empty()) c.sample_subscribers = 0;
+  }
+  c.open_passages = unreported_;  // a lost run's passages, until reported
+  for (const auto& o : passages_->openPassages()) c.open_passages.push_back(o);
+  storeCheckpoint(pnh_, kCheckpointKey, c);
+  checkpoint_wall_ = now;
+  checkpoint_dirty_ = false;
 }
 
 void SimulatorNode::publishModalFrequencies() {
@@ -211,6 +258,10 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
                  "non-finite bridge state: simulation was reset to rest");
   } else if (non_finite_samples_ > 0) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "non-finite samples withheld");
+  } else if (resumed_) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                 "resumed after a lost run: " + std::to_string(passages_lost_) +
+                     " passage(s) interrupted");
   } else if (p_.real_time_factor > 0.0 && lag_ > 0.1) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "falling behind the wall clock");
   } else if (passages_refused_ > 0) {
@@ -227,6 +278,8 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
   stat.add("samples published", samples_published_);
   stat.add("non-finite samples withheld", non_finite_samples_);
   stat.add("state resets", state_resets_);
+  stat.add("resumed after a lost run", resumed_ ? "yes" : "no");
+  stat.add("passages interrupted by a lost run", passages_lost_);
   stat.add("passages accepted", passages_accepted_);
   stat.add("passages refused", passages_refused_);
   stat.add("passages pending", passages_->pendingCount());
@@ -244,19 +297,47 @@ void SimulatorNode::publishClock(const ros::Time& t) {
 void SimulatorNode::run() {
   auto& sim = runner_->simulation();
   const double dt = sim.integrator().dt();
-  if (sim_time_) {
-    origin_ = kSimTimeOrigin;
-    publishClock(origin_);
-  } else {
-    origin_ = ros::Time::now();
+  std::string problem;
+  std::optional<vbi::SimulatorCheckpoint> lost;
+  if (p_.resume) lost = loadCheckpoint(pnh_, kCheckpointKey, problem);
+  if (!problem.empty()) ROS_WARN("vbi_simulator: ignoring a malformed checkpoint: %s", problem.c_str());
+  origin_ = sim_time_ ? kSimTimeOrigin : ros::Time::now();
+  int& event_listeners = event_listeners_;
+  int& sample_listeners = sample_listeners_;
+  event_listeners = sample_listeners = p_.min_subscribers;
+  if (lost) {
+    // A run of this node was lost (killed, crashed): continue its clock with the bridge at rest,
+    // wait for the listeners it had, and report its open passages as interrupted.
+    origin_.fromSec(lost->origin);
+    const double resume = sim_time_ ? vbi::resumeStamp(*lost, ros::WallTime::now().toSec(), samplePeriod())
+                                    : ros::Time::now().toSec();
+    sim.resetClock(std::max(0.0, resume - lost->origin));
+    event_listeners = std::max(event_listeners, lost->event_subscribers);
+    sample_listeners = std::max(sample_listeners, lost->sample_subscribers);
+    resumed_ = true;
+    ROS_WARN("vbi_simulator: resuming after a lost run (its last stamp %.4f s): the bridge is at "
+             "rest, time resumes at %.4f s, %zu open passage(s) interrupted",
+             lost->last_stamp, stamp(sim.time()).toSec(), lost->open_passages.size());
   }
+  const double run_t0 = sim.time();  // simulated s at the start of this run
+  run_t0_ = run_t0;
+  rtf_sim_mark_ = run_t0;
+  run_wall0_ = ros::WallTime::now();
+  if (lost) {
+    // Checkpoint at once: lost again while holding, the next run still resumes forward (the
+    // clock does not move while holding) and still reports these passages.
+    unreported_ = lost->open_passages;
+    writeCheckpoint();
+  }
+  if (sim_time_) publishClock(stamp(sim.time()));
   publishModalFrequencies();
   // A finite timetable can be handed over before the clock starts, so no passage races a
   // fast simulation: hold at the start until enough passages are accepted (bounded).
   const ros::WallTime hold_until = ros::WallTime::now() + ros::WallDuration(p_.wait_timeout);
   auto listeners_missing = [&]() {
-    const uint32_t n = static_cast<uint32_t>(p_.min_subscribers);
-    if (event_pub_.getNumSubscribers() < n) return true;
+    const auto ne = static_cast<uint32_t>(event_listeners);
+    const auto n = static_cast<uint32_t>(sample_listeners);
+    if (event_pub_.getNumSubscribers() < ne) return true;
     for (size_t i = 0; i < imu_pubs_.size(); ++i) {
       if (imu_pubs_[i].getNumSubscribers() < n || velocity_pubs_[i].getNumSubscribers() < n) {
         return true;
@@ -266,13 +347,29 @@ void SimulatorNode::run() {
   };
   // First the listeners (a recorder must not miss the start); passages wait in their queue.
   while (ros::ok() && listeners_missing() && ros::WallTime::now() < hold_until) {
-    if (sim_time_) publishClock(origin_);
+    if (sim_time_) publishClock(stamp(sim.time()));
     ros::WallDuration(0.02).sleep();
   }
-  if (p_.min_subscribers > 0) ros::WallDuration(0.5).sleep();  // let the last connections settle
-  while (ros::ok() && passages_accepted_ < p_.wait_for_passages &&
+  if (event_listeners > 0 || sample_listeners > 0) {
+    ros::WallDuration(0.5).sleep();  // let the last connections settle
+  }
+  if (lost) {
+    std::vector<vbi::PassageEventRecord> interrupted;
+    std::ostringstream why;
+    why << "the simulator restarted after a lost run (last stamp " << lost->last_stamp
+        << " s); the bridge is back at rest and this passage's data is incomplete";
+    for (const auto& o : lost->open_passages) {
+      interrupted.push_back({o.id, o.train_id, vbi::PassageEventType::kInterrupted, sim.time(), why.str()});
+    }
+    passages_lost_ = static_cast<long>(interrupted.size());
+    publishEvents(interrupted);
+    unreported_.clear();
+  }
+  // A resumed run does not wait for passages: the scheduler sent them to the lost run.
+  const long wait_for_passages = lost ? 0 : p_.wait_for_passages;
+  while (ros::ok() && passages_accepted_ < wait_for_passages &&
          ros::WallTime::now() < hold_until) {
-    if (sim_time_) publishClock(origin_);
+    if (sim_time_) publishClock(stamp(sim.time()));
     ros::spinOnce();
     ros::WallDuration(0.02).sleep();
   }
@@ -280,12 +377,15 @@ void SimulatorNode::run() {
     ROS_WARN("vbi_simulator: a sensor topic has no subscriber after %.1f s; starting anyway",
              p_.wait_timeout);
   }
-  if (passages_accepted_ < p_.wait_for_passages) {
+  if (passages_accepted_ < wait_for_passages) {
     ROS_WARN("vbi_simulator: %ld of %d passage(s) received within %.1f s; starting anyway",
              passages_accepted_, p_.wait_for_passages, p_.wait_timeout);
   }
   publishSamples();  // the state at t = 0
   const ros::WallTime wall0 = ros::WallTime::now();
+  run_wall0_ = wall0;
+  holding_ = false;
+  writeCheckpoint();
   rtf_wall_mark_ = wall0;
   std::vector<vbi::PassageEventRecord> events;
   while (ros::ok()) {
@@ -312,9 +412,14 @@ void SimulatorNode::run() {
     if (sim_time_) publishClock(stamp(sim.time()));
     publishEvents(events);
     publishSamples();
+    if (!events.empty()) checkpoint_dirty_ = true;
+    if (checkpoint_dirty_ ||
+        (ros::WallTime::now() - checkpoint_wall_).toSec() >= p_.checkpoint_period) {
+      writeCheckpoint();
+    }
     // Pace: stamps are acquisition times; falling behind delays publication, never drops.
     if (p_.real_time_factor > 0.0) {
-      const ros::WallTime target = wall0 + ros::WallDuration(sim.time() / p_.real_time_factor);
+      const ros::WallTime target = wall0 + ros::WallDuration((sim.time() - run_t0) / p_.real_time_factor);
       const ros::WallTime now = ros::WallTime::now();
       if (now < target) {
         (target - now).sleep();
@@ -333,6 +438,7 @@ void SimulatorNode::run() {
     updater_.update();
   }
   updater_.force_update();
+  pnh_.deleteParam(kCheckpointKey);  // a clean stop: nothing to resume
   ROS_INFO("vbi_simulator: stopped at t = %.4f s after %ld steps (dt %.6g s)", sim.time(),
            sim.stepCount(), dt);
 }

@@ -2,10 +2,16 @@
 
 #include "vbi_monitor/TrainPassage.h"
 #include "vbi_monitor/core/yaml_reader.h"
+#include "vbi_monitor/ros/checkpoint_param.h"
 #include "vbi_monitor/ros/message_conversion.h"
 #include "vbi_monitor/ros/parameters.h"
 
 namespace vbi_ros {
+
+namespace {
+// The restart checkpoint, under the node's private namespace.
+const char* const kProgressKey = "progress";
+}  // namespace
 
 TrainSchedulerNode::TrainSchedulerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh) {
@@ -53,6 +59,7 @@ TrainSchedulerNode::TrainSchedulerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   wait_for_subscribers_ = numberParam(pnh_, "wait_for_subscribers", 10.0, Range::nonNegative(), "s");
   exit_when_done_ = boolParam(pnh_, "exit_when_done", false);
   next_id_ = static_cast<std::uint32_t>(intParam(pnh_, "first_passage_id", 1, 1, 2147483647));
+  resume_ = boolParam(pnh_, "resume", true);
   pub_ = nh_.advertise<vbi_monitor::TrainPassage>("passages", 100);
   updater_.setHardwareID("vbi_train_scheduler");
   updater_.add("schedule", this, &TrainSchedulerNode::diagnose);
@@ -63,6 +70,8 @@ void TrainSchedulerNode::publish(const vbi::TimetableEntry& e, const ros::Time& 
   vbi_monitor::TrainPassage m;
   m.header.stamp = ros::Time::now();
   m.passage_id = next_id_++;
+  // Write ahead: a crash after this line loses the passage rather than publishing it twice.
+  storeProgress(pnh_, kProgressKey, {next_id_, handled_ + 1, start_.toSec()});
   m.train_id = e.train;
   m.speed = e.speed;
   m.entry_time = entry;
@@ -73,9 +82,35 @@ void TrainSchedulerNode::publish(const vbi::TimetableEntry& e, const ros::Time& 
            e.train.c_str(), e.speed, entry.toSec());
 }
 
+void TrainSchedulerNode::advanceRandom() {
+  ++random_published_;
+  if (random_count_ > 0 && random_published_ >= random_count_) {
+    next_random_.reset();
+  } else {
+    next_random_ = random_->next();
+  }
+}
+
+void TrainSchedulerNode::publishOrSkip(const vbi::TimetableEntry& e, const ros::Time& entry,
+                                       const ros::Time& now) {
+  // Only after a resume can an entry be overdue: it fell due while no scheduler ran.
+  if (resumed_ && entry < now) {
+    ++skipped_;
+    ++handled_;
+    storeProgress(pnh_, kProgressKey, {next_id_, handled_, start_.toSec()});
+    ROS_WARN("vbi_train_scheduler: skipped '%s' due at %.3f s: it fell due while the scheduler "
+             "was down (now %.3f s)", e.train.c_str(), entry.toSec(), now.toSec());
+    return;
+  }
+  publish(e, entry);
+  ++handled_;
+}
+
 void TrainSchedulerNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.summary(diagnostic_msgs::DiagnosticStatus::OK, random_ ? "random traffic" : "timetable");
   stat.add("passages published", published_);
+  stat.add("resumed after a lost run", resumed_ ? "yes" : "no");
+  stat.add("passages skipped: due while the scheduler was down", skipped_);
   stat.add("timetable entries left", static_cast<int>(timetable_.size() - next_entry_));
   stat.add("next passage id", next_id_);
 }
@@ -91,26 +126,40 @@ void TrainSchedulerNode::run() {
     ROS_WARN("vbi_train_scheduler: nobody subscribes to %s yet; publishing anyway",
              pub_.getTopic().c_str());
   }
-  const ros::Time start = ros::Time::now() + ros::Duration(start_delay_);
+  start_ = ros::Time::now() + ros::Duration(start_delay_);
+  std::string problem;
+  std::optional<vbi::SchedulerProgress> lost;
+  if (resume_) lost = loadProgress(pnh_, kProgressKey, problem);
+  if (!problem.empty()) ROS_WARN("vbi_train_scheduler: ignoring a malformed checkpoint: %s", problem.c_str());
   if (random_) next_random_ = random_->next();
+  if (lost) {
+    // A run of this node was lost: continue its schedule (same origin, same ids onwards) after
+    // the entries it already handled, so no passage is published twice.
+    resumed_ = true;
+    start_.fromSec(lost->start);
+    next_id_ = std::max(next_id_, lost->next_passage_id);
+    for (long k = 0; k < lost->entries_published; ++k) {
+      if (next_entry_ < timetable_.size()) ++next_entry_;
+      if (next_random_) advanceRandom();
+      ++handled_;
+    }
+    ROS_WARN("vbi_train_scheduler: resuming after a lost run: %ld entr%s already handled, next "
+             "passage id %u", handled_, handled_ == 1 ? "y" : "ies", next_id_);
+  }
+  const ros::Time start = start_;
   ros::Rate rate(50.0);
   while (ros::ok()) {
     const ros::Time now = ros::Time::now();
     while (next_entry_ < timetable_.size()) {
       const ros::Time entry = start + ros::Duration(timetable_[next_entry_].time);
       if ((entry - now).toSec() > lead_time_) break;  // (ros::Time cannot go negative)
-      publish(timetable_[next_entry_++], entry);
+      publishOrSkip(timetable_[next_entry_++], entry, now);
     }
     while (next_random_) {
       const ros::Time entry = start + ros::Duration(next_random_->time);
       if ((entry - now).toSec() > lead_time_) break;
-      publish(*next_random_, entry);
-      ++random_published_;
-      if (random_count_ > 0 && random_published_ >= random_count_) {
-        next_random_.reset();
-      } else {
-        next_random_ = random_->next();
-      }
+      publishOrSkip(*next_random_, entry, now);
+      advanceRandom();
     }
     updater_.update();
     const bool done = next_entry_ >= timetable_.size() && !next_random_;
@@ -119,6 +168,7 @@ void TrainSchedulerNode::run() {
     rate.sleep();
   }
   updater_.force_update();
+  pnh_.deleteParam(kProgressKey);  // a clean stop: nothing to resume
 }
 
 }  // namespace vbi_ros

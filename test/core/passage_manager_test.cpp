@@ -55,6 +55,32 @@ TEST(PassageManager, TrainEntersAndLeavesAtTheScheduledTimes) {
   EXPECT_TRUE(b.sim->vehicles().empty());
 }
 
+TEST(PassageManager, OpenPassagesListWaitingAndRunningTrainsUntilTheirFreeDecayEnds) {
+  Bridge b;
+  PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.5});
+  pm.submit(sprungMass(7, 0.2));
+  pm.submit(sprungMass(8, 5.0));
+  std::vector<PassageEventRecord> ev;
+  auto runTo = [&](double t) {
+    while (b.sim->time() < t) {
+      pm.beforeStep(ev);
+      b.sim->step();
+      pm.afterStep(ev);
+    }
+  };
+  ASSERT_EQ(pm.openPassages().size(), 2u);
+  runTo(1.5);  // 7 has left, in its free decay; 8 waits
+  auto open = pm.openPassages();
+  ASSERT_EQ(open.size(), 2u);
+  EXPECT_EQ(open[0].id, 7u);
+  EXPECT_EQ(open[1].id, 8u);
+  runTo(2.0);  // 7's free decay has ended
+  open = pm.openPassages();
+  ASSERT_EQ(open.size(), 1u);
+  EXPECT_EQ(open[0].id, 8u);
+  EXPECT_EQ(open[0].train_id, "sm");
+}
+
 TEST(PassageManager, TwoTrainsCanBeOnTheBridgeAtOnce) {
   Bridge b;
   PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.1});

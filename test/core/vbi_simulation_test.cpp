@@ -184,6 +184,31 @@ TEST(VbiSimulation, FactorOnceAndRefactorEveryStepAgreeForRailwayCar) {
   }
 }
 
+// A restarted simulator continues the old clock (resetClock): the physics must not depend on
+// the clock's value, only on time since each vehicle was put on.
+TEST(VbiSimulation, ResettingTheClockOfAnEmptyModelChangesNothingButTheTime) {
+  auto model = simplySupported(kYangWuBeam, 20);
+  const VehicleModel car = makeRailwayCar(passengerCar());
+  VbiSimulation a(model, 0, TimeIntegrator::hhtAlpha(1e-3), CouplingSolver::kFactorOnce, kG);
+  VbiSimulation b(model, 0, TimeIntegrator::hhtAlpha(1e-3), CouplingSolver::kFactorOnce, kG);
+  b.resetClock(1234.5);
+  EXPECT_DOUBLE_EQ(b.time(), 1234.5);
+  a.addVehicle(car, -1.0, kSpeed);
+  b.addVehicle(car, -1.0, kSpeed);
+  EXPECT_THROW(b.resetClock(0.0), std::logic_error);  // a vehicle's position follows the clock
+  for (int k = 0; k < 500; ++k) {
+    a.step();
+    b.step();
+  }
+  EXPECT_NEAR(b.time() - a.time(), 1234.5, 1e-9);
+  const double scale = a.displacement().cwiseAbs().maxCoeff();
+  ASSERT_GT(scale, 0.0);
+  EXPECT_LT((a.displacement() - b.displacement()).cwiseAbs().maxCoeff(), 1e-9 * scale);
+  VbiSimulation c(model, 0, TimeIntegrator::hhtAlpha(1e-3), CouplingSolver::kFactorOnce, kG);
+  EXPECT_THROW(c.resetClock(-1.0), std::invalid_argument);
+  EXPECT_THROW(c.resetClock(NAN), std::invalid_argument);
+}
+
 TEST(VbiSimulation, NewmarkAndHhtAlphaAgreeOnDisplacement) {
   // Yang & Wu's sprung mass (no inertia on the wheel: Newmark is stable here).
   const double dt = 1e-3;

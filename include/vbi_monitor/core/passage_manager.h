@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "vbi_monitor/core/restart_checkpoint.h"
 #include "vbi_monitor/core/scenario.h"
 #include "vbi_monitor/core/vbi_simulation.h"
 
@@ -57,6 +58,9 @@ class PassageManager {
   /// INTERRUPTED with `reason`.
   void interruptAll(const std::string& reason, std::vector<PassageEventRecord>& events);
 
+  /// Every passage waiting for its entry or still on the model (free decay included), in order
+  /// of entry: what a restarted simulator reports as interrupted.
+  std::vector<OpenPassage> openPassages() const;
   int pendingCount() const { return static_cast<int>(pending_.size()); }
   int activeCount() const { return static_cast<int>(active_.size()); }
   /// Trains on the rail or waiting for their free decay to end.

@@ -67,6 +67,10 @@ class VbiSimulation {
   bool removeVehicle(int id);
 
   void step();
+  /// Sets the simulated time (s), e.g. so a restarted simulator continues the clock of the run
+  /// it replaces. Only with no vehicle on the model (their positions follow the clock): throws
+  /// std::logic_error otherwise, std::invalid_argument for a non-finite or negative time.
+  void resetClock(double t);
 
   double time() const { return t_; }
   long stepCount() const { return steps_; }

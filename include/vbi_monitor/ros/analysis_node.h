@@ -7,6 +7,7 @@
 #include <sensor_msgs/Imu.h>
 
 #include <deque>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "vbi_monitor/PassageEvent.h"
 #include "vbi_monitor/core/free_decay_detector.h"
 #include "vbi_monitor/core/sample_buffer.h"
+#include "vbi_monitor/core/sequence_gap_counter.h"
 
 namespace vbi_ros {
 
@@ -47,7 +49,8 @@ class AnalysisNode {
   };
   void onVelocity(const geometry_msgs::Vector3Stamped::ConstPtr& m);
   void onImu(const sensor_msgs::Imu::ConstPtr& m);
-  void onSample(const ros::Time& stamp, double value);
+  void onSample(const std_msgs::Header& header, double value);
+  void resolved(std::uint32_t passage_id);
   void onEvent(const vbi_monitor::PassageEvent::ConstPtr& m);
   void onModal(const vbi_monitor::ModalFrequencies::ConstPtr& m);
   void analyse(const Window& w);
@@ -70,6 +73,9 @@ class AnalysisNode {
   long windows_analysed_ = 0, windows_discarded_ = 0, verdicts_failed_ = 0;
   std::string last_discard_, last_verdict_;
   double last_stamp_ = -1.0;
+  vbi::SequenceGapCounter sequence_;
+  std::set<std::uint32_t> resolved_;  ///< recent passages with a result (analysed or discarded)
+  long passages_interrupted_ = 0;
 };
 
 }  // namespace vbi_ros

@@ -34,6 +34,8 @@ struct SimulatorParameters {
   double max_duration = 0.0;         ///< s of simulated time, then exit; 0 = run until shutdown
   std::string frame_prefix;          ///< frame_id = prefix + sensor name
   double bridge_start = NAN, bridge_end = NAN;  ///< m; default: the rail line's extent
+  bool resume = true;                ///< continue a lost run from its checkpoint (~checkpoint)
+  double checkpoint_period = 0.5;    ///< s (wall) between checkpoints, and after every event
 };
 
 class SimulatorNode {
@@ -51,12 +53,15 @@ class SimulatorNode {
   void publishModalFrequencies();
   void publishClock(const ros::Time& t);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  void writeCheckpoint();
+  double samplePeriod() const;  ///< s between samples
   ros::Time stamp(double t_sim) const { return origin_ + ros::Duration(t_sim); }
 
   ros::NodeHandle nh_, pnh_;
   SimulatorParameters p_;
   bool sim_time_ = false;
-  ros::Time origin_;
+  ros::Time origin_;    ///< stamp of simulated time 0 (kept by a resumed run)
+  double run_t0_ = 0.0; ///< simulated s when this run started (> 0 after a resume)
   std::unique_ptr<vbi::ScenarioRunner> runner_;
   std::unique_ptr<vbi::PassageManager> passages_;
   int decimation_ = 1;
@@ -78,6 +83,13 @@ class SimulatorNode {
   ros::WallTime rtf_wall_mark_;
   double rtf_sim_mark_ = 0.0;
   std::string last_refusal_;
+  bool resumed_ = false;
+  long passages_lost_ = 0;
+  bool checkpoint_dirty_ = false;
+  bool holding_ = true;  ///< before the clock runs (waiting for listeners and passages)
+  int event_listeners_ = 0, sample_listeners_ = 0;  ///< subscribers awaited before running
+  std::vector<vbi::OpenPassage> unreported_;        ///< a lost run's passages not yet reported
+  ros::WallTime checkpoint_wall_, run_wall0_;
 };
 
 }  // namespace vbi_ros

@@ -22,6 +22,8 @@ class TrainSchedulerNode {
 
  private:
   void publish(const vbi::TimetableEntry& e, const ros::Time& entry);
+  void publishOrSkip(const vbi::TimetableEntry& e, const ros::Time& entry, const ros::Time& now);
+  void advanceRandom();
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_, pnh_;
@@ -40,6 +42,11 @@ class TrainSchedulerNode {
   diagnostic_updater::Updater updater_;
   long published_ = 0;
   size_t next_entry_ = 0;
+  bool resume_ = true;    ///< ~resume: continue a lost run from ~progress
+  bool resumed_ = false;
+  long handled_ = 0;      ///< entries published or skipped, counted from the first run
+  long skipped_ = 0;
+  ros::Time start_;       ///< the schedule's time origin
 };
 
 }  // namespace vbi_ros

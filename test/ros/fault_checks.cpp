@@ -1,0 +1,225 @@
+// Fault injection under roslaunch respawn (test/ros/faults.test): the simulator, the analysis
+// node and the scheduler are killed with SIGKILL in turn, and the graph must recover as
+// README "Faults and restarts" says: the simulator back at rest with its clock moving on,
+// modal frequencies latched again, the interrupted passages reported and given a (discarded)
+// result, the next passage analysed normally, and no passage id published twice.
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <geometry_msgs/Vector3Stamped.h>
+#include <gtest/gtest.h>
+#include <ros/master.h>
+#include <ros/network.h>
+#include <ros/ros.h>
+#include <signal.h>
+#include <xmlrpcpp/XmlRpcClient.h>
+
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "vbi_monitor/ModalComparison.h"
+#include "vbi_monitor/ModalFrequencies.h"
+#include "vbi_monitor/PassageEvent.h"
+#include "vbi_monitor/TrainPassage.h"
+
+namespace {
+
+using vbi_monitor::ModalComparison;
+using vbi_monitor::PassageEvent;
+
+// The process id of a node, from its own XML-RPC slave API (getPid).
+int nodePid(const std::string& node) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  args[1] = node;
+  if (!ros::master::execute("lookupNode", args, result, payload, false)) return -1;
+  std::string host;
+  uint32_t port = 0;
+  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return -1;
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue a, r;
+  a[0] = ros::this_node::getName();
+  if (!client.execute("getPid", a, r) || r.getType() != XmlRpc::XmlRpcValue::TypeArray ||
+      r.size() < 3 || static_cast<int>(r[0]) != 1) {
+    return -1;
+  }
+  return static_cast<int>(r[2]);
+}
+
+// Everything the graph says, as it says it.
+struct Observer {
+  std::vector<PassageEvent> events;
+  std::vector<vbi_monitor::TrainPassage> passages;
+  std::vector<ModalComparison> results;
+  int modal_messages = 0;
+  double last_sample = -1.0;
+  long samples = 0, stamps_backwards = 0;
+  std::map<std::string, std::map<std::string, std::string>> diagnostics;  // status -> key -> value
+  ros::Subscriber s1, s2, s3, s4, s5, s6;
+
+  Observer() {
+    ros::NodeHandle nh;
+    s1 = nh.subscribe<PassageEvent>("/bridge/passage_events", 1000,
+                                    [this](const PassageEvent::ConstPtr& m) { events.push_back(*m); });
+    s2 = nh.subscribe<vbi_monitor::TrainPassage>(
+        "/bridge/passages", 1000,
+        [this](const vbi_monitor::TrainPassage::ConstPtr& m) { passages.push_back(*m); });
+    s3 = nh.subscribe<ModalComparison>("/bridge/analysis/modal_comparison", 1000,
+                                       [this](const ModalComparison::ConstPtr& m) { results.push_back(*m); });
+    s4 = nh.subscribe<vbi_monitor::ModalFrequencies>(
+        "/bridge/modal_frequencies", 10,
+        [this](const vbi_monitor::ModalFrequencies::ConstPtr&) { ++modal_messages; });
+    s5 = nh.subscribe<geometry_msgs::Vector3Stamped>(
+        "/bridge/sensors/midspan/velocity", 100000,
+        [this](const geometry_msgs::Vector3Stamped::ConstPtr& m) {
+          const double t = m->header.stamp.toSec();
+          if (t <= last_sample) ++stamps_backwards;
+          last_sample = t;
+          ++samples;
+        });
+    s6 = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+        "/diagnostics", 100, [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& a) {
+          for (const auto& s : a->status) {
+            for (const auto& kv : s.values) diagnostics[s.name][kv.key] = kv.value;
+          }
+        });
+  }
+
+  // Spins until pred() holds or the wall timeout passes.
+  bool until(const std::function<bool()>& pred, double wall_timeout) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_timeout);
+    while (ros::ok() && !pred()) {
+      if (ros::WallTime::now() > end) return false;
+      ros::spinOnce();
+      ros::WallDuration(0.005).sleep();
+    }
+    return pred();
+  }
+  const PassageEvent* event(std::uint32_t id, uint8_t type) const {
+    for (const auto& e : events) {
+      if (e.passage_id == id && e.event == type) return &e;
+    }
+    return nullptr;
+  }
+  // First passage at or after `min_id` that had `type`.
+  std::uint32_t firstWith(uint8_t type, std::uint32_t min_id) const {
+    for (const auto& e : events) {
+      if (e.event == type && e.passage_id >= min_id) return e.passage_id;
+    }
+    return 0;
+  }
+  const ModalComparison* result(std::uint32_t id, bool discarded) const {
+    for (const auto& r : results) {
+      if (r.passage_id == id && r.discarded == discarded) return &r;
+    }
+    return nullptr;
+  }
+  std::string diagnostic(const std::string& status_part, const std::string& key) const {
+    for (const auto& [name, values] : diagnostics) {
+      if (name.find(status_part) == std::string::npos) continue;
+      const auto it = values.find(key);
+      if (it != values.end()) return it->second;
+    }
+    return "";
+  }
+};
+
+bool kill9(const std::string& node) {
+  const int pid = nodePid(node);
+  if (pid <= 0) return false;
+  return ::kill(pid, SIGKILL) == 0;
+}
+
+TEST(Faults, KilledNodesComeBackAndNothingIsDoubledOrSilentlyLost) {
+  Observer o;
+  const double T = 60.0;  // s (wall) for each stage
+  ASSERT_TRUE(o.until([&] { return o.modal_messages >= 1; }, T)) << "no modal frequencies";
+
+  // 1. The simulator killed mid-passage (its train on the bridge).
+  std::uint32_t p1 = 0;
+  ASSERT_TRUE(o.until([&] { return (p1 = o.firstWith(PassageEvent::ENTERED, 1)) != 0; }, T));
+  const int sim_pid = nodePid("/bridge/simulator");
+  ASSERT_GT(sim_pid, 0);
+  ASSERT_TRUE(kill9("/bridge/simulator"));
+  const double killed_at = o.last_sample;
+  ASSERT_TRUE(o.until([&] { return o.event(p1, PassageEvent::INTERRUPTED) != nullptr; }, T))
+      << "passage " << p1 << " was never reported as interrupted";
+  EXPECT_NE(o.event(p1, PassageEvent::INTERRUPTED)->detail.find("restarted"), std::string::npos);
+  EXPECT_NE(nodePid("/bridge/simulator"), sim_pid);
+  // Back with its modal frequencies latched again, and its clock moving on from the old one.
+  EXPECT_TRUE(o.until([&] { return o.modal_messages >= 2; }, T)) << "modal frequencies not re-latched";
+  EXPECT_TRUE(o.until([&] { return o.last_sample > killed_at + 1.0; }, T));
+  EXPECT_GT(o.event(p1, PassageEvent::INTERRUPTED)->header.stamp.toSec(), killed_at);
+  // The passage gets a result saying why it was not analysed.
+  ASSERT_TRUE(o.until([&] { return o.result(p1, true) != nullptr; }, T)) << "no result for " << p1;
+  EXPECT_NE(o.result(p1, true)->verdict.find("interrupted"), std::string::npos);
+  // The next passage is analysed normally.
+  std::uint32_t p_ok = 0;
+  ASSERT_TRUE(o.until(
+      [&] {
+        for (const auto& r : o.results) {
+          if (r.passage_id > p1 && !r.discarded) return (p_ok = r.passage_id) != 0;
+        }
+        return false;
+      },
+      T))
+      << "no passage analysed after the restart";
+  EXPECT_TRUE(o.result(p_ok, false)->within_tolerance) << o.result(p_ok, false)->verdict;
+
+  // 2. The simulator killed in a free decay: the analysis window then pending is discarded.
+  std::uint32_t p2 = 0;
+  ASSERT_TRUE(o.until([&] { return (p2 = o.firstWith(PassageEvent::LEFT, p_ok + 1)) != 0; }, T));
+  const double left = o.event(p2, PassageEvent::LEFT)->header.stamp.toSec();
+  ASSERT_TRUE(o.until([&] { return o.last_sample > left + 3.0; }, T));  // inside the window
+  ASSERT_TRUE(kill9("/bridge/simulator"));
+  ASSERT_TRUE(o.until([&] { return o.result(p2, true) != nullptr; }, T))
+      << "the window of passage " << p2 << " was not discarded";
+  EXPECT_NE(o.result(p2, true)->verdict.find("passage interrupted"), std::string::npos)
+      << o.result(p2, true)->verdict;
+  EXPECT_EQ(o.result(p2, false), nullptr) << "a broken window was analysed";
+  EXPECT_TRUE(o.until([&] { return o.diagnostic("simulator", "resumed after a lost run") == "yes"; }, T));
+
+  // 3. The analysis node killed: the restarted one analyses a later window.
+  std::uint32_t p3 = 0;
+  ASSERT_TRUE(o.until([&] { return (p3 = o.firstWith(PassageEvent::ENTERED, p2 + 1)) != 0; }, T));
+  ASSERT_TRUE(kill9("/bridge/analysis"));
+  ASSERT_TRUE(o.until(
+      [&] {
+        for (const auto& r : o.results) {
+          if (r.passage_id >= p3 && !r.discarded) return true;
+        }
+        return false;
+      },
+      T))
+      << "the restarted analysis node analysed nothing";
+
+  // 4. The scheduler killed just after publishing a passage: it resumes, ids never repeat.
+  const size_t published = o.passages.size();
+  ASSERT_TRUE(o.until([&] { return o.passages.size() > published; }, T));
+  ASSERT_TRUE(kill9("/bridge/scheduler"));
+  const size_t before = o.passages.size();
+  ASSERT_TRUE(o.until([&] { return o.passages.size() >= before + 2; }, T))
+      << "the restarted scheduler published no passage";
+  std::set<std::uint32_t> ids;
+  for (const auto& p : o.passages) {
+    EXPECT_TRUE(ids.insert(p.passage_id).second) << "passage id " << p.passage_id << " published twice";
+  }
+  for (size_t i = 1; i < o.passages.size(); ++i) {
+    EXPECT_GT(o.passages[i].entry_time, o.passages[i - 1].entry_time) << "a timetable entry repeated";
+  }
+  EXPECT_TRUE(o.until([&] { return o.diagnostic("scheduler", "resumed after a lost run") == "yes"; }, T));
+
+  // Throughout: stamps never went back, whatever restarted.
+  EXPECT_EQ(o.stamps_backwards, 0);
+  EXPECT_GT(o.samples, 1000);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "vbi_fault_checks");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
