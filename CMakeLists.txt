@@ -32,7 +32,7 @@ endif()
 if(NOT VBI_CORE_ONLY)
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs sensor_msgs geometry_msgs rosgraph_msgs diagnostic_msgs diagnostic_updater
-  message_generation)
+  rosbag topic_tools message_generation)
 
 add_message_files(FILES
   VehicleDescription.msg
@@ -49,7 +49,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vbi_monitor_core vbi_monitor_ros
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs rosgraph_msgs diagnostic_msgs
-                 diagnostic_updater message_runtime
+                 diagnostic_updater rosbag topic_tools message_runtime
 )
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -109,15 +109,19 @@ add_library(vbi_monitor_ros
   src/ros/simulator_node.cpp
   src/ros/train_scheduler_node.cpp
   src/ros/analysis_node.cpp
+  src/ros/bag_recorder_node.cpp
 )
 target_include_directories(vbi_monitor_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(vbi_monitor_ros PUBLIC vbi_monitor_core ${catkin_LIBRARIES})
 add_dependencies(vbi_monitor_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_options(vbi_monitor_ros PRIVATE -Wall -Wextra)
 
-foreach(node vbi_simulator vbi_train_scheduler vbi_analysis)
-  add_executable(${node} src/nodes/${node}_node.cpp)
-  target_link_libraries(${node} vbi_monitor_ros)
+foreach(node vbi_simulator vbi_train_scheduler vbi_analysis vbi_recorder)
+  # loopback_only.cpp: bind() that keeps the node's servers on 127.0.0.1 when ROS_HOSTNAME is
+  # localhost; exported so that the shared libraries' calls reach it.
+  add_executable(${node} src/nodes/${node}_node.cpp src/nodes/loopback_only.cpp)
+  target_link_libraries(${node} vbi_monitor_ros ${CMAKE_DL_LIBS})
+  target_link_options(${node} PRIVATE -Wl,--export-dynamic-symbol=bind)
   target_compile_options(${node} PRIVATE -Wall -Wextra)
 endforeach()
 endif()
@@ -131,7 +135,7 @@ target_compile_options(vbi_simulate PRIVATE -Wall -Wextra)
 
 if(NOT VBI_CORE_ONLY)
 install(TARGETS vbi_monitor_core vbi_monitor_ros vbi_simulate vbi_simulator vbi_train_scheduler
-                vbi_analysis
+                vbi_analysis vbi_recorder
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -179,7 +183,7 @@ if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
   target_link_libraries(vbi_rostest_faults ${catkin_LIBRARIES})
   add_dependencies(vbi_rostest_faults ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(tests vbi_rostest_checks vbi_rostest_faults vbi_simulator vbi_train_scheduler
-                   vbi_analysis)
+                   vbi_analysis vbi_recorder)
   foreach(t end_to_end bag_replay sensor_rate cli_equivalence bad_input case_study)
     add_rostest(test/ros/${t}.test DEPENDENCIES vbi_rostest_checks)
   endforeach()
@@ -195,6 +199,13 @@ if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
   add_test(NAME plot_results_smoke
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/plot_results_test.sh ${CMAKE_BINARY_DIR}
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  # A short soak: random traffic through monitoring.launch into vbi_recorder, then the bag audit
+  # (every sample, no sequence gap, every passage with a result). The hour-long one:
+  # bash scripts/soak.sh (README "Soak and load").
+  add_test(NAME soak_smoke COMMAND env VBI_SOAK_SECONDS=150 VBI_SOAK_PORT=11432
+    VBI_SOAK_OUT=${CMAKE_BINARY_DIR}/soak_smoke bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/soak.sh
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(soak_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
   # The simulator is reachable with rosrun from the devel space.
   add_test(NAME vbi_simulate_rosrun COMMAND bash -c
     "source '${CATKIN_DEVEL_PREFIX}/setup.bash' && rosrun vbi_monitor vbi_simulate --help < /dev/null | grep -q '^usage: vbi_simulate'")

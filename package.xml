@@ -22,7 +22,8 @@
   <depend>rosgraph_msgs</depend>
   <depend>diagnostic_msgs</depend>
   <depend>diagnostic_updater</depend>
-  <exec_depend>rosbag</exec_depend>
+  <depend>rosbag</depend>
+  <depend>topic_tools</depend>
   <exec_depend>roslaunch</exec_depend>
   <test_depend>rostest</test_depend>
 

@@ -5,6 +5,13 @@
   <arg name="scenario" default="$(find vbi_monitor)/config/scenarios/paper_sprung_mass.yaml"/>
   <arg name="timetable" default="$(find vbi_monitor)/config/timetables/paper_sprung_mass.yaml"/>
   <arg name="train_library" default="$(find vbi_monitor)/config/trains"/>
+  <arg name="random" default="false" doc="random traffic (Poisson arrivals) instead of the timetable"/>
+  <arg name="random_trains" default="paper_sprung_mass" doc="comma-separated train names for random traffic"/>
+  <arg name="random_rate_per_hour" default="12" doc="1/h, mean arrival rate of random traffic"/>
+  <arg name="random_min_headway" default="30" doc="s between entries of random traffic"/>
+  <arg name="random_speed_min" default="20" doc="m/s"/>
+  <arg name="random_speed_max" default="30" doc="m/s"/>
+  <arg name="random_seed" default="1"/>
   <arg name="use_sim_time" default="true" doc="the simulator publishes /clock and may run faster"/>
   <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0 = as fast as possible (sim time only)"/>
   <arg name="sensor_rate" default="100" doc="Hz; must divide 1/dt of the scenario"/>
@@ -20,6 +27,7 @@
   <arg name="approach_distance" default="1.0" doc="m before the bridge where trains are put on the track"/>
   <arg name="lead_time" default="5" doc="s: the scheduler publishes each passage this early"/>
   <arg name="exit_after" default="0" doc="analysis exits (and ends the launch) after N windows; 0 never"/>
+  <arg name="max_duration" default="0" doc="s of simulated time, then the simulator exits (and ends the launch unless respawn); 0 never"/>
   <arg name="record" default="false"/>
   <arg name="bag" default="vbi_monitor.bag" doc="bag path (relative: in ROS_HOME)"/>
   <arg name="machine" default="" doc="roslaunch machine to run the three nodes on (fleet.launch); empty: this one"/>
@@ -42,6 +50,7 @@
       <param name="free_decay" value="$(arg free_decay)"/>
       <param name="approach_distance" value="$(arg approach_distance)"/>
       <param name="wait_for_passages" value="$(arg wait_for_passages)"/>
+      <param name="max_duration" value="$(arg max_duration)"/>
       <!-- with a recorder, hold the clock until it listens: the bag holds every sample -->
       <param name="min_subscribers" value="$(eval 1 if arg('record') else 0)"/>
       <param name="noise/acceleration_std" value="$(arg acceleration_noise)"/>
@@ -50,7 +59,13 @@
     </node>
     <node pkg="vbi_monitor" type="vbi_train_scheduler" name="scheduler" output="screen"
           respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)" machine="$(arg machine)">
-      <param name="timetable" value="$(arg timetable)"/>
+      <param unless="$(arg random)" name="timetable" value="$(arg timetable)"/>
+      <rosparam if="$(arg random)" param="random/trains" subst_value="true">[$(arg random_trains)]</rosparam>
+      <param if="$(arg random)" name="random/rate_per_hour" value="$(arg random_rate_per_hour)"/>
+      <param if="$(arg random)" name="random/min_headway" value="$(arg random_min_headway)"/>
+      <param if="$(arg random)" name="random/speed_min" value="$(arg random_speed_min)"/>
+      <param if="$(arg random)" name="random/speed_max" value="$(arg random_speed_max)"/>
+      <param if="$(arg random)" name="random/seed" value="$(arg random_seed)"/>
       <param name="train_library" value="$(arg train_library)"/>
       <param name="lead_time" value="$(arg lead_time)"/>
     </node>
@@ -68,6 +83,9 @@
     </node>
   </group>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record_$(arg ns)" output="screen"
-        args="-O $(arg bag) -e '/$(arg ns)/(sensors/.*|passages|passage_events|modal_frequencies|analysis/.*)' /diagnostics"/>
+  <!-- vbi_recorder rather than rosbag record: a deep queue, and every lost message counted -->
+  <node if="$(arg record)" pkg="vbi_monitor" type="vbi_recorder" name="record_$(arg ns)" output="screen">
+    <param name="bag" value="$(arg bag)"/>
+    <param name="regex" value="/$(arg ns)/(sensors/.*|passages|passage_events|modal_frequencies|analysis/.*)|/diagnostics"/>
+  </node>
 </launch>

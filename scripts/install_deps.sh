@@ -13,7 +13,7 @@ PACKAGES=(
   # ROS 1 (Debian's own packages)
   catkin ros-message-generation ros-message-runtime
   libroscpp-dev libstd-msgs-dev ros-std-msgs libsensor-msgs-dev libgeometry-msgs-dev
-  libros-rosgraph-msgs-dev librosbag-dev librostest-dev
+  libros-rosgraph-msgs-dev librosbag-dev libtopic-tools-dev librostest-dev
   libdiagnostic-updater-dev ros-diagnostic-msgs
   python3-roslaunch rosout python3-rosbag python3-rostest
   python3-rostopic rosbash python3-rosnode python3-sensor-msgs

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace vbi {
@@ -43,8 +44,9 @@ PassageEventRecord PassageManager::submit(const PassageRequest& r) {
     }
     const double late = sim_.time() - insertTime(r);
     if (why.str().empty() && sim_.time() > r.entry_time) {
-      why << "arrived " << late << " s too late: its entry time " << r.entry_time
-          << " s has passed (simulated time " << sim_.time() << " s)";
+      why << std::fixed << std::setprecision(3) << "arrived " << late
+          << " s too late: its entry time " << r.entry_time + report_offset_
+          << " s has passed (now " << sim_.time() + report_offset_ << " s)";
     }
   }
   if (!why.str().empty()) {
@@ -59,8 +61,8 @@ PassageEventRecord PassageManager::submit(const PassageRequest& r) {
                    });
   ev.type = PassageEventType::kScheduled;
   std::ostringstream d;
-  d << r.vehicles.size() << " vehicle(s) at " << r.speed << " m/s, entry at " << r.entry_time
-    << " s";
+  d << r.vehicles.size() << " vehicle(s) at " << r.speed << " m/s, entry at " << std::fixed
+    << std::setprecision(3) << r.entry_time + report_offset_ << " s";
   ev.detail = d.str();
   return ev;
 }

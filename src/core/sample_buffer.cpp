@@ -7,12 +7,16 @@
 
 namespace vbi {
 
-SampleBuffer::SampleBuffer(double keep) : keep_(keep) {}
+SampleBuffer::SampleBuffer(double keep, double max_abs_value) : keep_(keep), max_abs_(max_abs_value) {}
 
 SampleBuffer::PushResult SampleBuffer::push(double t, double v) {
   if (!std::isfinite(t) || !std::isfinite(v)) {
     ++stats_.rejected_non_finite;
     return PushResult::kNonFinite;
+  }
+  if (std::abs(v) > max_abs_) {
+    ++stats_.rejected_out_of_range;
+    return PushResult::kOutOfRange;
   }
   if (!t_.empty() && t < t_.back()) {
     ++stats_.rejected_backwards;

@@ -36,7 +36,9 @@ AnalysisNode::AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   p_.exit_after = intParam(pnh_, "exit_after", 0, 0, 1000000);
   p_.detect_free_decay = boolParam(pnh_, "detect_free_decay", true);
   p_.detector_trigger = numberParam(pnh_, "detector_trigger", p_.detector_trigger, Range::positive());
-  buffer_ = vbi::SampleBuffer(p_.buffer);
+  p_.max_abs_value = numberParam(pnh_, "max_abs_value", p_.max_abs_value, Range::positive(),
+                                 "signal units");
+  buffer_ = vbi::SampleBuffer(p_.buffer, p_.max_abs_value);
   vbi::FreeDecayDetectorOptions d;
   d.trigger_rms = p_.detector_trigger;
   detector_ = vbi::FreeDecayDetector(d);
@@ -78,6 +80,7 @@ void AnalysisNode::onSample(const std_msgs::Header& header, double value) {
   const auto r = buffer_.push(t, value);
   if (r != vbi::SampleBuffer::PushResult::kAccepted) {
     const char* what = r == vbi::SampleBuffer::PushResult::kNonFinite ? "non-finite value"
+                       : r == vbi::SampleBuffer::PushResult::kOutOfRange ? "value beyond ~max_abs_value"
                        : r == vbi::SampleBuffer::PushResult::kBackwards ? "stamp going backwards"
                                                                        : "duplicate stamp";
     ROS_WARN_THROTTLE(5.0, "vbi_analysis: rejected sample at %.6f s (%s); counted on diagnostics",
@@ -299,7 +302,8 @@ void AnalysisNode::analyse(const Window& w) {
 
 void AnalysisNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   const auto& s = buffer_.stats();
-  const long rejected = s.rejected_non_finite + s.rejected_backwards + s.rejected_duplicate;
+  const long rejected = s.rejected_non_finite + s.rejected_backwards + s.rejected_duplicate +
+                        s.rejected_out_of_range;
   if (rejected > 0 || windows_discarded_ > 0 || sequence_.missing() > 0) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
                  "samples rejected or missing, or windows discarded" +
@@ -311,6 +315,7 @@ void AnalysisNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   }
   stat.add("samples accepted", s.accepted);
   stat.add("samples rejected: non-finite", s.rejected_non_finite);
+  stat.add("samples rejected: beyond max_abs_value", s.rejected_out_of_range);
   stat.add("samples rejected: stamp backwards", s.rejected_backwards);
   stat.add("samples rejected: duplicate stamp", s.rejected_duplicate);
   stat.add("samples dropped: older than the buffer", s.dropped_old);

@@ -319,6 +319,7 @@ void SimulatorNode::run() {
              "rest, time resumes at %.4f s, %zu open passage(s) interrupted",
              lost->last_stamp, stamp(sim.time()).toSec(), lost->open_passages.size());
   }
+  passages_->setReportOffset(origin_.toSec());
   const double run_t0 = sim.time();  // simulated s at the start of this run
   run_t0_ = run_t0;
   rtf_sim_mark_ = run_t0;
@@ -439,6 +440,11 @@ void SimulatorNode::run() {
   }
   updater_.force_update();
   pnh_.deleteParam(kCheckpointKey);  // a clean stop: nothing to resume
+  if (ros::ok()) {
+    // Stopped by ~max_duration: stay a moment so the messages still in the publishers' queues
+    // reach the subscribers (a process that exits at once loses them).
+    ros::WallDuration(1.0).sleep();
+  }
   ROS_INFO("vbi_simulator: stopped at t = %.4f s after %ld steps (dt %.6g s)", sim.time(),
            sim.stepCount(), dt);
 }

@@ -23,10 +23,21 @@ TrainSchedulerNode::TrainSchedulerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     throw std::runtime_error(std::string("train library: ") + e.what());
   }
   const std::string timetable = existingFileParam(pnh_, "timetable", "", false);
-  const bool random = boolParam(pnh_, "random", false);
+  // Random traffic is asked for by giving its settings: ~random/trains and the others.
+  const bool random = pnh_.hasParam("random");
+  if (random) {
+    XmlRpc::XmlRpcValue r;
+    pnh_.getParam("random", r);
+    if (r.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
+      throw std::runtime_error("parameter " + paramName(pnh_, "random") +
+                               " must be a dictionary (trains, rate_per_hour, speed_min, "
+                               "speed_max, min_headway, seed, count)");
+    }
+  }
   if (timetable.empty() == !random) {
     throw std::runtime_error("give exactly one of " + paramName(pnh_, "timetable") +
-                             " (a file) or " + paramName(pnh_, "random") + ": true");
+                             " (a file) or " + paramName(pnh_, "random") +
+                             " (random traffic: at least random/trains)");
   }
   if (!timetable.empty()) {
     try {

@@ -22,6 +22,16 @@ TEST(SampleBuffer, BadSamplesAreRejectedAndCounted) {
   EXPECT_EQ(b.stats().rejected_duplicate, 1);
 }
 
+TEST(SampleBuffer, ImplausiblyLargeValuesAreRejectedAndCounted) {
+  SampleBuffer b(120.0, 1e3);
+  EXPECT_EQ(b.push(0.00, 999.0), SampleBuffer::PushResult::kAccepted);
+  EXPECT_EQ(b.push(0.01, -1e300), SampleBuffer::PushResult::kOutOfRange);
+  EXPECT_EQ(b.push(0.02, 1000.5), SampleBuffer::PushResult::kOutOfRange);
+  EXPECT_EQ(b.push(0.03, -1000.0), SampleBuffer::PushResult::kAccepted);  // the limit itself is kept
+  EXPECT_EQ(b.stats().rejected_out_of_range, 2);
+  EXPECT_EQ(b.stats().accepted, 2);
+}
+
 TEST(SampleBuffer, ShortGapsAreBridgedLongOnesRefuseTheWindow) {
   SampleBuffer b;
   for (int i = 0; i <= 1000; ++i) {

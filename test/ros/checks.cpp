@@ -216,28 +216,44 @@ TEST(BadInput, UnacceptablePassagesAreRefusedAndTheSimulationGoesOn) {
     ros::WallDuration(0.05).sleep();
   }
   ASSERT_GT(pub.getNumSubscribers(), 0u);
-  auto passage = [&](std::uint32_t id, double speed, const std::string& type) {
+  auto passage = [&](std::uint32_t id, double speed, const std::string& type, int vehicles = 1,
+                     double entry_in = 5.0) {
     vbi_monitor::TrainPassage p;
     p.passage_id = id;
     p.train_id = "probe";
     p.speed = speed;
-    p.entry_time = ros::Time::now() + ros::Duration(5.0);
+    p.entry_time = ros::Time::now() + ros::Duration(entry_in);
     vbi_monitor::VehicleDescription v;
     v.type = type;
     v.mass = 1000.0;
-    p.vehicles.push_back(v);
+    for (int k = 0; k < vehicles; ++k) p.vehicles.push_back(v);
     pub.publish(p);
   };
   passage(1, -10.0, "moving_mass");
   passage(2, std::nan(""), "moving_mass");
   passage(3, 20.0, "hovercraft");
   passage(4, 20.0, "moving_mass");  // a good one, after the bad ones
+  passage(5, 1e300, "moving_mass");  // huge
+  passage(6, 20.0, "moving_mass", 0);  // empty vehicle array
+  passage(7, 20.0, "moving_mass");  // another good one
+  // id 4 again: a duplicate
+  passage(4, 20.0, "moving_mass");
+  // ros::Time cannot be negative: "past" is ros::Time(1) on the wall clock.
+  vbi_monitor::TrainPassage late;
+  late.passage_id = 8;
+  late.speed = 20.0;
+  late.entry_time = ros::Time(1.0);
+  late.vehicles.resize(1);
+  late.vehicles[0].type = "moving_mass";
+  late.vehicles[0].mass = 1000.0;
+  pub.publish(late);
+  const size_t n_sent = 9;
   const ros::WallTime wait = ros::WallTime::now() + ros::WallDuration(10.0);
-  while (ros::ok() && events.size() < 4 && ros::WallTime::now() < wait) {
+  while (ros::ok() && events.size() < n_sent && ros::WallTime::now() < wait) {
     ros::spinOnce();
     ros::WallDuration(0.02).sleep();
   }
-  ASSERT_EQ(events.size(), 4u);
+  ASSERT_EQ(events.size(), n_sent);
   using E = vbi_monitor::PassageEvent;
   EXPECT_EQ(events[0].event, E::REFUSED);
   EXPECT_NE(events[0].detail.find("speed -10 m/s out of range"), std::string::npos) << events[0].detail;
@@ -246,6 +262,15 @@ TEST(BadInput, UnacceptablePassagesAreRefusedAndTheSimulationGoesOn) {
   EXPECT_EQ(events[2].event, E::REFUSED);
   EXPECT_NE(events[2].detail.find("'hovercraft'"), std::string::npos) << events[2].detail;
   EXPECT_EQ(events[3].event, E::SCHEDULED) << events[3].detail;
+  EXPECT_EQ(events[4].event, E::REFUSED);
+  EXPECT_NE(events[4].detail.find("speed 1e+300 m/s out of range"), std::string::npos) << events[4].detail;
+  EXPECT_EQ(events[5].event, E::REFUSED);
+  EXPECT_NE(events[5].detail.find("no vehicles"), std::string::npos) << events[5].detail;
+  EXPECT_EQ(events[6].event, E::SCHEDULED) << events[6].detail;
+  EXPECT_EQ(events[7].event, E::REFUSED);
+  EXPECT_NE(events[7].detail.find("passage id 4 was already received"), std::string::npos) << events[7].detail;
+  EXPECT_EQ(events[8].event, E::REFUSED);
+  EXPECT_NE(events[8].detail.find("too late"), std::string::npos) << events[8].detail;
   const int before = samples;
   ros::WallDuration(0.5).sleep();
   ros::spinOnce();
@@ -266,8 +291,8 @@ TEST(BadInput, UnacceptablePassagesAreRefusedAndTheSimulationGoesOn) {
     ros::spinOnce();
     ros::WallDuration(0.05).sleep();
   }
-  EXPECT_EQ(values["passages refused"], "3");
-  EXPECT_EQ(values["passages accepted"], "1");
+  EXPECT_EQ(values["passages refused"], "7");
+  EXPECT_EQ(values["passages accepted"], "2");
   EXPECT_EQ(level, diagnostic_msgs::DiagnosticStatus::WARN);  // refusals are a warning
   EXPECT_GT(std::stod(values.count("real-time factor achieved") ? values["real-time factor achieved"] : "0"), 0.5);
   EXPECT_TRUE(values.count("step time mean (us)"));
@@ -306,8 +331,10 @@ TEST(BadInput, NanSamplesAreCountedAndTheNextWindowIsStillAnalysed) {
   modal.publish(mf);
   ros::WallDuration(0.3).sleep();
   const double fs = 100.0, f = 3.0, zeta = 0.01;
-  int nan_sent = 0;
-  for (int passage = 1; passage <= 2; ++passage) {
+  int nan_sent = 0, backwards_sent = 0, duplicates_sent = 0;
+  // Passage 1: NaN and Inf samples, stamps going back and repeated (rejected and counted);
+  // passage 2: clean; passage 3: one huge value (1e300) in its window.
+  for (int passage = 1; passage <= 3; ++passage) {
     const double t_left = 10.0 * passage;
     vbi_monitor::PassageEvent ev;
     ev.header.stamp = ros::Time(t_left);
@@ -322,10 +349,19 @@ TEST(BadInput, NanSamplesAreCountedAndTheNextWindowIsStillAnalysed) {
       const double tau = t - t_left;
       m.vector.z = std::exp(-zeta * 2 * M_PI * f * tau) * std::sin(2 * M_PI * f * tau);
       if (passage == 1 && i % 97 == 13) {
-        m.vector.z = std::nan("");  // bad samples in the first window
+        m.vector.z = (i % 2) ? std::nan("") : INFINITY;  // bad samples in the first window
         ++nan_sent;
       }
+      if (passage == 3 && i == 300) m.vector.z = 1e300;
       vel.publish(m);
+      if (passage == 1 && i % 151 == 7) {
+        geometry_msgs::Vector3Stamped back = m;  // an older stamp after a newer one
+        back.header.stamp = ros::Time(t - 0.5);
+        vel.publish(back);
+        ++backwards_sent;
+        vel.publish(m);  // the same stamp again
+        ++duplicates_sent;
+      }
       if (i % 50 == 0) ros::WallDuration(0.01).sleep();
     }
     const ros::WallTime wait = ros::WallTime::now() + ros::WallDuration(10.0);
@@ -334,19 +370,45 @@ TEST(BadInput, NanSamplesAreCountedAndTheNextWindowIsStillAnalysed) {
       ros::WallDuration(0.02).sleep();
     }
   }
-  ASSERT_EQ(results.size(), 2u);
-  for (const auto& r : results) {
+  ASSERT_EQ(results.size(), 3u);
+  for (int k = 0; k < 2; ++k) {
+    const auto& r = results[k];
+    EXPECT_FALSE(r.discarded) << r.verdict;
     ASSERT_FALSE(r.identified_frequencies.empty());
     EXPECT_NEAR(r.identified_frequencies[0], 3.0, 0.01) << r.verdict;
     EXPECT_TRUE(r.within_tolerance) << r.verdict;
   }
   EXPECT_EQ(results[1].passage_id, 2u);
+  // The huge value is rejected as implausible (~max_abs_value), its one-sample gap bridged,
+  // and the window analysed as if it had not come.
+  const auto& huge = results[2];
+  EXPECT_EQ(huge.passage_id, 3u);
+  EXPECT_FALSE(huge.discarded) << huge.verdict;
+  ASSERT_FALSE(huge.identified_frequencies.empty()) << huge.verdict;
+  EXPECT_NEAR(huge.identified_frequencies[0], 3.0, 0.01) << huge.verdict;
+  EXPECT_TRUE(huge.within_tolerance) << huge.verdict;
+  long backwards_reported = -1, duplicates_reported = -1, huge_reported = -1;
+  ros::Subscriber diag2 = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& a) {
+        for (const auto& s : a->status) {
+          if (s.name.find("probe/analysis") == std::string::npos) continue;
+          for (const auto& kv : s.values) {
+            if (kv.key == "samples rejected: stamp backwards") backwards_reported = std::stol(kv.value);
+            if (kv.key == "samples rejected: duplicate stamp") duplicates_reported = std::stol(kv.value);
+            if (kv.key == "samples rejected: beyond max_abs_value") huge_reported = std::stol(kv.value);
+          }
+        }
+      });
   const ros::WallTime wait = ros::WallTime::now() + ros::WallDuration(5.0);
-  while (ros::ok() && nan_reported < nan_sent && ros::WallTime::now() < wait) {
+  while (ros::ok() && (nan_reported < nan_sent || backwards_reported < backwards_sent) &&
+         ros::WallTime::now() < wait) {
     ros::spinOnce();
     ros::WallDuration(0.05).sleep();
   }
   EXPECT_EQ(nan_reported, nan_sent);
+  EXPECT_EQ(backwards_reported, backwards_sent);
+  EXPECT_EQ(duplicates_reported, duplicates_sent);
+  EXPECT_EQ(huge_reported, 1);
 }
 
 }  // namespace

@@ -12,7 +12,13 @@
 #include <signal.h>
 #include <xmlrpcpp/XmlRpcClient.h>
 
+#include <dirent.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <cstdlib>
 #include <functional>
+#include <sstream>
 #include <map>
 #include <set>
 #include <string>
@@ -124,6 +130,54 @@ struct Observer {
     return "";
   }
 };
+
+// Local addresses (hex, as in /proc/net/tcp*) of the sockets a process listens on.
+std::vector<std::string> listeningAddresses(int pid) {
+  std::set<std::string> inodes;
+  const std::string fd_dir = "/proc/" + std::to_string(pid) + "/fd";
+  if (DIR* d = opendir(fd_dir.c_str())) {
+    while (dirent* e = readdir(d)) {
+      char target[256] = {0};
+      const std::string link = fd_dir + "/" + e->d_name;
+      const ssize_t n = readlink(link.c_str(), target, sizeof(target) - 1);
+      const std::string t(target, n > 0 ? static_cast<size_t>(n) : 0);
+      if (t.rfind("socket:[", 0) == 0) inodes.insert(t.substr(8, t.size() - 9));
+    }
+    closedir(d);
+  }
+  std::vector<std::string> out;
+  for (const char* table : {"/proc/net/tcp", "/proc/net/tcp6"}) {
+    std::ifstream in(table);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::istringstream f(line);
+      std::string sl, local, remote, state, queues, timer, retr, uid, timeout, inode;
+      f >> sl >> local >> remote >> state >> queues >> timer >> retr >> uid >> timeout >> inode;
+      if (state == "0A" && inodes.count(inode)) out.push_back(local);  // 0A: LISTEN
+    }
+  }
+  return out;
+}
+
+// The rostests run with ROS_HOSTNAME=localhost: every server of our nodes (TCPROS and XML-RPC)
+// must then listen on the loopback address only (src/nodes/loopback_only.cpp).
+TEST(NetworkExposure, OurNodesListenOnLoopbackOnly) {
+  ASSERT_STREQ(std::getenv("ROS_HOSTNAME"), "localhost") << "run the tests via scripts/test.sh";
+  for (const char* node : {"/bridge/simulator", "/bridge/scheduler", "/bridge/analysis"}) {
+    int pid = -1;
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(30.0);
+    while ((pid = nodePid(node)) <= 0 && ros::WallTime::now() < end) ros::WallDuration(0.1).sleep();
+    ASSERT_GT(pid, 0) << node;
+    const auto addresses = listeningAddresses(pid);
+    EXPECT_GE(addresses.size(), 2u) << node << ": its XML-RPC and TCPROS servers";
+    for (const auto& a : addresses) {
+      const std::string host = a.substr(0, a.find(':'));
+      const bool loopback = host == "0100007F" || host == "00000000000000000000000001000000";
+      EXPECT_TRUE(loopback) << node << " listens on " << a << " (hex address:port), not loopback";
+    }
+  }
+}
 
 bool kill9(const std::string& node) {
   const int pid = nodePid(node);

@@ -61,6 +61,9 @@ class PassageManager {
   /// Every passage waiting for its entry or still on the model (free decay included), in order
   /// of entry: what a restarted simulator reports as interrupted.
   std::vector<OpenPassage> openPassages() const;
+  /// Seconds added to the times quoted in event details: the clock the user reads (e.g. the
+  /// ROS stamp of simulated time 0), so "entry at ..." matches the stamps they see.
+  void setReportOffset(double seconds) { report_offset_ = seconds; }
   int pendingCount() const { return static_cast<int>(pending_.size()); }
   int activeCount() const { return static_cast<int>(active_.size()); }
   /// Trains on the rail or waiting for their free decay to end.
@@ -84,6 +87,7 @@ class PassageManager {
   std::vector<PassageRequest> pending_;
   std::vector<Active> active_;
   std::set<std::uint32_t> seen_ids_;
+  double report_offset_ = 0.0;
 };
 
 }  // namespace vbi

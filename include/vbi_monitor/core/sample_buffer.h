@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <deque>
 #include <string>
 
@@ -13,6 +14,7 @@ struct SampleStats {
   long rejected_non_finite = 0;  ///< NaN or Inf values, or stamps
   long rejected_backwards = 0;   ///< stamp earlier than the last accepted one
   long rejected_duplicate = 0;   ///< same stamp as the last accepted one
+  long rejected_out_of_range = 0;  ///< |value| above the plausible limit
   long dropped_old = 0;          ///< fell out of the buffer's time span
   long gaps_bridged = 0;         ///< gaps interpolated over in extracted windows
   long windows_refused = 0;      ///< windows not covered or with a gap too long
@@ -20,10 +22,11 @@ struct SampleStats {
 
 class SampleBuffer {
  public:
-  enum class PushResult { kAccepted, kNonFinite, kBackwards, kDuplicate };
+  enum class PushResult { kAccepted, kNonFinite, kBackwards, kDuplicate, kOutOfRange };
 
-  /// keep_seconds: how much history is kept.
-  explicit SampleBuffer(double keep_seconds = 120.0);
+  /// keep_seconds: how much history is kept; max_abs_value: larger |values| are not physical
+  /// for the quantity (a sensor fault) and are rejected, so one cannot swamp a window.
+  explicit SampleBuffer(double keep_seconds = 120.0, double max_abs_value = INFINITY);
 
   PushResult push(double t, double value);
 
@@ -43,6 +46,7 @@ class SampleBuffer {
 
  private:
   double keep_;
+  double max_abs_;
   std::deque<double> t_, v_;
   SampleStats stats_;
 };

@@ -36,6 +36,7 @@ struct AnalysisParameters {
   int exit_after = 0;                 ///< shut down after this many comparisons (0: never)
   bool detect_free_decay = true;      ///< without passage events, find windows from the signal
   double detector_trigger = 1e-6;     ///< RMS (signal units) that counts as vibration
+  double max_abs_value = 1000.0;      ///< m/s or m/s^2: larger samples are a sensor fault, rejected
 };
 
 class AnalysisNode {

@@ -1,0 +1,72 @@
+// vbi_recorder: records topics to a bag like `rosbag record`, but with a deep subscriber
+// queue and a count of every message lost: each publisher's header sequence numbers are
+// checked, and gaps (messages dropped in a queue anywhere between publisher and bag) are
+// reported on /diagnostics and at exit. rosbag record's queue is fixed at 100 messages and it
+// drops silently beyond it.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <rosbag/bag.h>
+#include <topic_tools/shape_shifter.h>
+
+#include <map>
+#include <memory>
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "vbi_monitor/core/sequence_gap_counter.h"
+
+namespace vbi_ros {
+
+/// Parameters (private, ~): see README "vbi_recorder".
+struct RecorderParameters {
+  std::string bag;             ///< output path (required); written as <bag>.active, renamed on close
+  std::string regex;           ///< record every topic whose full name matches (ECMAScript, whole name)
+  std::vector<std::string> topics;  ///< and these topics (resolved in the node's namespace)
+  int queue_size = 100000;     ///< messages per subscription before the oldest is dropped
+  double discovery_period = 0.25;  ///< s (wall) between looks at the master for new topics
+  double drain_timeout = 30.0;     ///< s (wall) to write what is queued when asked to stop
+};
+
+class BagRecorderNode {
+ public:
+  /// Checks the parameters and opens the bag; throws std::runtime_error naming the parameter.
+  BagRecorderNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~BagRecorderNode();
+  /// After a stop request: writes what is still queued, until the queue has been idle for
+  /// 0.5 s or ~drain_timeout has passed, then stops subscribing.
+  void drain(ros::CallbackQueue& queue);
+  /// Closes the bag (renaming it from .active) and logs the totals; idempotent.
+  void close();
+
+ private:
+  struct Stream {  // one publisher on one topic
+    vbi::SequenceGapCounter sequence;
+  };
+  void discover();
+  void subscribe(const std::string& topic);
+  void onMessage(const std::string& topic,
+                 const ros::MessageEvent<topic_tools::ShapeShifter const>& event);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+
+  ros::NodeHandle nh_, pnh_;
+  RecorderParameters p_;
+  std::unique_ptr<std::regex> regex_;
+  rosbag::Bag bag_;
+  std::string active_path_;
+  bool open_ = false;
+  std::map<std::string, ros::Subscriber> subscribers_;
+  std::map<std::string, bool> has_header_;        ///< per topic: message starts with a Header
+  std::map<std::string, Stream> streams_;         ///< key: topic + " from " + publisher
+  ros::WallTimer discovery_timer_, diagnostics_timer_;
+  diagnostic_updater::Updater updater_;
+  long written_ = 0, write_errors_ = 0;
+  std::uint64_t missing_ = 0, restarts_ = 0;
+  std::string last_error_;
+};
+
+}  // namespace vbi_ros

@@ -1,0 +1,231 @@
+#include "vbi_monitor/ros/bag_recorder_node.h"
+
+#include <ros/master.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+
+#include "vbi_monitor/ros/parameters.h"
+
+namespace vbi_ros {
+
+namespace {
+
+// True if a message definition's first field is a std_msgs/Header (its seq comes first on the
+// wire). Comments and blank lines before it are skipped.
+bool startsWithHeader(const std::string& definition) {
+  std::istringstream in(definition);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto b = line.find_first_not_of(" \t");
+    if (b == std::string::npos || line[b] == '#') continue;
+    std::istringstream f(line.substr(b));
+    std::string type, name;
+    f >> type >> name;
+    return (type == "Header" || type == "std_msgs/Header") && name == "header";
+  }
+  return false;
+}
+
+std::string parentDirectory(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+}  // namespace
+
+BagRecorderNode::BagRecorderNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  using vbi::Range;
+  p_.bag = stringParam(pnh_, "bag", "");
+  p_.regex = stringParam(pnh_, "regex", "");
+  if (pnh_.hasParam("topics") && !pnh_.getParam("topics", p_.topics)) {
+    throw std::runtime_error("parameter " + paramName(pnh_, "topics") + " must be a list of topic names");
+  }
+  p_.queue_size = intParam(pnh_, "queue_size", p_.queue_size, 1, 10000000);
+  p_.discovery_period =
+      numberParam(pnh_, "discovery_period", p_.discovery_period, Range{0.01, 60, true, true}, "s");
+  p_.drain_timeout = numberParam(pnh_, "drain_timeout", p_.drain_timeout, Range::nonNegative(), "s");
+  if (p_.bag.empty()) throw std::runtime_error("parameter " + paramName(pnh_, "bag") + " is required");
+  if (p_.regex.empty() && p_.topics.empty()) {
+    throw std::runtime_error("give " + paramName(pnh_, "regex") + " or " + paramName(pnh_, "topics"));
+  }
+  if (!p_.regex.empty()) {
+    try {
+      regex_ = std::make_unique<std::regex>(p_.regex, std::regex::ECMAScript);
+    } catch (const std::regex_error& e) {
+      throw std::runtime_error("parameter " + paramName(pnh_, "regex") + " = '" + p_.regex +
+                               "' is not a regular expression: " + e.what());
+    }
+  }
+  // The path is used as a file name only (never given to a shell): its folder must exist and be
+  // writable, and the name must not be a folder.
+  struct stat st {};
+  const std::string dir = parentDirectory(p_.bag);
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || ::access(dir.c_str(), W_OK) != 0) {
+    throw std::runtime_error("parameter " + paramName(pnh_, "bag") + " = '" + p_.bag +
+                             "': folder '" + dir + "' does not exist or is not writable");
+  }
+  if (::stat(p_.bag.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    throw std::runtime_error("parameter " + paramName(pnh_, "bag") + " = '" + p_.bag + "' is a folder");
+  }
+  active_path_ = p_.bag + ".active";
+  try {
+    bag_.open(active_path_, rosbag::bagmode::Write);
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error("parameter " + paramName(pnh_, "bag") + ": cannot open '" +
+                             active_path_ + "': " + e.what());
+  }
+  open_ = true;
+  for (const auto& t : p_.topics) subscribe(nh_.resolveName(t));
+  discover();
+  discovery_timer_ = nh_.createWallTimer(ros::WallDuration(p_.discovery_period),
+                                         [this](const ros::WallTimerEvent&) { discover(); });
+  updater_.setHardwareID("vbi_recorder: " + p_.bag);
+  updater_.add("recording", this, &BagRecorderNode::diagnose);
+  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(0.5),
+                                           [this](const ros::WallTimerEvent&) { updater_.update(); });
+  ROS_INFO("vbi_recorder: recording to %s (%s%s%s), queue %d per topic", p_.bag.c_str(),
+           p_.regex.empty() ? "" : ("topics matching " + p_.regex).c_str(),
+           !p_.regex.empty() && !p_.topics.empty() ? " and " : "",
+           p_.topics.empty() ? "" : (std::to_string(p_.topics.size()) + " named topic(s)").c_str(),
+           p_.queue_size);
+}
+
+BagRecorderNode::~BagRecorderNode() { close(); }
+
+void BagRecorderNode::discover() {
+  if (!regex_) return;
+  ros::master::V_TopicInfo topics;
+  if (!ros::master::getTopics(topics)) return;
+  for (const auto& t : topics) {
+    if (!subscribers_.count(t.name) && std::regex_match(t.name, *regex_)) subscribe(t.name);
+  }
+}
+
+void BagRecorderNode::subscribe(const std::string& topic) {
+  if (subscribers_.count(topic)) return;
+  ros::SubscribeOptions o;
+  o.topic = topic;
+  o.queue_size = static_cast<uint32_t>(p_.queue_size);
+  o.md5sum = ros::message_traits::md5sum<topic_tools::ShapeShifter>();
+  o.datatype = ros::message_traits::datatype<topic_tools::ShapeShifter>();
+  o.helper = boost::make_shared<
+      ros::SubscriptionCallbackHelperT<const ros::MessageEvent<topic_tools::ShapeShifter const>&>>(
+      [this, topic](const ros::MessageEvent<topic_tools::ShapeShifter const>& e) { onMessage(topic, e); });
+  subscribers_[topic] = nh_.subscribe(o);
+  ROS_INFO("vbi_recorder: subscribed to %s", topic.c_str());
+}
+
+void BagRecorderNode::onMessage(const std::string& topic,
+                                const ros::MessageEvent<topic_tools::ShapeShifter const>& event) {
+  if (!open_) return;
+  const auto& msg = event.getConstMessage();
+  auto h = has_header_.find(topic);
+  if (h == has_header_.end()) {
+    h = has_header_.emplace(topic, startsWithHeader(msg->getMessageDefinition())).first;
+  }
+  if (h->second && msg->size() >= 4) {
+    std::vector<uint8_t> buf(msg->size());
+    ros::serialization::OStream out(buf.data(), static_cast<uint32_t>(buf.size()));
+    msg->write(out);
+    uint32_t seq = 0;
+    std::memcpy(&seq, buf.data(), 4);  // ROS serialises little-endian; seq is the first field
+    Stream& s = streams_[topic + " from " + event.getPublisherName()];
+    const auto r0 = s.sequence.restarts();
+    if (const auto lost = s.sequence.push(seq)) {
+      missing_ += lost;
+      ROS_WARN_THROTTLE(2.0, "vbi_recorder: %lu message(s) missing on %s before seq %u "
+                        "(counted on diagnostics)", static_cast<unsigned long>(lost), topic.c_str(), seq);
+    }
+    restarts_ += s.sequence.restarts() - r0;
+  }
+  ros::Time t = event.getReceiptTime();
+  if (t < ros::TIME_MIN) t = ros::TIME_MIN;  // no clock yet under /use_sim_time
+  try {
+    bag_.write(topic, t, *msg, event.getConnectionHeaderPtr());
+    ++written_;
+  } catch (const rosbag::BagException& e) {
+    ++write_errors_;
+    last_error_ = e.what();
+    ROS_ERROR_THROTTLE(2.0, "vbi_recorder: cannot write to %s: %s (counted on diagnostics)",
+                       active_path_.c_str(), e.what());
+  }
+}
+
+void BagRecorderNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  if (write_errors_ > 0) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "bag write errors: " + last_error_);
+  } else if (missing_ > 0) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                 std::to_string(missing_) + " message(s) missing (sequence gaps)");
+  } else {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "recording");
+  }
+  stat.add("bag", p_.bag);
+  stat.add("topics", static_cast<int>(subscribers_.size()));
+  stat.add("messages written", written_);
+  stat.add("messages missing (sequence gaps)", missing_);
+  stat.add("sequence restarts", restarts_);
+  stat.add("write errors", write_errors_);
+  for (const auto& [name, s] : streams_) {
+    if (s.sequence.missing() > 0) stat.add("missing on " + name, s.sequence.missing());
+  }
+}
+
+void BagRecorderNode::drain(ros::CallbackQueue& queue) {
+  discovery_timer_.stop();
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(p_.drain_timeout);
+  ros::WallTime last_work = ros::WallTime::now();
+  long before = written_;
+  while (ros::WallTime::now() < give_up && (ros::WallTime::now() - last_work).toSec() < 0.5) {
+    queue.callAvailable(ros::WallDuration(0.05));
+    if (written_ != before) {
+      before = written_;
+      last_work = ros::WallTime::now();
+    }
+  }
+  subscribers_.clear();
+  if (!queue.isEmpty()) {
+    ROS_WARN("vbi_recorder: stopped after the %.1f s drain timeout with messages still queued "
+             "(not written; ~drain_timeout)", p_.drain_timeout);
+  }
+}
+
+void BagRecorderNode::close() {
+  if (!open_) return;
+  subscribers_.clear();
+  // The final counts go into the bag itself, as the recorder's last diagnostics.
+  diagnostic_updater::DiagnosticStatusWrapper stat;
+  stat.name = ros::this_node::getName().substr(1) + ": recording";
+  stat.hardware_id = "vbi_recorder: " + p_.bag;
+  diagnose(stat);
+  diagnostic_msgs::DiagnosticArray final_report;
+  final_report.header.stamp = ros::Time::now();
+  final_report.status.push_back(stat);
+  try {
+    const ros::Time t = final_report.header.stamp < ros::TIME_MIN ? ros::TIME_MIN : final_report.header.stamp;
+    bag_.write("/diagnostics", t, final_report);
+  } catch (const rosbag::BagException& e) {
+    ROS_ERROR("vbi_recorder: cannot write the final report: %s", e.what());
+  }
+  updater_.force_update();
+  open_ = false;
+  bag_.close();
+  if (std::rename(active_path_.c_str(), p_.bag.c_str()) != 0) {
+    ROS_ERROR("vbi_recorder: cannot rename %s to %s: %s", active_path_.c_str(), p_.bag.c_str(),
+              std::strerror(errno));
+  }
+  ROS_INFO("vbi_recorder: closed %s: %ld message(s) on %zu topic(s), %lu missing (sequence gaps), "
+           "%lu sequence restart(s), %ld write error(s)",
+           p_.bag.c_str(), written_, has_header_.size(), static_cast<unsigned long>(missing_),
+           static_cast<unsigned long>(restarts_), write_errors_);
+}
+
+}  // namespace vbi_ros
