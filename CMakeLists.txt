@@ -177,7 +177,9 @@ if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
   add_dependencies(vbi_rostest_checks ${PROJECT_NAME}_generate_messages_cpp)
   target_compile_definitions(vbi_rostest_checks PRIVATE
     VBI_SIMULATE_EXE="$<TARGET_FILE:vbi_simulate>"
-    VBI_SIMULATOR_EXE="$<TARGET_FILE:vbi_simulator>")
+    VBI_SIMULATOR_EXE="$<TARGET_FILE:vbi_simulator>"
+    VBI_SCHEDULER_EXE="$<TARGET_FILE:vbi_train_scheduler>"
+    VBI_RECORDER_EXE="$<TARGET_FILE:vbi_recorder>")
   catkin_add_executable_with_gtest(vbi_rostest_faults test/ros/fault_checks.cpp EXCLUDE_FROM_ALL)
   target_include_directories(vbi_rostest_faults PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(vbi_rostest_faults ${catkin_LIBRARIES})

@@ -27,6 +27,7 @@
   <include file="$(find vbi_monitor)/launch/monitoring.launch">
     <arg name="ns" value="bridge_a"/>
     <arg name="machine" value="bridge_a_host"/>
+    <arg name="hostname" value="$(arg machine_a)"/>
     <arg name="set_use_sim_time" value="false"/>
     <arg name="use_sim_time" value="false"/>
     <arg name="real_time_factor" value="1.0"/>
@@ -38,6 +39,7 @@
   <include file="$(find vbi_monitor)/launch/monitoring.launch">
     <arg name="ns" value="bridge_b"/>
     <arg name="machine" value="bridge_b_host"/>
+    <arg name="hostname" value="$(arg machine_b)"/>
     <arg name="set_use_sim_time" value="false"/>
     <arg name="use_sim_time" value="false"/>
     <arg name="real_time_factor" value="1.0"/>

@@ -38,6 +38,11 @@
        doc="roslaunch restarts a node that dies; the simulator then resumes at rest from its checkpoint (the launch no longer ends when it dies)"/>
   <arg name="respawn_delay" default="1.0" doc="s before a dead node is restarted"/>
 
+  <arg name="hostname" default="localhost"
+       doc="ROS_HOSTNAME of these nodes: localhost keeps them reachable from this machine only (README Network exposure); a host name or address the other hosts reach exposes them deliberately"/>
+
+  <!-- ROS has no authentication: the nodes advertise (and, with localhost, listen on) this machine only -->
+  <env name="ROS_HOSTNAME" value="$(arg hostname)"/>
   <param if="$(arg set_use_sim_time)" name="/use_sim_time" value="$(arg use_sim_time)"/>
 
   <group ns="$(arg ns)">

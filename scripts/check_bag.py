@@ -8,6 +8,10 @@ Checks, per sensor stream (each publisher of each sensors/*/imu and sensors/*/ve
   - header sequence numbers without gaps (a gap is a message lost between publisher and bag);
   - count = duration x rate + 1 between the first and last stamp, when --rate is given
     (stamp gaps longer than 1.5 sample periods are listed: e.g. a simulator restart);
+  - no missing tail: a stream must not end before the other streams of its publisher or
+    before the last sample stamp the publisher's diagnostics reported (what a ROS 1
+    publisher still queued for a slow subscriber when it exited is lost without a sequence
+    gap to show it);
 per passage (passage_events): every passage that LEFT the bridge or was INTERRUPTED has a
 ModalComparison (analysed, or discarded with its reason), except one whose window had not yet
 ended when the recording stopped; and reports the last diagnostics of each node (lag, counts).
@@ -26,7 +30,7 @@ DIAGNOSTIC_KEYS = (
     "lag behind wall clock (s)", "max lag (s)", "real-time factor achieved", "samples published",
     "messages written", "messages missing (sequence gaps)", "samples missing (sequence gaps)",
     "windows analysed", "windows discarded", "passages published", "passages accepted",
-    "passages refused",
+    "passages refused", "simulated time (s)", "last sample stamp (s)",
 )
 
 
@@ -45,6 +49,7 @@ class Stream:
         self.gaps = 0
         self.restarts = 0
         self.stamp_gaps = []  # (from, to) s
+        self.publisher = "?"
 
     def push(self, seq, stamp, period):
         self.count += 1
@@ -76,6 +81,7 @@ def audit(path, rate, namespace):
     results = defaultdict(list)  # passage id -> [(discarded, verdict, window_end)]
     diagnostics = {}  # status name -> {key: value}
     lag_series = defaultdict(list)  # simulator status name -> [(stamp, lag)]
+    diag_stamp = {}  # status name -> the last sample stamp it reported
     last_stamp = 0.0
     ns = namespace.rstrip("/")
     with bag:
@@ -90,6 +96,7 @@ def audit(path, rate, namespace):
                 if isinstance(caller, bytes):
                     caller = caller.decode("utf-8", "replace")
                 key = "%s from %s" % (topic, caller)
+                streams[key].publisher = caller
                 streams[key].push(msg.header.seq, stamp, period)
             elif topic.endswith("/passage_events"):
                 events[(topic[:-len("/passage_events")], msg.passage_id)][msg.event] = \
@@ -100,6 +107,9 @@ def audit(path, rate, namespace):
             elif topic == "/diagnostics":
                 for s in msg.status:
                     values = {kv.key: kv.value for kv in s.values}
+                    if "last sample stamp (s)" in values:
+                        diag_stamp[s.name] = max(diag_stamp.get(s.name, 0.0),
+                                                 float(values["last sample stamp (s)"]))
                     diagnostics[s.name] = {k: values[k] for k in DIAGNOSTIC_KEYS if k in values}
                     diagnostics[s.name]["level"] = int(ord(s.level) if isinstance(s.level, bytes)
                                                        else s.level)
@@ -110,7 +120,7 @@ def audit(path, rate, namespace):
     if not streams:
         fail("bag '%s' has no sensors/*/imu or sensors/*/velocity topic%s" %
              (path, " under " + ns if ns else ""))
-    return streams, events, results, diagnostics, lag_series, last_stamp
+    return streams, events, results, diagnostics, lag_series, last_stamp, diag_stamp
 
 
 def main():
@@ -124,8 +134,17 @@ def main():
     args = ap.parse_args()
     if args.rate < 0:
         fail("--rate must be >= 0 Hz, got %g" % args.rate)
-    streams, events, results, diagnostics, lag_series, last_stamp = audit(
+    streams, events, results, diagnostics, lag_series, last_stamp, diag_stamp = audit(
         args.bag, args.rate, args.namespace)
+    # Where each publisher's streams should end: its latest sample on any topic, or the last
+    # sample stamp its diagnostics reported (status "<node>: ..."), whichever is later.
+    publisher_end = defaultdict(float)
+    for s in streams.values():
+        publisher_end[s.publisher] = max(publisher_end[s.publisher], s.last)
+    for name, t in diag_stamp.items():
+        node = "/" + name.split(":")[0]
+        if node in publisher_end:
+            publisher_end[node] = max(publisher_end[node], t)
 
     problems = []
     summary = {"bag": args.bag, "streams": {}, "passages": {}, "diagnostics": diagnostics}
@@ -142,10 +161,18 @@ def main():
                 problems.append("%s: %d samples, expected %d" % (key, s.count, row["expected"]))
         if s.missing:
             problems.append("%s: %d missing in %d sequence gap(s)" % (key, s.missing, s.gaps))
+        if args.rate:
+            tail = int(round((publisher_end[s.publisher] - s.last) * args.rate))
+            row["tail_missing"] = max(tail, 0)
+            if tail >= 1:
+                problems.append("%s: its last %d sample(s) are missing (it ends %.3f s before the "
+                                "last sample its publisher reported)"
+                                % (key, tail, publisher_end[s.publisher] - s.last))
         summary["streams"][key] = row
         print("%-60s %9d samples  %.3f..%.3f s  missing %d  restarts %d  stamp gaps %d%s" % (
             key, s.count, s.first, s.last, s.missing, s.restarts, len(s.stamp_gaps),
-            ("  expected %d" % row["expected"]) if args.rate else ""))
+            ("  expected %d  tail missing %d" % (row["expected"], row["tail_missing"]))
+            if args.rate else ""))
 
     counts = defaultdict(int)
     for (ns, pid), ev in sorted(events.items()):

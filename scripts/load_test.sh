@@ -37,10 +37,12 @@ run() {
   local rec=$!
   for k in $(seq 1 "$bridges"); do
     # Each waits until the recorder listens on all its topics, then runs its train and then
-    # free vibration for $seconds, at 1x on the wall clock.
+    # free vibration for $seconds, at 1x on the wall clock, and stays 10 s so that what its
+    # publishers still queue reaches the recorder (or shows as a counted gap).
     rosrun vbi_monitor vbi_simulator __ns:=/load_"$k" __name:=simulator _scenario:="$scenario" \
       _sensor_rate:="$rate" _play_scenario_train:=true _max_duration:="$seconds" \
-      _min_subscribers:=1 _frame_prefix:=load_"$k"/ >"$out/simulator_${bridges}_$k.log" 2>&1 &
+      _min_subscribers:=1 _linger:=10 _frame_prefix:=load_"$k"/ \
+      >"$out/simulator_${bridges}_$k.log" 2>&1 &
     sims+=($!)
   done
   for pid in "${sims[@]}"; do wait "$pid" || true; done
@@ -59,15 +61,16 @@ streams = s["streams"].values()
 expected = b * 8 * 2 * (int(round(secs * rate)) + 1)
 got = sum(r["count"] for r in streams)
 missing = sum(r["missing"] for r in streams)
+tail = sum(r.get("tail_missing", 0) for r in streams)
 d = s["diagnostics"]
 rec = [v for k, v in d.items() if "load_recorder" in k]
 sims = [v for k, v in d.items() if k.endswith("simulator: simulation")]
 lag = max((float(v.get("max lag (s)", 0)) for v in sims), default=float("nan"))
 rtf = min((float(v.get("real-time factor achieved", 0)) for v in sims), default=float("nan"))
-print("   in the bag %d of %d samples (%.2f %%); missing by sequence %d; recorder counted missing %s;"
-      " simulators: max lag %.3f s, lowest real-time factor %.3f"
+print("   in the bag %d of %d samples (%.2f %%); missing in sequence gaps %d (the recorder counted %s);"
+      " tails missing %d; simulators: max lag %.3f s, lowest real-time factor %.3f"
       % (got, expected, 100.0 * got / expected, missing,
-         rec[0].get("messages missing (sequence gaps)", "?") if rec else "?", lag, rtf))
+         rec[0].get("messages missing (sequence gaps)", "?") if rec else "?", tail, lag, rtf))
 PY
 }
 

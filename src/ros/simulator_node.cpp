@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <optional>
 #include <sstream>
 
@@ -47,15 +48,17 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   p_.max_duration = numberParam(pnh_, "max_duration", 0.0, Range::nonNegative(), "s");
   p_.frame_prefix = stringParam(pnh_, "frame_prefix", "");
   p_.resume = boolParam(pnh_, "resume", true);
+  p_.linger = numberParam(pnh_, "linger", 1.0, Range{0, 600, true, true}, "s");
   p_.checkpoint_period = numberParam(pnh_, "checkpoint_period", 0.5, Range{0.05, 60, true, true}, "s");
 
   sim_time_ = false;
   ros::param::get("/use_sim_time", sim_time_);
   if (!sim_time_ && p_.real_time_factor != 1.0) {
-    throw std::runtime_error("parameter " + paramName(pnh_, "real_time_factor") + " = " +
-                             std::to_string(p_.real_time_factor) +
-                             " needs /use_sim_time true (on the wall clock only 1.0 keeps "
-                             "stamps at acquisition time)");
+    std::ostringstream os;
+    os << "parameter " << paramName(pnh_, "real_time_factor") << " = " << p_.real_time_factor
+       << " needs /use_sim_time true (on the wall clock only 1.0 keeps stamps at acquisition "
+          "time)";
+    throw std::runtime_error(os.str());
   }
 
   vbi::Scenario sc;
@@ -242,6 +245,7 @@ void SimulatorNode::publishSamples() {
     const double var = std::max(p_.acceleration_noise * p_.acceleration_noise, 1e-12);
     imu.linear_acceleration_covariance = {var, 0, 0, 0, var, 0, 0, 0, var};
     imu_pubs_[i].publish(imu);
+    last_sample_stamp_ = t.toSec();
     geometry_msgs::Vector3Stamped v;
     v.header = imu.header;
     v.vector.z = vel;
@@ -270,6 +274,12 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
     stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "running");
   }
   stat.add("simulated time (s)", sim.time());
+  {
+    // To the microsecond: lets a bag audit see whether the tail of a stream is missing.
+    std::ostringstream last;
+    last << std::fixed << std::setprecision(6) << last_sample_stamp_;
+    stat.add("last sample stamp (s)", last.str());
+  }
   stat.add("real-time factor requested", p_.real_time_factor);
   stat.add("real-time factor achieved", rtf_achieved_);
   stat.add("step time mean (us)", step_count_ ? 1e6 * step_time_sum_ / step_count_ : 0.0);
@@ -320,7 +330,7 @@ void SimulatorNode::run() {
              lost->last_stamp, stamp(sim.time()).toSec(), lost->open_passages.size());
   }
   passages_->setReportOffset(origin_.toSec());
-  const double run_t0 = sim.time();  // simulated s at the start of this run
+  double run_t0 = sim.time();  // simulated s at the start of this run
   run_t0_ = run_t0;
   rtf_sim_mark_ = run_t0;
   run_wall0_ = ros::WallTime::now();
@@ -353,6 +363,17 @@ void SimulatorNode::run() {
   }
   if (event_listeners > 0 || sample_listeners > 0) {
     ros::WallDuration(0.5).sleep();  // let the last connections settle
+  }
+  if (!sim_time_) {
+    // On the wall clock a stamp is the acquisition time: time starts now, not before the hold.
+    // (No passage has been taken yet: callbacks are not served until the passage hold.)
+    if (lost) {
+      sim.resetClock(std::max(0.0, (ros::Time::now() - origin_).toSec()));
+    } else {
+      origin_ = ros::Time::now();
+    }
+    passages_->setReportOffset(origin_.toSec());
+    run_t0 = run_t0_ = rtf_sim_mark_ = sim.time();
   }
   if (lost) {
     std::vector<vbi::PassageEventRecord> interrupted;
@@ -440,10 +461,10 @@ void SimulatorNode::run() {
   }
   updater_.force_update();
   pnh_.deleteParam(kCheckpointKey);  // a clean stop: nothing to resume
-  if (ros::ok()) {
-    // Stopped by ~max_duration: stay a moment so the messages still in the publishers' queues
-    // reach the subscribers (a process that exits at once loses them).
-    ros::WallDuration(1.0).sleep();
+  if (ros::ok() && p_.linger > 0.0) {
+    // Stopped by ~max_duration: stay so the messages still in the publishers' queues reach
+    // slow subscribers (what a process holds when it exits is lost, and unseen).
+    ros::WallDuration(p_.linger).sleep();
   }
   ROS_INFO("vbi_simulator: stopped at t = %.4f s after %ld steps (dt %.6g s)", sim.time(),
            sim.stepCount(), dt);

@@ -158,15 +158,45 @@ struct Exit {
   int code;
   std::string output;
 };
-Exit runSimulator(const std::string& args) {
-  const std::string cmd = std::string(VBI_SIMULATOR_EXE) + " __name:=bad_simulator " + args +
-                          " 2>&1";
+Exit runNode(const std::string& exe, const std::string& name, const std::string& args) {
+  const std::string cmd = exe + " __name:=" + name + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
   while (p && fgets(buf, sizeof(buf), p)) out += buf;
   const int status = p ? pclose(p) : -1;
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+Exit runSimulator(const std::string& args) { return runNode(VBI_SIMULATOR_EXE, "bad_simulator", args); }
+
+// Bad parameters of every node: exit code 2 and a message naming the parameter; a malformed
+// restart checkpoint is reported and ignored (the node starts afresh).
+TEST(BadInput, BadParametersStopEachNodeWithTheParameterNamed) {
+  // Each case under its own node name: "_key:=value" arguments stay on the parameter server.
+  Exit e = runNode(VBI_SIMULATOR_EXE, "bad_simulator_rtf",
+                   "_scenario:=" + privateString("scenario") + " _real_time_factor:=5");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("real_time_factor = 5 needs /use_sim_time true"), std::string::npos)
+      << e.output;
+  e = runNode(VBI_RECORDER_EXE, "bad_recorder", "_bag:=/nonexistent/folder/x.bag _regex:=.*");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("folder '/nonexistent/folder' does not exist or is not writable"),
+            std::string::npos) << e.output;
+  e = runNode(VBI_RECORDER_EXE, "bad_recorder", "_bag:=/tmp/vbi_bad.bag '_regex:=(sensors'");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("is not a regular expression"), std::string::npos) << e.output;
+  e = runNode(VBI_SCHEDULER_EXE, "bad_scheduler",
+              "_train_library:=" + privateString("train_library") + " _random:=true");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("/bad_scheduler/random must be a dictionary"), std::string::npos) << e.output;
+  ros::param::set("/bad_simulator_ckpt/checkpoint", std::string("garbage"));
+  e = runNode(VBI_SIMULATOR_EXE, "bad_simulator_ckpt",
+              "_scenario:=" + privateString("scenario") + " _max_duration:=0.05 _linger:=0");
+  EXPECT_EQ(e.code, 0) << e.output;
+  EXPECT_NE(e.output.find("ignoring a malformed checkpoint: parameter /bad_simulator_ckpt/checkpoint"),
+            std::string::npos) << e.output;
+  EXPECT_FALSE(ros::param::has("/bad_simulator_ckpt/checkpoint"));  // a clean stop removes it
 }
 
 TEST(BadInput, MissingOrInvalidScenarioStopsTheSimulatorWithAClearError) {

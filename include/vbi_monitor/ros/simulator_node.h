@@ -36,6 +36,7 @@ struct SimulatorParameters {
   double bridge_start = NAN, bridge_end = NAN;  ///< m; default: the rail line's extent
   bool resume = true;                ///< continue a lost run from its checkpoint (~checkpoint)
   double checkpoint_period = 0.5;    ///< s (wall) between checkpoints, and after every event
+  double linger = 1.0;               ///< s (wall) to stay after ~max_duration (queues drain)
 };
 
 class SimulatorNode {
@@ -84,6 +85,7 @@ class SimulatorNode {
   double rtf_sim_mark_ = 0.0;
   std::string last_refusal_;
   bool resumed_ = false;
+  double last_sample_stamp_ = 0.0;  ///< s (ROS time) of the last sample published
   long passages_lost_ = 0;
   bool checkpoint_dirty_ = false;
   bool holding_ = true;  ///< before the clock runs (waiting for listeners and passages)
