@@ -131,6 +131,8 @@ def main():
     ap.add_argument("--window-end", type=float, default=10.5,
                     help="s after LEFT when a window ends (decay_delay + window)")
     ap.add_argument("--json", help="also write the summary to this file")
+    ap.add_argument("--no-results", action="store_true",
+                    help="do not require analysis results (no analysis node was running)")
     args = ap.parse_args()
     if args.rate < 0:
         fail("--rate must be >= 0 Hz, got %g" % args.rate)
@@ -191,7 +193,8 @@ def main():
                 counts["window open at the end"] += 1
             else:
                 counts["without a result"] += 1
-                problems.append("%s passage %d has no analysis result" % (ns or "/", pid))
+                if not args.no_results:
+                    problems.append("%s passage %d has no analysis result" % (ns or "/", pid))
             continue
         discarded = all(d for d, _ in res)
         counts["discarded" if discarded else "analysed"] += 1

@@ -5,7 +5,7 @@
 # losses are reported. Shows the rate this machine sustains without losing a message, and what
 # happens beyond it.
 #   bash scripts/load_test.sh           (after scripts/build.sh; results in .build/load/)
-# VBI_LOAD_BRIDGES (default "1 2 4 6"), VBI_LOAD_SECONDS (wall s per run, default 20),
+# VBI_LOAD_BRIDGES (default "1 2 4 5 6"), VBI_LOAD_SECONDS (wall s per run, default 20),
 # VBI_LOAD_RATE (Hz, default 1000; must divide 1000), VBI_LOAD_PORT.
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -14,7 +14,7 @@ cd "$here"
 source scripts/ros_env.sh
 # shellcheck disable=SC1091
 source .build/devel/setup.bash
-bridges_list="${VBI_LOAD_BRIDGES:-1 2 4 6}"
+bridges_list="${VBI_LOAD_BRIDGES:-1 2 4 5 6}"
 seconds="${VBI_LOAD_SECONDS:-20}"
 rate="${VBI_LOAD_RATE:-1000}"
 port="${VBI_LOAD_PORT:-11441}"
@@ -51,7 +51,7 @@ run() {
   kill -INT "$core"; wait "$core" || true
   local offered=$((bridges * 8 * 2 * rate))
   echo "== $bridges bridge(s), $((bridges * 8)) sensors at $rate Hz: $offered messages/s offered" | tee -a "$results"
-  /usr/bin/python3 scripts/check_bag.py "$bag" --rate "$rate" --json "$out/load_$bridges.json" \
+  /usr/bin/python3 scripts/check_bag.py "$bag" --rate "$rate" --no-results --json "$out/load_$bridges.json" \
     >"$out/check_$bridges.txt" 2>&1 || true
   /usr/bin/python3 - "$out/load_$bridges.json" "$bridges" "$rate" "$seconds" <<'PY' | tee -a "$results"
 import json, sys

@@ -57,14 +57,28 @@ void storeProgress(const ros::NodeHandle& pnh, const std::string& key,
   pnh.setParam(key, s);
 }
 
-std::optional<vbi::SimulatorCheckpoint> loadCheckpoint(const ros::NodeHandle& pnh,
-                                                       const std::string& key,
-                                                       std::string& problem) {
+namespace {
+// Reads the dictionary under `key` with `parse`; a malformed one is reported and ignored.
+template <class T, class Parse>
+std::optional<T> loadStruct(const ros::NodeHandle& pnh, const std::string& key,
+                            std::string& problem, Parse parse) {
   problem.clear();
   XmlRpcValue s;
   if (!pnh.hasParam(key) || !pnh.getParam(key, s)) return std::nullopt;
   try {
-    if (s.getType() != XmlRpcValue::TypeStruct) throw std::runtime_error("not a struct");
+    if (s.getType() != XmlRpcValue::TypeStruct) throw std::runtime_error("not a dictionary");
+    return parse(s);
+  } catch (const std::exception& e) {
+    problem = "parameter " + pnh.resolveName(key) + ": " + e.what();
+    return std::nullopt;
+  }
+}
+}  // namespace
+
+std::optional<vbi::SimulatorCheckpoint> loadCheckpoint(const ros::NodeHandle& pnh,
+                                                       const std::string& key,
+                                                       std::string& problem) {
+  return loadStruct<vbi::SimulatorCheckpoint>(pnh, key, problem, [](XmlRpcValue& s) {
     vbi::SimulatorCheckpoint c;
     c.origin = number(s, "origin");
     c.last_stamp = number(s, "last_stamp");
@@ -83,24 +97,17 @@ std::optional<vbi::SimulatorCheckpoint> loadCheckpoint(const ros::NodeHandle& pn
       }
       c.open_passages.push_back({static_cast<std::uint32_t>(id), static_cast<std::string>(trains[i])});
     }
-    if (!std::isfinite(c.origin) || !std::isfinite(c.last_stamp) ||
-        !std::isfinite(c.wall_time) || !(c.last_stamp >= c.origin)) {
+    if (!std::isfinite(c.origin) || !std::isfinite(c.last_stamp) || !std::isfinite(c.wall_time) ||
+        !(c.last_stamp >= c.origin)) {
       throw std::runtime_error("times are not finite or out of order");
     }
     return c;
-  } catch (const std::exception& e) {
-    problem = "parameter " + pnh.resolveName(key) + ": " + e.what();
-    return std::nullopt;
-  }
+  });
 }
 
 std::optional<vbi::SchedulerProgress> loadProgress(const ros::NodeHandle& pnh,
                                                    const std::string& key, std::string& problem) {
-  problem.clear();
-  XmlRpcValue s;
-  if (!pnh.hasParam(key) || !pnh.getParam(key, s)) return std::nullopt;
-  try {
-    if (s.getType() != XmlRpcValue::TypeStruct) throw std::runtime_error("not a struct");
+  return loadStruct<vbi::SchedulerProgress>(pnh, key, problem, [](XmlRpcValue& s) {
     vbi::SchedulerProgress p;
     const double id = number(s, "next_passage_id");
     const double n = number(s, "entries_published");
@@ -111,10 +118,7 @@ std::optional<vbi::SchedulerProgress> loadProgress(const ros::NodeHandle& pnh,
     p.next_passage_id = static_cast<std::uint32_t>(id);
     p.entries_published = static_cast<long>(n);
     return p;
-  } catch (const std::exception& e) {
-    problem = "parameter " + pnh.resolveName(key) + ": " + e.what();
-    return std::nullopt;
-  }
+  });
 }
 
 }  // namespace vbi_ros
