@@ -157,6 +157,17 @@ void AnalysisNode::onModal(const vbi_monitor::ModalFrequencies::ConstPtr& m) {
   }
 }
 
+vbi_monitor::ModalComparison AnalysisNode::comparisonFor(const Window& w) const {
+  vbi_monitor::ModalComparison c;
+  c.header.stamp = ros::Time(w.end);
+  c.sensor = p_.sensor;
+  c.passage_id = w.passage_id;
+  c.window_start = ros::Time(w.start);
+  c.window_end = ros::Time(w.end);
+  c.tolerance = p_.tolerance;
+  return c;
+}
+
 void AnalysisNode::resolved(std::uint32_t passage_id) {
   if (passage_id == 0) return;
   resolved_.insert(passage_id);
@@ -166,13 +177,7 @@ void AnalysisNode::resolved(std::uint32_t passage_id) {
 void AnalysisNode::discard(const Window& w, const std::string& reason) {
   ++windows_discarded_;
   last_discard_ = reason;
-  vbi_monitor::ModalComparison c;
-  c.header.stamp = ros::Time(w.end);
-  c.sensor = p_.sensor;
-  c.passage_id = w.passage_id;
-  c.window_start = ros::Time(w.start);
-  c.window_end = ros::Time(w.end);
-  c.tolerance = p_.tolerance;
+  vbi_monitor::ModalComparison c = comparisonFor(w);
   c.within_tolerance = false;
   c.discarded = true;
   c.verdict = "DISCARDED: " + reason;
@@ -246,13 +251,7 @@ void AnalysisNode::analyse(const Window& w) {
   }
   spectrum_pub_.publish(sm);
 
-  vbi_monitor::ModalComparison c;
-  c.header.stamp = t1;
-  c.sensor = p_.sensor;
-  c.passage_id = w.passage_id;
-  c.window_start = t0;
-  c.window_end = t1;
-  c.tolerance = p_.tolerance;
+  vbi_monitor::ModalComparison c = comparisonFor(w);
   for (const auto& m : matches) {
     c.identified_frequencies.push_back(m.identified.frequency_hz);
     // No NaN leaves the node: documented sentinels instead.

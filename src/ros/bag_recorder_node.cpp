@@ -132,11 +132,11 @@ void BagRecorderNode::onMessage(const std::string& topic,
     h = has_header_.emplace(topic, startsWithHeader(msg->getMessageDefinition())).first;
   }
   if (h->second && msg->size() >= 4) {
-    std::vector<uint8_t> buf(msg->size());
-    ros::serialization::OStream out(buf.data(), static_cast<uint32_t>(buf.size()));
+    buffer_.resize(msg->size());  // reused: no allocation per message
+    ros::serialization::OStream out(buffer_.data(), static_cast<uint32_t>(buffer_.size()));
     msg->write(out);
     uint32_t seq = 0;
-    std::memcpy(&seq, buf.data(), 4);  // ROS serialises little-endian; seq is the first field
+    std::memcpy(&seq, buffer_.data(), 4);  // ROS serialises little-endian; seq is the first field
     Stream& s = streams_[topic + " from " + event.getPublisherName()];
     const auto r0 = s.sequence.restarts();
     if (const auto lost = s.sequence.push(seq)) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "vbi_monitor/ModalComparison.h"
 #include "vbi_monitor/ModalFrequencies.h"
 #include "vbi_monitor/PassageEvent.h"
 #include "vbi_monitor/core/free_decay_detector.h"
@@ -52,6 +53,8 @@ class AnalysisNode {
   void onImu(const sensor_msgs::Imu::ConstPtr& m);
   void onSample(const std_msgs::Header& header, double value);
   void resolved(std::uint32_t passage_id);
+  /// A comparison message with the window's identity filled in.
+  vbi_monitor::ModalComparison comparisonFor(const Window& w) const;
   void onEvent(const vbi_monitor::PassageEvent::ConstPtr& m);
   void onModal(const vbi_monitor::ModalFrequencies::ConstPtr& m);
   void analyse(const Window& w);

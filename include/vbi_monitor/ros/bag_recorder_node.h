@@ -67,6 +67,7 @@ class BagRecorderNode {
   long written_ = 0, write_errors_ = 0;
   std::uint64_t missing_ = 0, restarts_ = 0;
   std::string last_error_;
+  std::vector<uint8_t> buffer_;  ///< a message's bytes, to read its header's seq
 };
 
 }  // namespace vbi_ros
