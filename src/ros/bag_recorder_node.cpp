@@ -137,7 +137,7 @@ void BagRecorderNode::onMessage(const std::string& topic,
     msg->write(out);
     uint32_t seq = 0;
     std::memcpy(&seq, buffer_.data(), 4);  // ROS serialises little-endian; seq is the first field
-    Stream& s = streams_[topic + " from " + event.getPublisherName()];
+    Stream& s = streams_[topic][event.getPublisherName()];  // no string built per message
     const auto r0 = s.sequence.restarts();
     if (const auto lost = s.sequence.push(seq)) {
       missing_ += lost;
@@ -174,8 +174,12 @@ void BagRecorderNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
   stat.add("messages missing (sequence gaps)", missing_);
   stat.add("sequence restarts", restarts_);
   stat.add("write errors", write_errors_);
-  for (const auto& [name, s] : streams_) {
-    if (s.sequence.missing() > 0) stat.add("missing on " + name, s.sequence.missing());
+  for (const auto& [topic, publishers] : streams_) {
+    for (const auto& [publisher, s] : publishers) {
+      if (s.sequence.missing() > 0) {
+        stat.add("missing on " + topic + " from " + publisher, s.sequence.missing());
+      }
+    }
   }
 }
 

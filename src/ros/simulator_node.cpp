@@ -312,9 +312,7 @@ void SimulatorNode::run() {
   if (p_.resume) lost = loadCheckpoint(pnh_, kCheckpointKey, problem);
   if (!problem.empty()) ROS_WARN("vbi_simulator: ignoring a malformed checkpoint: %s", problem.c_str());
   origin_ = sim_time_ ? kSimTimeOrigin : ros::Time::now();
-  int& event_listeners = event_listeners_;
-  int& sample_listeners = sample_listeners_;
-  event_listeners = sample_listeners = p_.min_subscribers;
+  event_listeners_ = sample_listeners_ = p_.min_subscribers;
   if (lost) {
     // A run of this node was lost (killed, crashed): continue its clock with the bridge at rest,
     // wait for the listeners it had, and report its open passages as interrupted.
@@ -322,17 +320,15 @@ void SimulatorNode::run() {
     const double resume = sim_time_ ? vbi::resumeStamp(*lost, ros::WallTime::now().toSec(), samplePeriod())
                                     : ros::Time::now().toSec();
     sim.resetClock(std::max(0.0, resume - lost->origin));
-    event_listeners = std::max(event_listeners, lost->event_subscribers);
-    sample_listeners = std::max(sample_listeners, lost->sample_subscribers);
+    event_listeners_ = std::max(event_listeners_, lost->event_subscribers);
+    sample_listeners_ = std::max(sample_listeners_, lost->sample_subscribers);
     resumed_ = true;
     ROS_WARN("vbi_simulator: resuming after a lost run (its last stamp %.4f s): the bridge is at "
              "rest, time resumes at %.4f s, %zu open passage(s) interrupted",
              lost->last_stamp, stamp(sim.time()).toSec(), lost->open_passages.size());
   }
   passages_->setReportOffset(origin_.toSec());
-  double run_t0 = sim.time();  // simulated s at the start of this run
-  run_t0_ = run_t0;
-  rtf_sim_mark_ = run_t0;
+  run_t0_ = rtf_sim_mark_ = sim.time();
   run_wall0_ = ros::WallTime::now();
   if (lost) {
     // Checkpoint at once: lost again while holding, the next run still resumes forward (the
@@ -346,8 +342,8 @@ void SimulatorNode::run() {
   // fast simulation: hold at the start until enough passages are accepted (bounded).
   const ros::WallTime hold_until = ros::WallTime::now() + ros::WallDuration(p_.wait_timeout);
   auto listeners_missing = [&]() {
-    const auto ne = static_cast<uint32_t>(event_listeners);
-    const auto n = static_cast<uint32_t>(sample_listeners);
+    const auto ne = static_cast<uint32_t>(event_listeners_);
+    const auto n = static_cast<uint32_t>(sample_listeners_);
     if (event_pub_.getNumSubscribers() < ne) return true;
     for (size_t i = 0; i < imu_pubs_.size(); ++i) {
       if (imu_pubs_[i].getNumSubscribers() < n || velocity_pubs_[i].getNumSubscribers() < n) {
@@ -361,7 +357,7 @@ void SimulatorNode::run() {
     if (sim_time_) publishClock(stamp(sim.time()));
     ros::WallDuration(0.02).sleep();
   }
-  if (event_listeners > 0 || sample_listeners > 0) {
+  if (event_listeners_ > 0 || sample_listeners_ > 0) {
     ros::WallDuration(0.5).sleep();  // let the last connections settle
   }
   if (!sim_time_) {
@@ -373,7 +369,7 @@ void SimulatorNode::run() {
       origin_ = ros::Time::now();
     }
     passages_->setReportOffset(origin_.toSec());
-    run_t0 = run_t0_ = rtf_sim_mark_ = sim.time();
+    run_t0_ = rtf_sim_mark_ = sim.time();
   }
   if (lost) {
     std::vector<vbi::PassageEventRecord> interrupted;
@@ -441,7 +437,7 @@ void SimulatorNode::run() {
     }
     // Pace: stamps are acquisition times; falling behind delays publication, never drops.
     if (p_.real_time_factor > 0.0) {
-      const ros::WallTime target = wall0 + ros::WallDuration((sim.time() - run_t0) / p_.real_time_factor);
+      const ros::WallTime target = wall0 + ros::WallDuration((sim.time() - run_t0_) / p_.real_time_factor);
       const ros::WallTime now = ros::WallTime::now();
       if (now < target) {
         (target - now).sleep();

@@ -61,7 +61,7 @@ class BagRecorderNode {
   bool open_ = false;
   std::map<std::string, ros::Subscriber> subscribers_;
   std::map<std::string, bool> has_header_;        ///< per topic: message starts with a Header
-  std::map<std::string, Stream> streams_;         ///< key: topic + " from " + publisher
+  std::map<std::string, std::map<std::string, Stream>> streams_;  ///< topic -> publisher -> stream
   ros::WallTimer discovery_timer_, diagnostics_timer_;
   diagnostic_updater::Updater updater_;
   long written_ = 0, write_errors_ = 0;
