@@ -63,33 +63,33 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 # The ROS-free core: numerics, vehicles, VBI coupling, integrators, solvers,
 # eigen-analysis, scenario loading. No ROS header may appear in it.
 add_library(vbi_monitor_core
-  src/core/beam_element.cpp
-  src/core/structural_model.cpp
-  src/core/vehicle_model.cpp
-  src/core/vehicle_library.cpp
-  src/core/time_integrator.cpp
-  src/core/sparse_cholesky.cpp
-  src/core/vehicle_condensation.cpp
-  src/core/bridge_solver.cpp
-  src/core/vbi_simulation.cpp
-  src/core/eigen_analysis.cpp
-  src/core/rail_irregularity.cpp
-  src/core/sensor.cpp
-  src/core/scenario.cpp
-  src/core/scenario_loader.cpp
-  src/core/scenario_runner.cpp
-  src/core/csv_writer.cpp
-  src/core/yaml_reader.cpp
-  src/core/butterworth.cpp
-  src/core/spectrum.cpp
-  src/core/modal_identification.cpp
-  src/core/mode_description.cpp
-  src/core/free_decay_detector.cpp
-  src/core/sample_buffer.cpp
-  src/core/passage_manager.cpp
-  src/core/train_library.cpp
-  src/core/restart_checkpoint.cpp
-  src/core/sequence_gap_counter.cpp
+  src/core/fem/beam_element.cpp
+  src/core/fem/structural_model.cpp
+  src/core/vbi/vehicle_model.cpp
+  src/core/vbi/vehicle_library.cpp
+  src/core/fem/time_integrator.cpp
+  src/core/fem/sparse_cholesky.cpp
+  src/core/vbi/vehicle_condensation.cpp
+  src/core/vbi/bridge_solver.cpp
+  src/core/vbi/vbi_simulation.cpp
+  src/core/fem/eigen_analysis.cpp
+  src/core/vbi/rail_irregularity.cpp
+  src/core/vbi/sensor.cpp
+  src/core/io/scenario.cpp
+  src/core/io/scenario_loader.cpp
+  src/core/monitoring/scenario_runner.cpp
+  src/core/io/csv_writer.cpp
+  src/core/io/yaml_reader.cpp
+  src/core/signal/butterworth.cpp
+  src/core/signal/spectrum.cpp
+  src/core/signal/modal_identification.cpp
+  src/core/fem/mode_description.cpp
+  src/core/signal/free_decay_detector.cpp
+  src/core/signal/sample_buffer.cpp
+  src/core/monitoring/passage_manager.cpp
+  src/core/io/train_library.cpp
+  src/core/monitoring/restart_checkpoint.cpp
+  src/core/monitoring/sequence_gap_counter.cpp
 )
 target_include_directories(vbi_monitor_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -148,7 +148,7 @@ endif()
 if(VBI_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  file(GLOB VBI_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/core/*_test.cpp)
+  file(GLOB_RECURSE VBI_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/core/*_test.cpp)
   add_executable(vbi_core_tests ${VBI_CORE_TESTS})
   target_link_libraries(vbi_core_tests vbi_monitor_core GTest::gtest GTest::gtest_main)
   target_include_directories(vbi_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)

@@ -11,7 +11,7 @@
 #include <memory>
 #include <string>
 
-#include "vbi_monitor/core/vbi_simulation.h"
+#include "vbi_monitor/core/vbi/vbi_simulation.h"
 
 namespace vbi_bench {
 

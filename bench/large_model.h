@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "vbi_monitor/core/structural_model.h"
-#include "vbi_monitor/core/vehicle_library.h"
+#include "vbi_monitor/core/fem/structural_model.h"
+#include "vbi_monitor/core/vbi/vehicle_library.h"
 
 namespace vbi_bench {
 

@@ -15,7 +15,7 @@
 
 #include "bench_common.h"
 #include "large_model.h"
-#include "vbi_monitor/core/time_integrator.h"
+#include "vbi_monitor/core/fem/time_integrator.h"
 
 namespace {
 

@@ -13,8 +13,8 @@
 #include <string>
 
 #include "bench_common.h"
-#include "vbi_monitor/core/scenario_loader.h"
-#include "vbi_monitor/core/scenario_runner.h"
+#include "vbi_monitor/core/io/scenario_loader.h"
+#include "vbi_monitor/core/monitoring/scenario_runner.h"
 
 namespace {
 

@@ -643,7 +643,7 @@ def zero_phase(x, fs, cutoff, btype, order, what):
 
 
 def amplitude_spectrum(x, fs, pad_factor=4):
-    """Single-sided amplitude spectrum as in src/core/spectrum.cpp: mean removed, Hann window,
+    """Single-sided amplitude spectrum as in src/core/signal/spectrum.cpp: mean removed, Hann window,
     zero padded to the next power of two >= pad_factor x length, scaled by 2/sum(window) so a
     sinusoid of amplitude A peaks near A."""
     n = len(x)
@@ -1215,7 +1215,7 @@ def build_parser():
         description="Single-sided amplitude spectrum of a window of a sensor's velocity: mean "
                     "removed, Hann window, FFT zero-padded to the next power of two >= "
                     "pad-factor x window length, scaled so a sinusoid of amplitude A peaks near "
-                    "A (as src/core/spectrum.cpp). The model's eigenfrequencies (--modes, or "
+                    "A (as src/core/signal/spectrum.cpp). The model's eigenfrequencies (--modes, or "
                     "--scenario which runs vbi_simulate --modes) are drawn as dashed lines; the "
                     "dominant peak is marked, its frequency refined by a parabola on log "
                     "amplitudes.")

@@ -6,8 +6,8 @@
 #include "vbi_monitor/ModalComparison.h"
 #include "vbi_monitor/SignalWindow.h"
 #include "vbi_monitor/Spectrum.h"
-#include "vbi_monitor/core/butterworth.h"
-#include "vbi_monitor/core/modal_identification.h"
+#include "vbi_monitor/core/signal/butterworth.h"
+#include "vbi_monitor/core/signal/modal_identification.h"
 #include "vbi_monitor/ros/message_conversion.h"
 #include "vbi_monitor/ros/parameters.h"
 

@@ -13,8 +13,8 @@
 
 #include "vbi_monitor/ModalFrequencies.h"
 #include "vbi_monitor/PassageEvent.h"
-#include "vbi_monitor/core/mode_description.h"
-#include "vbi_monitor/core/scenario_loader.h"
+#include "vbi_monitor/core/fem/mode_description.h"
+#include "vbi_monitor/core/io/scenario_loader.h"
 #include "vbi_monitor/ros/checkpoint_param.h"
 #include "vbi_monitor/ros/message_conversion.h"
 #include "vbi_monitor/ros/parameters.h"

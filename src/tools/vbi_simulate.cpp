@@ -8,10 +8,10 @@
 #include <memory>
 #include <string>
 
-#include "vbi_monitor/core/csv_writer.h"
-#include "vbi_monitor/core/mode_description.h"
-#include "vbi_monitor/core/scenario_loader.h"
-#include "vbi_monitor/core/scenario_runner.h"
+#include "vbi_monitor/core/io/csv_writer.h"
+#include "vbi_monitor/core/fem/mode_description.h"
+#include "vbi_monitor/core/io/scenario_loader.h"
+#include "vbi_monitor/core/monitoring/scenario_runner.h"
 
 namespace {
 

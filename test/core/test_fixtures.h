@@ -1,7 +1,7 @@
 // Vehicles and beams shared by several test files.
 #pragma once
 
-#include "vbi_monitor/core/vehicle_library.h"
+#include "vbi_monitor/core/vbi/vehicle_library.h"
 
 namespace vbi::test {
 

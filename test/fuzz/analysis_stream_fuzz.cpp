@@ -9,10 +9,10 @@
 #include <exception>
 #include <string>
 
-#include "vbi_monitor/core/butterworth.h"
-#include "vbi_monitor/core/free_decay_detector.h"
-#include "vbi_monitor/core/modal_identification.h"
-#include "vbi_monitor/core/sample_buffer.h"
+#include "vbi_monitor/core/signal/butterworth.h"
+#include "vbi_monitor/core/signal/free_decay_detector.h"
+#include "vbi_monitor/core/signal/modal_identification.h"
+#include "vbi_monitor/core/signal/sample_buffer.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   vbi::SampleBuffer buffer(60.0);

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "vbi_monitor/core/scenario_loader.h"
+#include "vbi_monitor/core/io/scenario_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

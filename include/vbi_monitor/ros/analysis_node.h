@@ -14,9 +14,9 @@
 #include "vbi_monitor/ModalComparison.h"
 #include "vbi_monitor/ModalFrequencies.h"
 #include "vbi_monitor/PassageEvent.h"
-#include "vbi_monitor/core/free_decay_detector.h"
-#include "vbi_monitor/core/sample_buffer.h"
-#include "vbi_monitor/core/sequence_gap_counter.h"
+#include "vbi_monitor/core/signal/free_decay_detector.h"
+#include "vbi_monitor/core/signal/sample_buffer.h"
+#include "vbi_monitor/core/monitoring/sequence_gap_counter.h"
 
 namespace vbi_ros {
 

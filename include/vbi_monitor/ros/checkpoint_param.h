@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "vbi_monitor/core/restart_checkpoint.h"
+#include "vbi_monitor/core/monitoring/restart_checkpoint.h"
 
 namespace vbi_ros {
 

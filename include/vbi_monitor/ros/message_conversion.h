@@ -9,8 +9,8 @@
 #include "vbi_monitor/PassageEvent.h"
 #include "vbi_monitor/TrainPassage.h"
 #include "vbi_monitor/VehicleDescription.h"
-#include "vbi_monitor/core/passage_manager.h"
-#include "vbi_monitor/core/scenario.h"
+#include "vbi_monitor/core/monitoring/passage_manager.h"
+#include "vbi_monitor/core/io/scenario.h"
 
 namespace vbi_ros {
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "vbi_monitor/TrainPassage.h"
-#include "vbi_monitor/core/passage_manager.h"
-#include "vbi_monitor/core/scenario_runner.h"
+#include "vbi_monitor/core/monitoring/passage_manager.h"
+#include "vbi_monitor/core/monitoring/scenario_runner.h"
 
 namespace vbi_ros {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "vbi_monitor/core/train_library.h"
+#include "vbi_monitor/core/io/train_library.h"
 
 namespace vbi_ros {
 

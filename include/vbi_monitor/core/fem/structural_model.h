@@ -1,0 +1,131 @@
+// Finite-element model of a bridge in the vertical plane: lines of beam elements (rail, slab,
+// girder), supports, spring-dashpots, point masses and Rayleigh damping, assembled into sparse
+// matrices with the constrained DOFs eliminated.
+#pragma once
+
+#include <Eigen/Sparse>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vbi_monitor/core/fem/beam_element.h"
+
+namespace vbi {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+enum class SupportType {
+  kPinned,   ///< w = 0 (in a vertical-plane model a roller is the same: no axial DOF)
+  kRoller,   ///< w = 0
+  kClamped,  ///< w = 0 and theta = 0
+};
+
+/// A point on a line: line index and coordinate x (m) in the line's own frame (the global
+/// longitudinal coordinate, which all lines share).
+struct LinePoint {
+  int line = 0;
+  double x = 0.0;
+};
+
+/// Weights that interpolate a field (w, dw/dx or d2w/dx2) at a point from the reduced DOFs:
+/// value = sum_k weight[k] * u[dof[k]]; dof[k] < 0 marks a constrained (zero) DOF.
+struct InterpolationRow {
+  std::array<int, 4> dof{{-1, -1, -1, -1}};
+  Vector4 weight = Vector4::Zero();
+  double dot(const Eigen::VectorXd& u) const {
+    double s = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      if (dof[k] >= 0) s += weight[k] * u[dof[k]];
+    }
+    return s;
+  }
+};
+
+struct BeamLine {
+  std::string name;
+  std::vector<double> node_x;         ///< node coordinates, strictly increasing, m
+  std::vector<BeamSection> sections;  ///< one per element
+  int first_node = 0;                 ///< global index of its first node
+  double xStart() const { return node_x.front(); }
+  double xEnd() const { return node_x.back(); }
+  int numElements() const { return static_cast<int>(sections.size()); }
+  /// Element holding x (the left one at an interior node), or -1 outside [xStart, xEnd].
+  int elementAt(double x) const;
+};
+
+struct SpringDashpot {
+  LinePoint a;
+  std::optional<LinePoint> b;  ///< empty: from a to ground
+  double stiffness = 0.0;      ///< N/m
+  double damping = 0.0;        ///< N s/m
+};
+
+struct PointMass {
+  LinePoint at;
+  double mass = 0.0;  ///< kg
+};
+
+class StructuralModel {
+ public:
+  /// Adds a uniform line of `elements` elements from x_start to x_start + length. Returns its index.
+  int addLine(const std::string& name, double x_start, double length, int elements,
+              const BeamSection& section);
+  /// Adds a line with given node coordinates and one section per element.
+  int addLine(const std::string& name, std::vector<double> node_x,
+              std::vector<BeamSection> sections);
+  /// Supports sit on nodes: throws std::invalid_argument if x is not a node (within 1e-6 m).
+  void addSupport(const LinePoint& at, SupportType type);
+  /// A spring-dashpot between two points (or to ground), attached through the shape functions,
+  /// so the points need not be nodes.
+  void addSpringDashpot(const SpringDashpot& s);
+  void addPointMass(const PointMass& m);
+  /// C = a M + b K (+ discrete dashpots).
+  void setRayleighDamping(double mass_coefficient, double stiffness_coefficient);
+
+  /// Assembles M, C, K on the free DOFs. Called automatically by the accessors.
+  void finalize();
+
+  const SparseMatrix& massMatrix();
+  const SparseMatrix& dampingMatrix();
+  const SparseMatrix& stiffnessMatrix();
+  int numDofs();
+  int numNodes() const { return num_nodes_; }
+
+  const std::vector<BeamLine>& lines() const { return lines_; }
+  std::optional<int> findLine(const std::string& name) const;
+  bool contains(const LinePoint& p) const;
+
+  /// Interpolation of w (derivative 0), dw/dx (1) or d2w/dx2 (2) at a point on a line.
+  InterpolationRow interpolate(const LinePoint& p, int derivative = 0);
+  /// Reduced index of the vertical DOF of the node at p (throws if p is not a node or constrained).
+  int nodeVerticalDof(const LinePoint& p);
+  /// Node index on line `line` at x, if x is a node within tol.
+  std::optional<int> nodeAt(const LinePoint& p, double tol = 1e-6) const;
+
+  /// Global DOF (before elimination) for node n: 2n (w) and 2n + 1 (theta).
+  int reducedIndex(int global_dof);
+
+ private:
+  void requireLine(int line) const;
+  void invalidate() { finalized_ = false; }
+  std::array<int, 4> elementGlobalDofs(int line, int element) const;
+
+  std::vector<BeamLine> lines_;
+  std::vector<std::pair<int, SupportType>> supports_;  // global node, type
+  std::vector<SpringDashpot> springs_;
+  std::vector<PointMass> masses_;
+  double rayleigh_a_ = 0.0;
+  double rayleigh_b_ = 0.0;
+  int num_nodes_ = 0;
+
+  bool finalized_ = false;
+  std::vector<int> reduced_;  // global DOF -> reduced DOF or -1
+  int num_free_ = 0;
+  SparseMatrix m_, c_, k_;
+};
+
+/// Rayleigh coefficients (a, b) giving damping ratio zeta at two frequencies f1, f2 (Hz).
+std::pair<double, double> rayleighCoefficients(double zeta, double f1_hz, double f2_hz);
+
+}  // namespace vbi

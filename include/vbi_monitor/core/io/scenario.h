@@ -1,0 +1,139 @@
+// A monitoring scenario: bridge model, train, time stepping and sensors, as read from YAML
+// (see scenario_loader.h and docs/scenario_format.md), and how to build the core objects from it.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vbi_monitor/core/vbi/bridge_solver.h"
+#include "vbi_monitor/core/vbi/rail_irregularity.h"
+#include "vbi_monitor/core/fem/structural_model.h"
+#include "vbi_monitor/core/fem/time_integrator.h"
+#include "vbi_monitor/core/vbi/vehicle_library.h"
+
+namespace vbi {
+
+struct LineSpec {
+  std::string name;
+  double x_start = 0.0;  ///< m
+  double length = 0.0;   ///< m
+  int elements = 1;
+  BeamSection section;
+};
+
+struct SupportSpec {
+  std::string line;
+  double x = 0.0;
+  SupportType type = SupportType::kPinned;
+};
+
+/// A spring-dashpot from (line, x) to (to_line, to_x), or to ground if to_line is empty;
+/// repeated every `spacing` m up to x_end when spacing > 0 (rail pads, bearings in rows).
+struct SpringSpec {
+  std::string line;
+  double x = 0.0;
+  std::string to_line;  ///< empty: ground
+  double to_offset = 0.0;  ///< m, to_x = x + to_offset
+  double stiffness = 0.0;  ///< N/m
+  double damping = 0.0;    ///< N s/m
+  double spacing = 0.0;    ///< m, 0 = a single spring
+  double x_end = 0.0;      ///< m, last position when spacing > 0
+};
+
+struct PointMassSpec {
+  std::string line;
+  double x = 0.0;
+  double mass = 0.0;
+};
+
+struct RayleighSpec {
+  double zeta = 0.0;  ///< damping ratio at both frequencies
+  double f1_hz = 1.0;
+  double f2_hz = 10.0;
+};
+
+enum class VehicleType { kMovingForce, kMovingMass, kSprungMass, kRigidBar, kSuspendedCar,
+                         kRailwayCar };
+const char* vehicleTypeName(VehicleType t);
+
+/// Everything needed to build one vehicle; the fields used depend on `type`.
+struct VehicleSpec {
+  VehicleType type = VehicleType::kMovingForce;
+  std::string name;
+  double load = 0.0;                  ///< N, moving_force
+  double mass = 0.0;                  ///< kg, moving_mass
+  double body_mass = 0.0;             ///< kg
+  double body_pitch_inertia = 0.0;    ///< kg m^2
+  double wheel_mass = 0.0;            ///< kg
+  double suspension_stiffness = 0.0;  ///< N/m, VehicleModel::kRigid for "rigid"
+  double suspension_damping = 0.0;    ///< N s/m
+  double axle_spacing = 0.0;          ///< m, rigid_bar
+  std::vector<double> axle_offsets;   ///< m behind the leading axle, suspended_car
+  RailwayCarParameters car;           ///< railway_car
+  double gap = 0.0;  ///< m from the previous vehicle's last axle to this one's leading axle
+};
+
+VehicleModel buildVehicle(const VehicleSpec& spec);
+
+struct TrainSpec {
+  std::vector<VehicleSpec> vehicles;
+  double speed = 0.0;        ///< m/s
+  double first_axle_x = 0.0; ///< m, leading axle at t = 0 (rail-line coordinate)
+  bool static_start = true;  ///< start with train and structure in static equilibrium
+  /// Distance of each vehicle's leading axle behind the train's leading axle, m.
+  std::vector<double> vehicleOffsets() const;
+  /// Distance of the train's last axle behind its leading axle, m.
+  double length() const;
+};
+
+struct IrregularitySpec {
+  std::string type = "none";  ///< none | fra | german_low | german_high
+  SpectrumSampleOptions options;
+};
+
+struct SensorSpec {
+  std::string name;
+  std::string line;
+  double x = 0.0;
+};
+
+struct Scenario {
+  std::string source;  ///< file it came from
+  std::string name;
+  std::string description;
+  double gravity = 9.81;  ///< m/s^2
+
+  double dt = 1e-3;               ///< s
+  std::optional<double> duration; ///< s; empty = until the last wheel has left the rail line
+  double free_decay = 0.0;        ///< s added after the last wheel has left (auto duration)
+  std::string integrator = "hht_alpha";  ///< newmark | hht_alpha
+  double hht_alpha = -0.05;
+  double newmark_beta = 0.25;
+  double newmark_gamma = 0.5;
+  CouplingSolver solver = CouplingSolver::kFactorOnce;
+  int num_modes = 10;
+
+  std::vector<LineSpec> lines;
+  std::vector<SupportSpec> supports;
+  std::vector<SpringSpec> springs;
+  std::vector<PointMassSpec> point_masses;
+  std::optional<RayleighSpec> rayleigh;
+  std::string rail_line;
+  std::optional<double> bridge_start, bridge_end;  ///< m; default: the rail line's extent
+  IrregularitySpec irregularity;
+  std::optional<TrainSpec> train;
+  std::vector<SensorSpec> sensors;
+
+  TimeIntegrator makeIntegrator() const;
+  /// Builds the structural model. Throws ConfigError naming the scenario file on bad references.
+  std::shared_ptr<StructuralModel> buildModel() const;
+  RailIrregularity buildIrregularity() const;
+  /// The bridge's extent along the rail line (m): track.bridge_start/end or the rail line's.
+  std::pair<double, double> bridgeExtent(const StructuralModel& model) const;
+  /// The time at which the last wheel leaves the bridge (s), if there is a train.
+  double autoDuration(const StructuralModel& model) const;
+};
+
+}  // namespace vbi

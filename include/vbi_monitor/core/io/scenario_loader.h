@@ -1,0 +1,20 @@
+// Reads a scenario YAML file into a Scenario, validating every key (docs/scenario_format.md).
+#pragma once
+
+#include <string>
+
+#include "vbi_monitor/core/io/scenario.h"
+#include "vbi_monitor/core/io/yaml_reader.h"
+
+namespace vbi {
+
+/// Throws ConfigError ("FILE:LINE: key.path: message") on any invalid or unknown key.
+Scenario loadScenario(const std::string& path);
+/// The same from YAML text; `source` names it in messages.
+Scenario parseScenario(const std::string& yaml_text, const std::string& source);
+/// One vehicle entry (also used by train libraries and timetables).
+VehicleSpec parseVehicleSpec(const YamlMap& m);
+/// A list of vehicle entries under `key`, each repeated as its `repeat` key says.
+std::vector<VehicleSpec> parseVehicleList(const YamlMap& m, const std::string& key);
+
+}  // namespace vbi

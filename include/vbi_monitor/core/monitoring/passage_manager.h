@@ -1,0 +1,93 @@
+// Train passages on a running simulation: accepts or refuses requests, puts each train on the
+// rail before its entry time, and reports when it enters and leaves the bridge.
+#pragma once
+
+#include <cstdint>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "vbi_monitor/core/monitoring/restart_checkpoint.h"
+#include "vbi_monitor/core/io/scenario.h"
+#include "vbi_monitor/core/vbi/vbi_simulation.h"
+
+namespace vbi {
+
+struct PassageRequest {
+  std::uint32_t id = 0;
+  std::string train_id;
+  double speed = 0.0;       ///< m/s
+  double entry_time = 0.0;  ///< s of simulated time: leading axle at the bridge start
+  std::vector<VehicleSpec> vehicles;
+};
+
+enum class PassageEventType { kScheduled, kEntered, kLeft, kFreeDecayEnded, kRefused, kInterrupted };
+
+struct PassageEventRecord {
+  std::uint32_t id = 0;
+  std::string train_id;
+  PassageEventType type = PassageEventType::kScheduled;
+  double time = 0.0;  ///< s of simulated time
+  std::string detail;
+};
+
+struct PassageManagerOptions {
+  double bridge_start = 0.0;       ///< m
+  double bridge_end = 0.0;         ///< m
+  double approach_distance = 1.0;  ///< m before the bridge where a train's leading axle is put on
+                                   ///< the track, in static equilibrium
+  double free_decay = 10.0;        ///< s after LEFT until FREE_DECAY_ENDED
+};
+
+class PassageManager {
+ public:
+  PassageManager(VbiSimulation& sim, const PassageManagerOptions& o);
+
+  /// Validates and queues a request. Returns SCHEDULED, or REFUSED with the reason in detail
+  /// (bad speed, bad vehicle, duplicate id, or too late to enter from rest).
+  PassageEventRecord submit(const PassageRequest& r);
+  /// Call before each step: puts due trains on the rail.
+  void beforeStep(std::vector<PassageEventRecord>& events);
+  /// Call after each step: ENTERED / LEFT / FREE_DECAY_ENDED, and removes trains off the model.
+  void afterStep(std::vector<PassageEventRecord>& events);
+
+  /// Tracks a train already put on the rail by the caller (e.g. a scenario's own train) so its
+  /// ENTERED / LEFT events are reported. Its id counts as received.
+  void track(const PassageRequest& r, const std::vector<int>& vehicle_ids);
+  /// Drops every pending and active passage (removing their vehicles) and reports each as
+  /// INTERRUPTED with `reason`.
+  void interruptAll(const std::string& reason, std::vector<PassageEventRecord>& events);
+
+  /// Every passage waiting for its entry or still on the model (free decay included), in order
+  /// of entry: what a restarted simulator reports as interrupted.
+  std::vector<OpenPassage> openPassages() const;
+  /// Seconds added to the times quoted in event details: the clock the user reads (e.g. the
+  /// ROS stamp of simulated time 0), so "entry at ..." matches the stamps they see.
+  void setReportOffset(double seconds) { report_offset_ = seconds; }
+  int pendingCount() const { return static_cast<int>(pending_.size()); }
+  int activeCount() const { return static_cast<int>(active_.size()); }
+  /// Trains on the rail or waiting for their free decay to end.
+  bool busy() const { return !pending_.empty() || !active_.empty(); }
+
+ private:
+  struct Active {
+    PassageRequest request;
+    std::vector<int> vehicle_ids;
+    std::vector<double> offsets;  // leading axle of each vehicle behind the train's, m
+    double length = 0.0;          // last axle behind leading axle, m
+    bool entered = false, left = false, removed = false;
+    double left_time = 0.0;
+  };
+  double insertTime(const PassageRequest& r) const;
+  double frontPosition(const Active& a, double t) const;
+
+  VbiSimulation& sim_;
+  PassageManagerOptions o_;
+  double rail_end_;  ///< m: trains past it are removed
+  std::vector<PassageRequest> pending_;
+  std::vector<Active> active_;
+  std::set<std::uint32_t> seen_ids_;
+  double report_offset_ = 0.0;
+};
+
+}  // namespace vbi

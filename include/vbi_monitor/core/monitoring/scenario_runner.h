@@ -1,0 +1,81 @@
+// Builds the core objects of a Scenario and runs it: the engine behind the command-line
+// simulator (and, step by step, the ROS simulator node).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vbi_monitor/core/fem/eigen_analysis.h"
+#include "vbi_monitor/core/io/scenario.h"
+#include "vbi_monitor/core/vbi/sensor.h"
+#include "vbi_monitor/core/vbi/vbi_simulation.h"
+
+namespace vbi {
+
+struct PeakValue {
+  double value = 0.0;  ///< largest |x| seen, with its sign
+  double time = 0.0;   ///< s
+  void update(double x, double t) {
+    if (std::abs(x) > std::abs(value)) {
+      value = x;
+      time = t;
+    }
+  }
+};
+
+struct RunSummary {
+  long steps = 0;
+  double simulated_time = 0.0;  ///< s
+  double wall_time = 0.0;       ///< s
+  double realTimeFactor() const { return wall_time > 0.0 ? simulated_time / wall_time : 0.0; }
+  struct SensorPeaks {
+    std::string name;
+    PeakValue displacement, velocity, acceleration;
+  };
+  std::vector<SensorPeaks> sensors;
+  double max_contact_force = 0.0;  ///< N
+  double min_contact_force = 0.0;  ///< N (negative: tension, i.e. lift-off)
+  long lift_off_events = 0;
+  long lift_off_steps = 0;  ///< wheel-steps with tension
+};
+
+class ScenarioRunner {
+ public:
+  /// dt_override / duration_override > 0 replace the scenario's values.
+  explicit ScenarioRunner(Scenario scenario, double dt_override = 0.0,
+                          double duration_override = 0.0);
+
+  const Scenario& scenario() const { return scenario_; }
+  VbiSimulation& simulation() { return *sim_; }
+  const std::vector<SensorPoint>& sensors() const { return sensors_; }
+  double duration() const { return duration_; }
+  int numWheels() const;
+
+  /// Adds vehicle<i>.<dof>.displacement and .acceleration columns (m or rad, and rates) for
+  /// every vehicle DOF (body bounce/pitch, wheels) after the contact forces.
+  void setRecordVehicleDofs(bool on) { record_vehicle_dofs_ = on; }
+
+  /// CSV columns: t, <sensor>.displacement/.velocity/.acceleration, wheel<j>.contact_force.
+  std::vector<std::string> columnNames() const;
+  /// The current values in the order of columnNames().
+  void currentRow(std::vector<double>& row) const;
+
+  /// Runs to duration(), calling on_row after the initial state and after every step, and
+  /// on_progress about every percent of the run with the fraction done.
+  RunSummary run(const std::function<void(const std::vector<double>&)>& on_row,
+                 const std::function<void(double)>& on_progress = nullptr);
+
+  ModalResult eigenAnalysis() const;
+
+ private:
+  Scenario scenario_;
+  std::shared_ptr<StructuralModel> model_;
+  std::unique_ptr<VbiSimulation> sim_;
+  std::vector<SensorPoint> sensors_;
+  double duration_ = 0.0;
+  bool record_vehicle_dofs_ = false;
+};
+
+}  // namespace vbi

@@ -1,0 +1,294 @@
+#include "vbi_monitor/core/fem/structural_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace vbi {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+void checkSection(const std::string& line, const BeamSection& s) {
+  auto bad = [&](const char* what, double v) {
+    std::ostringstream os;
+    os << "line '" << line << "': " << what << " = " << v << " must be finite and > 0";
+    throw std::invalid_argument(os.str());
+  };
+  if (!(s.youngs_modulus > 0.0) || !std::isfinite(s.youngs_modulus)) bad("E", s.youngs_modulus);
+  if (!(s.second_moment > 0.0) || !std::isfinite(s.second_moment)) bad("I", s.second_moment);
+  if (!(s.mass_per_length > 0.0) || !std::isfinite(s.mass_per_length))
+    bad("mass per length", s.mass_per_length);
+}
+}  // namespace
+
+int BeamLine::elementAt(double x) const {
+  const double tol = 1e-9 * std::max(1.0, std::abs(xEnd() - xStart()));
+  if (x < xStart() - tol || x > xEnd() + tol) return -1;
+  auto it = std::lower_bound(node_x.begin(), node_x.end(), x);
+  int e = static_cast<int>(it - node_x.begin()) - 1;
+  return std::clamp(e, 0, numElements() - 1);
+}
+
+int StructuralModel::addLine(const std::string& name, double x_start, double length,
+                             int elements, const BeamSection& section) {
+  if (elements < 1) {
+    throw std::invalid_argument("line '" + name + "': elements must be >= 1");
+  }
+  if (!(length > 0.0) || !std::isfinite(length)) {
+    throw std::invalid_argument("line '" + name + "': length must be finite and > 0");
+  }
+  std::vector<double> x(elements + 1);
+  for (int i = 0; i <= elements; ++i) x[i] = x_start + length * i / elements;
+  return addLine(name, std::move(x), std::vector<BeamSection>(elements, section));
+}
+
+int StructuralModel::addLine(const std::string& name, std::vector<double> node_x,
+                             std::vector<BeamSection> sections) {
+  if (node_x.size() < 2 || sections.size() + 1 != node_x.size()) {
+    throw std::invalid_argument("line '" + name + "': needs n+1 nodes for n >= 1 sections");
+  }
+  for (size_t i = 1; i < node_x.size(); ++i) {
+    if (!(node_x[i] > node_x[i - 1])) {
+      throw std::invalid_argument("line '" + name + "': node coordinates must increase");
+    }
+  }
+  for (const auto& s : sections) checkSection(name, s);
+  if (findLine(name)) throw std::invalid_argument("line '" + name + "' defined twice");
+  BeamLine line;
+  line.name = name;
+  line.node_x = std::move(node_x);
+  line.sections = std::move(sections);
+  line.first_node = num_nodes_;
+  num_nodes_ += static_cast<int>(line.node_x.size());
+  lines_.push_back(std::move(line));
+  invalidate();
+  return static_cast<int>(lines_.size()) - 1;
+}
+
+void StructuralModel::requireLine(int line) const {
+  if (line < 0 || line >= static_cast<int>(lines_.size())) {
+    throw std::invalid_argument("no line with index " + std::to_string(line));
+  }
+}
+
+std::optional<int> StructuralModel::findLine(const std::string& name) const {
+  for (size_t i = 0; i < lines_.size(); ++i) {
+    if (lines_[i].name == name) return static_cast<int>(i);
+  }
+  return std::nullopt;
+}
+
+bool StructuralModel::contains(const LinePoint& p) const {
+  if (p.line < 0 || p.line >= static_cast<int>(lines_.size())) return false;
+  return lines_[p.line].elementAt(p.x) >= 0;
+}
+
+std::optional<int> StructuralModel::nodeAt(const LinePoint& p, double tol) const {
+  requireLine(p.line);
+  const auto& xs = lines_[p.line].node_x;
+  auto it = std::lower_bound(xs.begin(), xs.end(), p.x - tol);
+  if (it != xs.end() && std::abs(*it - p.x) <= tol) {
+    return lines_[p.line].first_node + static_cast<int>(it - xs.begin());
+  }
+  return std::nullopt;
+}
+
+void StructuralModel::addSupport(const LinePoint& at, SupportType type) {
+  auto node = nodeAt(at);
+  if (!node) {
+    std::ostringstream os;
+    os << "support at x = " << at.x << " m is not a node of line '" << lines_[at.line].name
+       << "'";
+    throw std::invalid_argument(os.str());
+  }
+  supports_.emplace_back(*node, type);
+  invalidate();
+}
+
+void StructuralModel::addSpringDashpot(const SpringDashpot& s) {
+  for (const LinePoint* p : {&s.a, s.b ? &*s.b : nullptr}) {
+    if (p && !contains(*p)) {
+      requireLine(p->line);
+      std::ostringstream os;
+      os << "spring end at x = " << p->x << " m is off line '" << lines_[p->line].name << "'";
+      throw std::invalid_argument(os.str());
+    }
+  }
+  if (!(s.stiffness >= 0.0) || !(s.damping >= 0.0) || !std::isfinite(s.stiffness) ||
+      !std::isfinite(s.damping) || (s.stiffness == 0.0 && s.damping == 0.0)) {
+    throw std::invalid_argument("spring-dashpot needs finite stiffness >= 0 and damping >= 0, "
+                                "not both zero");
+  }
+  springs_.push_back(s);
+  invalidate();
+}
+
+void StructuralModel::addPointMass(const PointMass& m) {
+  if (!contains(m.at)) throw std::invalid_argument("point mass off its line");
+  if (!(m.mass > 0.0) || !std::isfinite(m.mass)) {
+    throw std::invalid_argument("point mass must be finite and > 0");
+  }
+  masses_.push_back(m);
+  invalidate();
+}
+
+void StructuralModel::setRayleighDamping(double a, double b) {
+  if (!(a >= 0.0) || !(b >= 0.0) || !std::isfinite(a) || !std::isfinite(b)) {
+    throw std::invalid_argument("Rayleigh coefficients must be finite and >= 0");
+  }
+  rayleigh_a_ = a;
+  rayleigh_b_ = b;
+  invalidate();
+}
+
+std::array<int, 4> StructuralModel::elementGlobalDofs(int line, int e) const {
+  const int n0 = lines_[line].first_node + e;
+  return {2 * n0, 2 * n0 + 1, 2 * n0 + 2, 2 * n0 + 3};
+}
+
+void StructuralModel::finalize() {
+  if (finalized_) return;
+  if (lines_.empty()) throw std::invalid_argument("structural model has no lines");
+  const int ndof = 2 * num_nodes_;
+  std::vector<bool> fixed(ndof, false);
+  for (const auto& [node, type] : supports_) {
+    fixed[2 * node] = true;
+    if (type == SupportType::kClamped) fixed[2 * node + 1] = true;
+  }
+  reduced_.assign(ndof, -1);
+  num_free_ = 0;
+  for (int i = 0; i < ndof; ++i) {
+    if (!fixed[i]) reduced_[i] = num_free_++;
+  }
+
+  std::vector<Eigen::Triplet<double>> tm, tk, tc;
+  auto scatter = [&](std::vector<Eigen::Triplet<double>>& t, const std::array<int, 4>& g,
+                     const Matrix4& a) {
+    for (int i = 0; i < 4; ++i) {
+      const int ri = reduced_[g[i]];
+      if (ri < 0) continue;
+      for (int j = 0; j < 4; ++j) {
+        const int rj = reduced_[g[j]];
+        if (rj >= 0 && a(i, j) != 0.0) t.emplace_back(ri, rj, a(i, j));
+      }
+    }
+  };
+  for (int l = 0; l < static_cast<int>(lines_.size()); ++l) {
+    const auto& line = lines_[l];
+    for (int e = 0; e < line.numElements(); ++e) {
+      BeamElement el(line.node_x[e + 1] - line.node_x[e], line.sections[e]);
+      const auto g = elementGlobalDofs(l, e);
+      scatter(tk, g, el.stiffnessMatrix());
+      scatter(tm, g, el.consistentMassMatrix());
+    }
+  }
+  // Point masses and springs act through the shape functions of the element under them
+  // (the interpolation rows); the reduced rows are built with the new numbering.
+  finalized_ = true;  // interpolate() below needs the numbering
+  for (const auto& pm : masses_) {
+    const InterpolationRow r = interpolate(pm.at);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        if (r.dof[i] >= 0 && r.dof[j] >= 0)
+          tm.emplace_back(r.dof[i], r.dof[j], pm.mass * r.weight[i] * r.weight[j]);
+  }
+  auto add_pair = [&](std::vector<Eigen::Triplet<double>>& t, const InterpolationRow& ra,
+                      const InterpolationRow* rb, double value) {
+    // value * (Na - Nb)^T (Na - Nb)
+    std::vector<std::pair<int, double>> v;
+    for (int i = 0; i < 4; ++i)
+      if (ra.dof[i] >= 0) v.emplace_back(ra.dof[i], ra.weight[i]);
+    if (rb)
+      for (int i = 0; i < 4; ++i)
+        if (rb->dof[i] >= 0) v.emplace_back(rb->dof[i], -rb->weight[i]);
+    for (const auto& [i, wi] : v)
+      for (const auto& [j, wj] : v) t.emplace_back(i, j, value * wi * wj);
+  };
+  for (const auto& s : springs_) {
+    const InterpolationRow ra = interpolate(s.a);
+    std::optional<InterpolationRow> rb;
+    if (s.b) rb = interpolate(*s.b);
+    if (s.stiffness > 0.0) add_pair(tk, ra, rb ? &*rb : nullptr, s.stiffness);
+    if (s.damping > 0.0) add_pair(tc, ra, rb ? &*rb : nullptr, s.damping);
+  }
+  m_.resize(num_free_, num_free_);
+  k_.resize(num_free_, num_free_);
+  SparseMatrix cd(num_free_, num_free_);
+  m_.setFromTriplets(tm.begin(), tm.end());
+  k_.setFromTriplets(tk.begin(), tk.end());
+  cd.setFromTriplets(tc.begin(), tc.end());
+  c_ = rayleigh_a_ * m_ + rayleigh_b_ * k_ + cd;
+  m_.makeCompressed();
+  k_.makeCompressed();
+  c_.makeCompressed();
+}
+
+const SparseMatrix& StructuralModel::massMatrix() {
+  finalize();
+  return m_;
+}
+const SparseMatrix& StructuralModel::dampingMatrix() {
+  finalize();
+  return c_;
+}
+const SparseMatrix& StructuralModel::stiffnessMatrix() {
+  finalize();
+  return k_;
+}
+int StructuralModel::numDofs() {
+  finalize();
+  return num_free_;
+}
+
+int StructuralModel::reducedIndex(int global_dof) {
+  finalize();
+  if (global_dof < 0 || global_dof >= static_cast<int>(reduced_.size())) return -1;
+  return reduced_[global_dof];
+}
+
+InterpolationRow StructuralModel::interpolate(const LinePoint& p, int derivative) {
+  finalize();
+  requireLine(p.line);
+  const BeamLine& line = lines_[p.line];
+  const int e = line.elementAt(p.x);
+  if (e < 0) {
+    std::ostringstream os;
+    os << "x = " << p.x << " m is off line '" << line.name << "' [" << line.xStart() << ", "
+       << line.xEnd() << "]";
+    throw std::out_of_range(os.str());
+  }
+  const double le = line.node_x[e + 1] - line.node_x[e];
+  const double xl = std::clamp(p.x - line.node_x[e], 0.0, le);
+  InterpolationRow r;
+  switch (derivative) {
+    case 0: r.weight = hermiteShapeFunctions(xl, le); break;
+    case 1: r.weight = hermiteShapeFunctionsDx(xl, le); break;
+    case 2: r.weight = hermiteShapeFunctionsDxx(xl, le); break;
+    default: throw std::invalid_argument("interpolate: derivative must be 0, 1 or 2");
+  }
+  const auto g = elementGlobalDofs(p.line, e);
+  for (int k = 0; k < 4; ++k) r.dof[k] = reduced_[g[k]];
+  return r;
+}
+
+int StructuralModel::nodeVerticalDof(const LinePoint& p) {
+  finalize();
+  auto node = nodeAt(p);
+  if (!node) throw std::invalid_argument("nodeVerticalDof: not a node");
+  const int r = reduced_[2 * *node];
+  if (r < 0) throw std::invalid_argument("nodeVerticalDof: DOF is constrained");
+  return r;
+}
+
+std::pair<double, double> rayleighCoefficients(double zeta, double f1, double f2) {
+  if (!(f1 > 0.0) || !(f2 > 0.0) || f1 == f2 || !(zeta >= 0.0)) {
+    throw std::invalid_argument("Rayleigh damping needs 0 < f1 != f2 and zeta >= 0");
+  }
+  const double w1 = 2.0 * kPi * f1;
+  const double w2 = 2.0 * kPi * f2;
+  return {2.0 * zeta * w1 * w2 / (w1 + w2), 2.0 * zeta / (w1 + w2)};
+}
+
+}  // namespace vbi

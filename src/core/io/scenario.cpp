@@ -1,0 +1,147 @@
+#include "vbi_monitor/core/io/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "vbi_monitor/core/io/yaml_reader.h"
+
+namespace vbi {
+
+const char* vehicleTypeName(VehicleType t) {
+  switch (t) {
+    case VehicleType::kMovingForce: return "moving_force";
+    case VehicleType::kMovingMass: return "moving_mass";
+    case VehicleType::kSprungMass: return "sprung_mass";
+    case VehicleType::kRigidBar: return "rigid_bar";
+    case VehicleType::kSuspendedCar: return "suspended_car";
+    case VehicleType::kRailwayCar: return "railway_car";
+  }
+  return "unknown";
+}
+
+VehicleModel buildVehicle(const VehicleSpec& s) {
+  switch (s.type) {
+    case VehicleType::kMovingForce: return makeMovingForce(s.load);
+    case VehicleType::kMovingMass: return makeMovingMass(s.mass);
+    case VehicleType::kSprungMass:
+      return makeSprungMass(s.body_mass, s.wheel_mass, s.suspension_stiffness,
+                            s.suspension_damping);
+    case VehicleType::kRigidBar:
+      return makeSuspendedRigidBar(s.body_mass, s.body_pitch_inertia, s.wheel_mass,
+                                   s.axle_spacing, s.suspension_stiffness, s.suspension_damping);
+    case VehicleType::kSuspendedCar:
+      return makeSuspendedCar(s.body_mass, s.body_pitch_inertia, s.wheel_mass, s.axle_offsets,
+                              s.suspension_stiffness, s.suspension_damping);
+    case VehicleType::kRailwayCar: return makeRailwayCar(s.car);
+  }
+  throw std::invalid_argument("unknown vehicle type");
+}
+
+std::vector<double> TrainSpec::vehicleOffsets() const {
+  std::vector<double> out;
+  double behind = 0.0;  // leading axle of the next vehicle, behind the train's leading axle
+  for (size_t i = 0; i < vehicles.size(); ++i) {
+    if (i > 0) behind += vehicles[i].gap;
+    out.push_back(behind);
+    const auto o = buildVehicle(vehicles[i]).wheelOffsets();
+    behind += *std::max_element(o.begin(), o.end());
+  }
+  return out;
+}
+
+double TrainSpec::length() const {
+  if (vehicles.empty()) return 0.0;
+  const auto offs = vehicleOffsets();
+  const auto o = buildVehicle(vehicles.back()).wheelOffsets();
+  return offs.back() + *std::max_element(o.begin(), o.end());
+}
+
+TimeIntegrator Scenario::makeIntegrator() const {
+  if (integrator == "newmark") return TimeIntegrator::newmark(dt, newmark_beta, newmark_gamma);
+  return TimeIntegrator::hhtAlpha(dt, hht_alpha);
+}
+
+std::shared_ptr<StructuralModel> Scenario::buildModel() const {
+  auto model = std::make_shared<StructuralModel>();
+  auto fail = [&](const std::string& what) { throw ConfigError(source + ": " + what); };
+  for (const auto& l : lines) {
+    try {
+      model->addLine(l.name, l.x_start, l.length, l.elements, l.section);
+    } catch (const std::invalid_argument& e) {
+      fail(std::string("structure.lines: ") + e.what());
+    }
+  }
+  auto line_index = [&](const std::string& name, const std::string& where) {
+    auto i = model->findLine(name);
+    if (!i) fail(where + ": no line named '" + name + "'");
+    return *i;
+  };
+  for (size_t i = 0; i < supports.size(); ++i) {
+    const auto& s = supports[i];
+    const std::string where = "structure.supports[" + std::to_string(i) + "]";
+    const int li = line_index(s.line, where + ".line");
+    try {
+      model->addSupport({li, s.x}, s.type);
+    } catch (const std::invalid_argument& e) {
+      fail(where + ".x: " + e.what());
+    }
+  }
+  for (size_t i = 0; i < springs.size(); ++i) {
+    const auto& s = springs[i];
+    const std::string where = "structure.springs[" + std::to_string(i) + "]";
+    const int la = line_index(s.line, where + ".line");
+    const int lb = s.to_line.empty() ? -1 : line_index(s.to_line, where + ".to_line");
+    const int count =
+        s.spacing > 0.0 ? static_cast<int>(std::floor((s.x_end - s.x) / s.spacing + 1e-9)) + 1 : 1;
+    for (int k = 0; k < count; ++k) {
+      const double x = s.x + k * s.spacing;
+      SpringDashpot sd;
+      sd.a = {la, x};
+      if (lb >= 0) sd.b = LinePoint{lb, x + s.to_offset};
+      sd.stiffness = s.stiffness;
+      sd.damping = s.damping;
+      try {
+        model->addSpringDashpot(sd);
+      } catch (const std::invalid_argument& e) {
+        fail(where + ": " + e.what());
+      }
+    }
+  }
+  for (size_t i = 0; i < point_masses.size(); ++i) {
+    const auto& m = point_masses[i];
+    const std::string where = "structure.point_masses[" + std::to_string(i) + "]";
+    try {
+      model->addPointMass({{line_index(m.line, where + ".line"), m.x}, m.mass});
+    } catch (const std::invalid_argument& e) {
+      fail(where + ": " + e.what());
+    }
+  }
+  if (rayleigh) {
+    const auto [a, b] = rayleighCoefficients(rayleigh->zeta, rayleigh->f1_hz, rayleigh->f2_hz);
+    model->setRayleighDamping(a, b);
+  }
+  line_index(rail_line, "track.rail_line");
+  model->finalize();
+  return model;
+}
+
+RailIrregularity Scenario::buildIrregularity() const {
+  if (irregularity.type == "none") return {};
+  return RailIrregularity::fromSpectrum(irregularity.options);
+}
+
+std::pair<double, double> Scenario::bridgeExtent(const StructuralModel& model) const {
+  const auto li = model.findLine(rail_line);
+  if (!li) throw ConfigError(source + ": track.rail_line: no line named '" + rail_line + "'");
+  const auto& line = model.lines()[*li];
+  return {bridge_start.value_or(line.xStart()), bridge_end.value_or(line.xEnd())};
+}
+
+double Scenario::autoDuration(const StructuralModel& model) const {
+  if (!train || train->vehicles.empty()) return 0.0;
+  const double x_end = bridgeExtent(model).second;
+  return (x_end + train->length() - train->first_axle_x) / train->speed;
+}
+
+}  // namespace vbi

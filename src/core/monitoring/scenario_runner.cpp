@@ -1,0 +1,159 @@
+#include "vbi_monitor/core/monitoring/scenario_runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "vbi_monitor/core/io/yaml_reader.h"
+
+namespace vbi {
+
+ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_override)
+    : scenario_(std::move(s)) {
+  if (dt_override > 0.0) scenario_.dt = dt_override;
+  model_ = scenario_.buildModel();
+  const int rail = *model_->findLine(scenario_.rail_line);
+  sim_ = std::make_unique<VbiSimulation>(model_, rail, scenario_.makeIntegrator(),
+                                         scenario_.solver, scenario_.gravity,
+                                         scenario_.buildIrregularity());
+  if (scenario_.train) {
+    const auto& t = *scenario_.train;
+    const auto offsets = t.vehicleOffsets();
+    std::vector<int> ids;
+    for (size_t i = 0; i < t.vehicles.size(); ++i) {
+      try {
+        ids.push_back(sim_->addVehicle(buildVehicle(t.vehicles[i]), t.first_axle_x - offsets[i],
+                                       t.speed));
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(scenario_.source + ": train.vehicles[" + std::to_string(i) +
+                          "] with integrator '" + scenario_.integrator + "': " + e.what());
+      }
+    }
+    if (t.static_start) sim_->placeInStaticEquilibrium(ids);
+  }
+  for (const auto& sp : scenario_.sensors) {
+    sensors_.emplace_back(sp.name, *model_, LinePoint{*model_->findLine(sp.line), sp.x});
+  }
+  if (duration_override > 0.0) {
+    duration_ = duration_override;
+  } else if (scenario_.duration) {
+    duration_ = *scenario_.duration;
+  } else {
+    if (!scenario_.train) {
+      throw ConfigError(scenario_.source +
+                        ": time.duration: 'auto' needs a train (give a duration in s)");
+    }
+    duration_ = scenario_.autoDuration(*model_) + scenario_.free_decay;
+  }
+}
+
+int ScenarioRunner::numWheels() const {
+  int n = 0;
+  for (const auto& v : sim_->vehicles()) n += v.model.numWheels();
+  return n;
+}
+
+std::vector<std::string> ScenarioRunner::columnNames() const {
+  std::vector<std::string> c{"t"};
+  for (const auto& s : sensors_) {
+    c.push_back(s.name() + ".displacement");
+    c.push_back(s.name() + ".velocity");
+    c.push_back(s.name() + ".acceleration");
+  }
+  for (int j = 0; j < numWheels(); ++j) c.push_back("wheel" + std::to_string(j) + ".contact_force");
+  if (record_vehicle_dofs_) {
+    int i = 0;
+    for (const auto& v : sim_->vehicles()) {
+      const std::string prefix = "vehicle" + std::to_string(i++) + ".";
+      for (const auto& name : v.model.fullDofNames()) {
+        c.push_back(prefix + name + ".displacement");
+        c.push_back(prefix + name + ".acceleration");
+      }
+    }
+  }
+  return c;
+}
+
+void ScenarioRunner::currentRow(std::vector<double>& row) const {
+  row.clear();
+  row.push_back(sim_->time());
+  for (const auto& s : sensors_) {
+    const SensorReading r = s.read(sim_->displacement(), sim_->velocity(), sim_->acceleration());
+    row.push_back(r.displacement);
+    row.push_back(r.velocity);
+    row.push_back(r.acceleration);
+  }
+  for (const auto& v : sim_->vehicles())
+    for (int j = 0; j < v.contact_force.size(); ++j) row.push_back(v.contact_force[j]);
+  if (record_vehicle_dofs_) {
+    for (const auto& v : sim_->vehicles()) {
+      const Eigen::VectorXd u = v.fullDisplacement(), a = v.fullAcceleration();
+      for (int k = 0; k < u.size(); ++k) {
+        row.push_back(u[k]);
+        row.push_back(a[k]);
+      }
+    }
+  }
+}
+
+RunSummary ScenarioRunner::run(const std::function<void(const std::vector<double>&)>& on_row,
+                               const std::function<void(double)>& on_progress) {
+  RunSummary sum;
+  for (const auto& s : sensors_) sum.sensors.push_back({s.name(), {}, {}, {}});
+  const long n_steps = static_cast<long>(std::ceil(duration_ / scenario_.dt - 1e-9));
+  std::vector<double> row;
+  const int num_wheels = numWheels();
+  auto record = [&]() {
+    currentRow(row);
+    const double t = row[0];
+    for (size_t i = 0; i < sensors_.size(); ++i) {
+      sum.sensors[i].displacement.update(row[1 + 3 * i], t);
+      sum.sensors[i].velocity.update(row[2 + 3 * i], t);
+      sum.sensors[i].acceleration.update(row[3 + 3 * i], t);
+    }
+    const size_t first_force = 1 + 3 * sensors_.size();
+    for (size_t k = first_force; k < first_force + static_cast<size_t>(num_wheels); ++k) {
+      sum.max_contact_force = std::max(sum.max_contact_force, row[k]);
+      sum.min_contact_force = std::min(sum.min_contact_force, row[k]);
+    }
+    if (on_row) on_row(row);
+  };
+  if (numWheels() > 0) sum.min_contact_force = std::numeric_limits<double>::infinity();
+  record();
+  const auto start = std::chrono::steady_clock::now();
+  const long progress_every = std::max(1L, n_steps / 100);
+  for (long i = 0; i < n_steps; ++i) {
+    sim_->step();
+    if (!sim_->displacement().allFinite()) {
+      std::ostringstream os;
+      os << "the simulation diverged at t = " << sim_->time()
+         << " s (non-finite bridge state); try a smaller dt or more algorithmic damping "
+            "(integrator.alpha closer to -1/3)";
+      throw std::runtime_error(os.str());
+    }
+    record();
+    if (on_progress && (i + 1) % progress_every == 0) {
+      on_progress(static_cast<double>(i + 1) / n_steps);
+    }
+  }
+  sum.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sum.steps = n_steps;
+  sum.simulated_time = sim_->time();
+  for (const auto& v : sim_->vehicles()) {
+    for (const auto& lo : v.lift_off) {
+      sum.lift_off_events += lo.events;
+      sum.lift_off_steps += lo.tension_steps;
+    }
+  }
+  if (!std::isfinite(sum.min_contact_force)) sum.min_contact_force = 0.0;
+  return sum;
+}
+
+ModalResult ScenarioRunner::eigenAnalysis() const {
+  EigenAnalysisOptions o;
+  o.num_modes = scenario_.num_modes;
+  return computeModes(model_->stiffnessMatrix(), model_->massMatrix(), o);
+}
+
+}  // namespace vbi

@@ -1,0 +1,44 @@
+#include "vbi_monitor/core/signal/free_decay_detector.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vbi {
+
+FreeDecayDetector::FreeDecayDetector(const FreeDecayDetectorOptions& o) : o_(o) {}
+
+std::optional<double> FreeDecayDetector::push(double t, double v) {
+  if (!started_) {
+    started_ = true;
+    block_start_ = t;
+  }
+  std::optional<double> result;
+  if (t >= block_start_ + o_.block_seconds && n_ > 0) {
+    const double rms = std::sqrt(sum2_ / n_);
+    const double floor = floor_ < 0.0 ? rms : floor_;
+    if (!forced_) {
+      if (rms > o_.trigger_rms && rms > o_.trigger_ratio * floor) {
+        forced_ = true;
+        peak_ = rms;
+        forced_start_ = block_start_;
+      } else {
+        floor_ = floor_ < 0.0 ? rms : std::min(floor_, rms);
+      }
+    } else {
+      peak_ = std::max(peak_, rms);
+      if (rms < o_.decay_ratio * peak_) {
+        forced_ = false;
+        floor_ = rms;  // a new passage must rise well above the decaying response
+        result = t;
+      }
+    }
+    block_start_ = t;
+    sum2_ = 0.0;
+    n_ = 0;
+  }
+  sum2_ += v * v;
+  ++n_;
+  return result;
+}
+
+}  // namespace vbi

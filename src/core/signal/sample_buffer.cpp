@@ -1,0 +1,98 @@
+#include "vbi_monitor/core/signal/sample_buffer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace vbi {
+
+SampleBuffer::SampleBuffer(double keep, double max_abs_value) : keep_(keep), max_abs_(max_abs_value) {}
+
+SampleBuffer::PushResult SampleBuffer::push(double t, double v) {
+  if (!std::isfinite(t) || !std::isfinite(v)) {
+    ++stats_.rejected_non_finite;
+    return PushResult::kNonFinite;
+  }
+  if (std::abs(v) > max_abs_) {
+    ++stats_.rejected_out_of_range;
+    return PushResult::kOutOfRange;
+  }
+  if (!t_.empty() && t < t_.back()) {
+    ++stats_.rejected_backwards;
+    return PushResult::kBackwards;
+  }
+  if (!t_.empty() && t == t_.back()) {
+    ++stats_.rejected_duplicate;
+    return PushResult::kDuplicate;
+  }
+  t_.push_back(t);
+  v_.push_back(v);
+  ++stats_.accepted;
+  while (!t_.empty() && t_.front() < t - keep_) {
+    t_.pop_front();
+    v_.pop_front();
+    ++stats_.dropped_old;
+  }
+  return PushResult::kAccepted;
+}
+
+double SampleBuffer::medianInterval() const {
+  if (t_.size() < 2) return 0.0;
+  std::vector<double> d;
+  const size_t start = t_.size() > 1001 ? t_.size() - 1001 : 0;
+  for (size_t i = start + 1; i < t_.size(); ++i) d.push_back(t_[i] - t_[i - 1]);
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2];
+}
+
+bool SampleBuffer::extract(double t0, double t1, double fs, double max_gap, Eigen::VectorXd& out,
+                           std::string& reason) {
+  std::ostringstream why;
+  const double period = 1.0 / fs;
+  if (t_.empty() || t_.front() > t0 + 0.5 * period || t_.back() < t1 - 0.5 * period) {
+    why << "window [" << t0 << ", " << t1 << "] s is not covered by the buffer";
+    if (!t_.empty()) why << " [" << t_.front() << ", " << t_.back() << "] s";
+    reason = why.str();
+    ++stats_.windows_refused;
+    return false;
+  }
+  auto first = std::lower_bound(t_.begin(), t_.end(), t0 - period);
+  const size_t i0 = static_cast<size_t>(std::max<long>(0, (first - t_.begin())));
+  long bridged = 0;
+  for (size_t i = i0 + 1; i < t_.size() && t_[i - 1] <= t1; ++i) {
+    const double gap = t_[i] - t_[i - 1];
+    if (gap > 1.5 * period) {
+      if (gap > max_gap) {
+        why << "gap of " << gap << " s at t = " << t_[i - 1] << " s exceeds max_gap " << max_gap
+            << " s";
+        reason = why.str();
+        ++stats_.windows_refused;
+        return false;
+      }
+      ++bridged;
+    }
+  }
+  const long n = static_cast<long>(std::floor((t1 - t0) * fs + 1e-9)) + 1;
+  out.resize(n);
+  size_t j = i0;
+  for (long k = 0; k < n; ++k) {
+    const double t = t0 + k * period;
+    while (j + 1 < t_.size() && t_[j + 1] <= t) ++j;
+    if (j + 1 >= t_.size() || t <= t_[j]) {
+      out[k] = v_[j];
+    } else {
+      const double f = (t - t_[j]) / (t_[j + 1] - t_[j]);
+      out[k] = (1.0 - f) * v_[j] + f * v_[j + 1];
+    }
+  }
+  stats_.gaps_bridged += bridged;
+  return true;
+}
+
+void SampleBuffer::clear() {
+  t_.clear();
+  v_.clear();
+}
+
+}  // namespace vbi

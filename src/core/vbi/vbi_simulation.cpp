@@ -1,0 +1,268 @@
+#include "vbi_monitor/core/vbi/vbi_simulation.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace vbi {
+
+namespace {
+SparseMatrix effectiveMatrix(StructuralModel& m, const TimeIntegrator& ti) {
+  SparseMatrix k = ti.massCoefficient() * m.massMatrix() +
+                   ti.dampingCoefficient() * m.dampingMatrix() +
+                   ti.stiffnessCoefficient() * m.stiffnessMatrix();
+  k.makeCompressed();
+  return k;
+}
+}  // namespace
+
+VbiSimulation::VbiSimulation(std::shared_ptr<StructuralModel> model, int rail_line,
+                             const TimeIntegrator& integrator, CouplingSolver solver,
+                             double gravity, RailIrregularity irregularity)
+    : model_(std::move(model)),
+      rail_line_(rail_line),
+      integrator_(integrator),
+      gravity_(gravity),
+      irregularity_(std::move(irregularity)),
+      m_(model_->massMatrix()),
+      c_(model_->dampingMatrix()),
+      k_(model_->stiffnessMatrix()),
+      solver_(effectiveMatrix(*model_, integrator_), solver) {
+  if (rail_line < 0 || rail_line >= static_cast<int>(model_->lines().size())) {
+    throw std::invalid_argument("rail line index out of range");
+  }
+  if (!std::isfinite(gravity) || gravity < 0.0) {
+    throw std::invalid_argument("gravity must be finite and >= 0");
+  }
+  const int n = model_->numDofs();
+  d_ = Eigen::VectorXd::Zero(n);
+  v_ = d_;
+  a_ = d_;
+}
+
+void VbiSimulation::setBridgeState(const Eigen::VectorXd& d, const Eigen::VectorXd& v,
+                                   const Eigen::VectorXd& a) {
+  if (d.size() != d_.size() || v.size() != d_.size() || a.size() != d_.size()) {
+    throw std::invalid_argument("setBridgeState: vector sizes differ from the model's DOFs");
+  }
+  d_ = d;
+  v_ = v;
+  a_ = a;
+}
+
+InterpolationRow VbiSimulation::wheelRow(double x) const {
+  const LinePoint p{rail_line_, x};
+  if (!model_->contains(p)) return InterpolationRow{};
+  return model_->interpolate(p);
+}
+
+int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed) {
+  if (!(speed > 0.0) || !std::isfinite(speed)) {
+    std::ostringstream os;
+    os << "vehicle speed = " << speed << " m/s must be finite and > 0";
+    throw std::invalid_argument(os.str());
+  }
+  if (!std::isfinite(x_front)) throw std::invalid_argument("vehicle position must be finite");
+  vehicle.finalize();
+  // The wheels' velocities and accelerations follow from the Newmark differences of their
+  // constrained displacements; without algorithmic damping (alpha = 0, gamma = 1/2) the errors
+  // of a wheel that carries mass alternate at the Nyquist frequency and grow without bound.
+  const int nw_new = vehicle.numWheels();
+  const bool dissipative = integrator_.alpha() < 0.0 || integrator_.gamma() > 0.5;
+  if (!dissipative && vehicle.mass().bottomRightCorner(nw_new, nw_new).norm() > 0.0) {
+    throw std::invalid_argument(
+        "vehicle '" + vehicle.typeName() +
+        "' has mass on a wheel in rigid contact (a wheel mass, or a rigid suspension), which "
+        "Newmark average acceleration (gamma = 1/2) cannot integrate stably: use HHT-alpha "
+        "(alpha -0.05, the default) or Newmark with gamma > 1/2");
+  }
+  VehicleCondensation cond(vehicle, integrator_);
+
+  MovingVehicle mv;
+  mv.id = next_id_++;
+  mv.speed = speed;
+  mv.x_front_start = x_front;
+  mv.t_start = t_;
+  mv.wheel_offsets = vehicle.wheelOffsets();
+  mv.external_load = vehicle.externalLoad(gravity_);
+  mv.wheel_rows.resize(vehicle.numWheels());
+  mv.lift_off.assign(vehicle.numWheels(), LiftOffStats{});
+  mv.model = std::move(vehicle);
+  restOnRail(mv);
+  vehicles_.push_back(std::move(mv));
+  condensations_.push_back(std::move(cond));
+  return vehicles_.back().id;
+}
+
+void VbiSimulation::restOnRail(MovingVehicle& mv) const {
+  // Static equilibrium with the wheels on the rail as it is now: K q = f + L f_c, u_w given.
+  const int nw = mv.model.numWheels(), nu = mv.model.numFreeBodyDofs();
+  Eigen::VectorXd w(nw);
+  for (int j = 0; j < nw; ++j) {
+    const double x = mv.wheelPosition(j, t_);
+    mv.wheel_rows[j] = wheelRow(x);
+    w[j] = mv.wheel_rows[j].dot(d_) + irregularity_.elevation(x);
+  }
+  const Eigen::MatrixXd& k = mv.model.stiffness();
+  const Eigen::VectorXd& f = mv.external_load;
+  mv.q.resize(nu + nw);
+  mv.q.tail(nw) = w;
+  if (nu > 0) {
+    mv.q.head(nu) = k.topLeftCorner(nu, nu).llt().solve(f.head(nu) - k.topRightCorner(nu, nw) * w);
+  }
+  mv.qd = Eigen::VectorXd::Zero(nu + nw);
+  mv.qdd = mv.qd;
+  mv.contact_force = (k * mv.q - f).tail(nw);
+  for (int j = 0; j < nw; ++j) mv.lift_off[j].min_force = mv.contact_force[j];
+}
+
+void VbiSimulation::placeInStaticEquilibrium(const std::vector<int>& ids) {
+  // Static condensation of each vehicle onto its wheels: f_c = S w - g with the static K.
+  std::vector<MovingVehicle*> chosen;
+  for (auto& mv : vehicles_)
+    for (int id : ids)
+      if (mv.id == id) chosen.push_back(&mv);
+  int nw_total = 0;
+  for (auto* mv : chosen) nw_total += mv->model.numWheels();
+  if (nw_total == 0) return;
+  std::vector<InterpolationRow> rows;
+  Eigen::MatrixXd s_all = Eigen::MatrixXd::Zero(nw_total, nw_total);
+  Eigen::VectorXd h_all(nw_total);
+  int off = 0;
+  for (auto* mv : chosen) {
+    const int nw = mv->model.numWheels(), nu = mv->model.numFreeBodyDofs();
+    const Eigen::MatrixXd& k = mv->model.stiffness();
+    const Eigen::VectorXd& f = mv->external_load;
+    Eigen::MatrixXd s = k.bottomRightCorner(nw, nw);
+    Eigen::VectorXd g = f.tail(nw);
+    if (nu > 0) {
+      const Eigen::LLT<Eigen::MatrixXd> kuu(k.topLeftCorner(nu, nu));
+      s -= k.bottomLeftCorner(nw, nu) * kuu.solve(k.topRightCorner(nu, nw));
+      g -= k.bottomLeftCorner(nw, nu) * kuu.solve(f.head(nu));
+    }
+    Eigen::VectorXd w0(nw);  // wheel heights on the rail as it is now
+    for (int j = 0; j < nw; ++j) {
+      const double x = mv->wheelPosition(j, t_);
+      rows.push_back(wheelRow(x));
+      w0[j] = rows.back().dot(d_) + irregularity_.elevation(x);
+    }
+    s_all.block(off, off, nw, nw) = s;
+    h_all.segment(off, nw) = g - s * w0;
+    off += nw;
+  }
+  // (K + N^T S N) d_s = N^T (g - S w0): the extra deflection under these vehicles.
+  BridgeSolver statics(k_, CouplingSolver::kRefactorEveryStep);
+  d_ += statics.solve(Eigen::VectorXd::Zero(d_.size()), rows, s_all, h_all);
+  for (auto* mv : chosen) restOnRail(*mv);
+}
+
+bool VbiSimulation::removeVehicle(int id) {
+  for (size_t i = 0; i < vehicles_.size(); ++i) {
+    if (vehicles_[i].id == id) {
+      vehicles_.erase(vehicles_.begin() + static_cast<long>(i));
+      condensations_.erase(condensations_.begin() + static_cast<long>(i));
+      return true;
+    }
+  }
+  return false;
+}
+
+bool VbiSimulation::anyWheelOnRail() const {
+  for (const auto& mv : vehicles_)
+    for (int j = 0; j < mv.model.numWheels(); ++j)
+      if (model_->contains({rail_line_, mv.wheelPosition(j, t_)})) return true;
+  return false;
+}
+
+void VbiSimulation::resetClock(double t) {
+  if (!vehicles_.empty()) throw std::logic_error("resetClock: vehicles are on the model");
+  if (!std::isfinite(t) || t < 0.0) throw std::invalid_argument("resetClock: time must be finite and >= 0");
+  t_ = t;
+}
+
+void VbiSimulation::step() {
+  const TimeIntegrator& ti = integrator_;
+  const double alpha = ti.alpha();
+  const double t1 = t_ + ti.dt();
+
+  // Bridge right-hand side from its history (no external load besides the wheels).
+  Eigen::VectorXd hm, hc, hk;
+  ti.history(d_, v_, a_, hm, hc, hk);
+  Eigen::VectorXd rhs_b = m_ * hm + c_ * hc;
+  if (alpha != 0.0) rhs_b += k_ * hk;
+
+  // Vehicles: their step right-hand sides, condensed to the wheels.
+  int nw_total = 0;
+  for (const auto& mv : vehicles_) nw_total += mv.model.numWheels();
+  std::vector<InterpolationRow> rows;
+  rows.reserve(nw_total);
+  Eigen::MatrixXd s_all = Eigen::MatrixXd::Zero(nw_total, nw_total);
+  Eigen::VectorXd h_all(nw_total), g_all(nw_total), r_all(nw_total);
+  std::vector<Eigen::VectorXd> rhs_v(vehicles_.size());
+  int off = 0;
+  for (size_t i = 0; i < vehicles_.size(); ++i) {
+    MovingVehicle& mv = vehicles_[i];
+    const VehicleCondensation& cond = condensations_[i];
+    const int nw = mv.model.numWheels();
+    // HHT: the contact force at t_n enters both subsystems with weight -alpha.
+    if (alpha != 0.0) {
+      for (int j = 0; j < nw; ++j) {
+        const InterpolationRow& r = mv.wheel_rows[j];
+        for (int p = 0; p < 4; ++p)
+          if (r.dof[p] >= 0) rhs_b[r.dof[p]] += alpha * r.weight[p] * mv.contact_force[j];
+      }
+    }
+    Eigen::VectorXd vm, vc, vk;
+    ti.history(mv.q, mv.qd, mv.qdd, vm, vc, vk);
+    Eigen::VectorXd rv = mv.external_load + mv.model.mass() * vm +
+                         mv.model.damping() * vc + mv.model.stiffness() * vk;
+    rv.tail(nw) -= alpha * mv.contact_force;
+    const Eigen::VectorXd g = cond.loadTerm(rv);
+    const Eigen::MatrixXd& s = cond.schurComplement();
+    for (int j = 0; j < nw; ++j) {
+      const double x = mv.wheelPosition(j, t1);
+      rows.push_back(wheelRow(x));
+      r_all[off + j] = irregularity_.elevation(x);
+    }
+    s_all.block(off, off, nw, nw) = s;
+    g_all.segment(off, nw) = g;
+    h_all.segment(off, nw) = g - s * r_all.segment(off, nw);
+    rhs_v[i] = std::move(rv);
+    off += nw;
+  }
+
+  const Eigen::VectorXd d1 = solver_.solve(rhs_b, rows, s_all, h_all);
+  ti.update(d1, d_, v_, a_);
+  d_ = d1;
+
+  off = 0;
+  for (size_t i = 0; i < vehicles_.size(); ++i) {
+    MovingVehicle& mv = vehicles_[i];
+    const VehicleCondensation& cond = condensations_[i];
+    const int nw = mv.model.numWheels();
+    Eigen::VectorXd w(nw);
+    for (int j = 0; j < nw; ++j) {
+      mv.wheel_rows[j] = rows[off + j];
+      w[j] = rows[off + j].dot(d_) + r_all[off + j];
+    }
+    const Eigen::VectorXd q1 = cond.recover(rhs_v[i], w);
+    const Eigen::VectorXd previous_force = mv.contact_force;
+    mv.contact_force = (cond.schurComplement() * w - g_all.segment(off, nw)) / (1.0 + alpha);
+    ti.update(q1, mv.q, mv.qd, mv.qdd);
+    mv.q = q1;
+    for (int j = 0; j < nw; ++j) {
+      LiftOffStats& lo = mv.lift_off[j];
+      const double f = mv.contact_force[j];
+      if (f < 0.0) {
+        ++lo.tension_steps;
+        if (previous_force[j] >= 0.0) ++lo.events;
+      }
+      lo.min_force = std::min(lo.min_force, f);
+    }
+    off += nw;
+  }
+  t_ = t1;
+  ++steps_;
+}
+
+}  // namespace vbi

@@ -1,0 +1,203 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "vbi_monitor/core/io/scenario_loader.h"
+#include "vbi_monitor/core/monitoring/scenario_runner.h"
+
+namespace vbi {
+namespace {
+
+const std::string kValid = R"(
+name: t
+time: {dt: 0.001, duration: auto}
+structure:
+  lines:
+    - {name: beam, x_start: 0, length: 25, elements: 10, E: 2.87e9, I: 2.9, mass_per_length: 2303}
+  supports:
+    - {line: beam, x: 0, type: pinned}
+    - {line: beam, x: 25, type: roller}
+track: {rail_line: beam}
+train:
+  speed: 27.78
+  vehicles:
+    - {type: sprung_mass, body_mass: 5750, wheel_mass: 0, suspension_stiffness: rigid}
+sensors:
+  - {name: midspan, line: beam, x: 12.5}
+)";
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string s = kValid;
+  const auto p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  return s.replace(p, from.size(), to);
+}
+
+/// The error message of parsing `text`, or "" if it parsed.
+std::string errorOf(const std::string& text) {
+  try {
+    parseScenario(text, "bad.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expectError(const std::string& text, const std::vector<std::string>& parts) {
+  const std::string msg = errorOf(text);
+  ASSERT_FALSE(msg.empty()) << "no error for:\n" << text;
+  EXPECT_EQ(msg.rfind("bad.yaml:", 0), 0u) << msg;  // names the file (and line)
+  for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << msg << "\n  lacks: " << p;
+}
+
+TEST(ScenarioLoader, ValidTextLoads) {
+  const Scenario s = parseScenario(kValid, "ok.yaml");
+  ASSERT_TRUE(s.train);
+  EXPECT_TRUE(std::isinf(s.train->vehicles[0].suspension_stiffness));
+  EXPECT_FALSE(s.duration.has_value());
+  EXPECT_EQ(s.sensors.at(0).name, "midspan");
+}
+
+TEST(ScenarioLoader, UnknownKeyIsNamedWithItsPathAndTheAcceptedKeys) {
+  expectError(replaced("speed: 27.78", "speed: 27.78\n  sped: 3"),
+              {"train.sped", "unknown key 'sped'", "accepted here:"});
+  expectError(replaced("mass_per_length: 2303", "mass_per_length: 2303, EI: 1"),
+              {"structure.lines[0].EI", "unknown key"});
+}
+
+TEST(ScenarioLoader, WrongTypeIsRejected) {
+  expectError(replaced("E: 2.87e9", "E: stiff"), {"structure.lines[0].E", "expected a number",
+                                                   "'stiff'"});
+  expectError(replaced("elements: 10", "elements: ten"), {"elements", "expected an integer"});
+  expectError(replaced("track: {rail_line: beam}", "track: beam"), {"track", "expected a map"});
+  expectError(replaced("speed: 27.78", "speed: [27.78]"), {"train.speed", "expected a number"});
+}
+
+TEST(ScenarioLoader, NonPositiveStiffnessMassOrLengthIsRejectedWithTheRange) {
+  expectError(replaced("length: 25", "length: -25"),
+              {"structure.lines[0].length", "-25", "out of range", "> 0"});
+  expectError(replaced("body_mass: 5750", "body_mass: 0"),
+              {"train.vehicles[0].body_mass", "out of range"});
+  expectError(replaced("suspension_stiffness: rigid", "suspension_stiffness: -1e6"),
+              {"suspension_stiffness", "-1000000", "out of range"});
+  expectError(replaced("suspension_stiffness: rigid", "suspension_stiffness: soft"),
+              {"suspension_stiffness", "or 'rigid'"});
+  expectError(replaced("I: 2.9", "I: .nan"), {"structure.lines[0].I", "out of range"});
+}
+
+TEST(ScenarioLoader, SensorOffTheStructureIsRejected) {
+  expectError(replaced("x: 12.5", "x: 30"), {"sensors[0].x", "off line 'beam'", "[0, 25]"});
+  expectError(replaced("line: beam, x: 12.5", "line: girder, x: 12.5"),
+              {"sensors[0].line", "no line named 'girder'"});
+}
+
+TEST(ScenarioLoader, NonPositiveTimeStepIsRejected) {
+  expectError(replaced("dt: 0.001", "dt: 0"), {"time.dt", "out of range", "(0, 1]"});
+  expectError(replaced("dt: 0.001", "dt: -1e-3"), {"time.dt"});
+  expectError(replaced("duration: auto", "duration: soon"), {"time.duration", "'auto'"});
+}
+
+TEST(ScenarioLoader, VehicleWithoutWheelsIsRejected) {
+  expectError(replaced("{type: sprung_mass, body_mass: 5750, wheel_mass: 0, "
+                       "suspension_stiffness: rigid}",
+                       "{type: suspended_car, body_mass: 5750, pitch_inertia: 1e4, "
+                       "axle_offsets: [], suspension_stiffness: 1e6}"),
+              {"train.vehicles[0]", "at least one wheel"});
+  expectError(replaced("vehicles:\n    - {type: sprung_mass, body_mass: 5750, wheel_mass: 0, "
+                       "suspension_stiffness: rigid}",
+                       "vehicles: []"),
+              {"train.vehicles", "empty"});
+  expectError(replaced("type: sprung_mass", "type: hovercraft"),
+              {"train.vehicles[0].type", "'hovercraft'", "moving_force"});
+}
+
+TEST(ScenarioLoader, UndampedNewmarkWithAWheelCarryingMassIsRejected) {
+  const Scenario s = parseScenario(replaced("time: {dt: 0.001, duration: auto}",
+                                            "time: {dt: 0.001, duration: auto}\n"
+                                            "integrator: {type: newmark}"),
+                                   "bad.yaml");
+  try {
+    ScenarioRunner r(s);
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("bad.yaml: train.vehicles[0] with integrator 'newmark'"), std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("use HHT-alpha"), std::string::npos) << msg;
+  }
+}
+
+TEST(ScenarioLoader, MissingVehiclesFileIsNamedWithItsKey) {
+  expectError(replaced("vehicles:\n    - {type: sprung_mass, body_mass: 5750, wheel_mass: 0, "
+                       "suspension_stiffness: rigid}",
+                       "vehicles_file: no_such_train.yaml"),
+              {"train.vehicles_file", "cannot open 'no_such_train.yaml'"});
+}
+
+TEST(ScenarioLoader, SupportOffANodeIsRejected) {
+  expectError(replaced("x: 25, type: roller", "x: 24.9, type: roller"),
+              {"structure.supports[1].x", "node"});
+  expectError(replaced("type: roller", "type: hinge"), {"supports[1].type", "clamped"});
+}
+
+TEST(ScenarioLoader, SyntaxErrorAndMissingFileNameTheFile) {
+  expectError("name: [unclosed", {"YAML syntax error"});
+  try {
+    loadScenario("/nonexistent/scenario.yaml");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scenario.yaml: cannot open"),
+              std::string::npos);
+  }
+}
+
+TEST(ScenarioLoader, ErrorCarriesTheLineNumber) {
+  const std::string msg = errorOf(replaced("x: 12.5", "x: 30"));
+  // The sensor entry is on the last line of the text.
+  const int last_line = static_cast<int>(std::count(kValid.begin(), kValid.end(), '\n'));
+  EXPECT_NE(msg.find("bad.yaml:" + std::to_string(last_line) + ":"), std::string::npos) << msg;
+}
+
+TEST(PaperScenarios, SprungMassFileHoldsSection31Values) {
+  const Scenario s = loadScenario(std::string(VBI_SOURCE_DIR) +
+                                  "/config/scenarios/paper_sprung_mass.yaml");
+  ASSERT_EQ(s.lines.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.lines[0].section.youngs_modulus, 2.87e9);
+  EXPECT_DOUBLE_EQ(s.lines[0].section.second_moment, 2.90);
+  EXPECT_DOUBLE_EQ(s.lines[0].section.mass_per_length, 2303.0);
+  EXPECT_DOUBLE_EQ(s.lines[0].length, 25.0);
+  EXPECT_EQ(s.lines[0].elements, 100);
+  const VehicleSpec& v = s.train->vehicles.at(0);
+  EXPECT_EQ(v.type, VehicleType::kSprungMass);
+  EXPECT_DOUBLE_EQ(v.body_mass, 5750.0);
+  EXPECT_DOUBLE_EQ(v.wheel_mass, 0.0);
+  EXPECT_TRUE(std::isinf(v.suspension_stiffness));
+  EXPECT_DOUBLE_EQ(v.suspension_damping, 0.0);
+  EXPECT_DOUBLE_EQ(s.train->speed, 27.78);
+  EXPECT_DOUBLE_EQ(s.sensors.at(0).x, 12.5);
+  // Runs from entry until the wheel has left the beam: L / v.
+  ScenarioRunner r(s);
+  EXPECT_NEAR(r.duration(), 25.0 / 27.78, 1e-12);
+}
+
+TEST(PaperScenarios, RigidBarFileHoldsSection32Values) {
+  const Scenario s = loadScenario(std::string(VBI_SOURCE_DIR) +
+                                  "/config/scenarios/paper_rigid_bar.yaml");
+  EXPECT_DOUBLE_EQ(s.lines[0].section.youngs_modulus, 2.943e9);
+  EXPECT_DOUBLE_EQ(s.lines[0].section.second_moment, 8.65);
+  EXPECT_DOUBLE_EQ(s.lines[0].section.mass_per_length, 36000.0);
+  EXPECT_EQ(s.lines[0].elements, 60);
+  const VehicleSpec& v = s.train->vehicles.at(0);
+  EXPECT_EQ(v.type, VehicleType::kRigidBar);
+  EXPECT_DOUBLE_EQ(v.body_mass, 540e3);
+  EXPECT_DOUBLE_EQ(v.body_pitch_inertia, 1.38e7);
+  EXPECT_DOUBLE_EQ(v.axle_spacing, 17.5);
+  EXPECT_TRUE(std::isinf(v.suspension_stiffness));
+  ScenarioRunner r(s);
+  EXPECT_NEAR(r.duration(), (30.0 + 17.5) / 27.78, 1e-12);
+  EXPECT_EQ(r.numWheels(), 2);
+}
+
+}  // namespace
+}  // namespace vbi

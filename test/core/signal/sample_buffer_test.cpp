@@ -1,0 +1,77 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "vbi_monitor/core/signal/free_decay_detector.h"
+#include "vbi_monitor/core/signal/sample_buffer.h"
+
+namespace vbi {
+namespace {
+
+TEST(SampleBuffer, BadSamplesAreRejectedAndCounted) {
+  SampleBuffer b;
+  EXPECT_EQ(b.push(0.00, 1.0), SampleBuffer::PushResult::kAccepted);
+  EXPECT_EQ(b.push(0.01, std::nan("")), SampleBuffer::PushResult::kNonFinite);
+  EXPECT_EQ(b.push(0.01, INFINITY), SampleBuffer::PushResult::kNonFinite);
+  EXPECT_EQ(b.push(-0.01, 1.0), SampleBuffer::PushResult::kBackwards);
+  EXPECT_EQ(b.push(0.00, 1.0), SampleBuffer::PushResult::kDuplicate);
+  EXPECT_EQ(b.push(0.01, 2.0), SampleBuffer::PushResult::kAccepted);
+  EXPECT_EQ(b.stats().accepted, 2);
+  EXPECT_EQ(b.stats().rejected_non_finite, 2);
+  EXPECT_EQ(b.stats().rejected_backwards, 1);
+  EXPECT_EQ(b.stats().rejected_duplicate, 1);
+}
+
+TEST(SampleBuffer, ImplausiblyLargeValuesAreRejectedAndCounted) {
+  SampleBuffer b(120.0, 1e3);
+  EXPECT_EQ(b.push(0.00, 999.0), SampleBuffer::PushResult::kAccepted);
+  EXPECT_EQ(b.push(0.01, -1e300), SampleBuffer::PushResult::kOutOfRange);
+  EXPECT_EQ(b.push(0.02, 1000.5), SampleBuffer::PushResult::kOutOfRange);
+  EXPECT_EQ(b.push(0.03, -1000.0), SampleBuffer::PushResult::kAccepted);  // the limit itself is kept
+  EXPECT_EQ(b.stats().rejected_out_of_range, 2);
+  EXPECT_EQ(b.stats().accepted, 2);
+}
+
+TEST(SampleBuffer, ShortGapsAreBridgedLongOnesRefuseTheWindow) {
+  SampleBuffer b;
+  for (int i = 0; i <= 1000; ++i) {
+    if (i >= 500 && i < 503) continue;  // 40 ms gap
+    b.push(i * 0.01, std::sin(0.01 * i));
+  }
+  Eigen::VectorXd w;
+  std::string why;
+  ASSERT_TRUE(b.extract(1.0, 9.0, 100.0, 0.05, w, why)) << why;
+  EXPECT_EQ(w.size(), 801);
+  EXPECT_EQ(b.stats().gaps_bridged, 1);
+  // Linear interpolation over h = 40 ms of sin(t): error <= h^2/8 max|f''| = 2e-4.
+  EXPECT_NEAR(w[401], std::sin(0.01 * 501), 2.1e-4);
+  EXPECT_FALSE(b.extract(1.0, 9.0, 100.0, 0.02, w, why));
+  EXPECT_NE(why.find("exceeds max_gap"), std::string::npos) << why;
+  EXPECT_FALSE(b.extract(5.0, 12.0, 100.0, 0.05, w, why));
+  EXPECT_NE(why.find("not covered"), std::string::npos);
+  EXPECT_EQ(b.stats().windows_refused, 2);
+}
+
+TEST(FreeDecayDetector, FindsTheEndOfForcedVibration) {
+  // Quiet, then 4 s of forced response at 0.01, then a free decay (zeta 2 % at 3 Hz).
+  FreeDecayDetector d({0.5, 1e-6, 4.0, 0.5});
+  std::optional<double> start;
+  const double fs = 100.0;
+  for (int i = 0; i < 2000; ++i) {
+    const double t = i / fs;
+    double v = 1e-9 * std::sin(7.0 * t);
+    if (t >= 2.0 && t < 6.0) v = 0.01 * std::sin(2 * M_PI * 3 * t);
+    if (t >= 6.0) v = 0.01 * std::exp(-0.02 * 2 * M_PI * 3 * (t - 6.0)) * std::sin(2 * M_PI * 3 * t);
+    auto r = d.push(t, v);
+    if (r && !start) start = r;
+  }
+  ASSERT_TRUE(start.has_value());
+  // RMS halves after ln 2 / (zeta w) = 1.84 s of decay; it is seen when the 0.5 s block in
+  // which that happens has closed: between 7.84 s and two blocks later.
+  EXPECT_GE(*start, 6.0 + 1.84);
+  EXPECT_LE(*start, 6.0 + 1.84 + 1.0);
+  EXPECT_NEAR(d.lastForcedStart(), 2.0, 0.5 + 1e-9);
+}
+
+}  // namespace
+}  // namespace vbi
