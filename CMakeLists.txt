@@ -165,6 +165,9 @@ if(VBI_BUILD_TESTS)
     add_custom_target(tests)
   endif()
   add_dependencies(tests vbi_core_tests)
+  # The core's folders include only downwards and no ROS header (README "Layout").
+  add_test(NAME core_layers
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/check_layers_test.sh)
 endif()
 
 if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
