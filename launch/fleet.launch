@@ -17,6 +17,7 @@
   <arg name="timetable_a" default="$(find vbi_monitor)/config/timetables/paper_sprung_mass.yaml"/>
   <arg name="timetable_b" default="$(find vbi_monitor)/config/timetables/paper_rigid_bar.yaml"/>
   <arg name="record" default="false"/>
+  <arg name="overwrite" default="false" doc="replace an existing bag at the path"/>
 
   <param name="/use_sim_time" value="false"/>
   <machine name="bridge_a_host" address="$(arg machine_a)" user="$(arg user)"
@@ -34,6 +35,7 @@
     <arg name="scenario" value="$(arg scenario_a)"/>
     <arg name="timetable" value="$(arg timetable_a)"/>
     <arg name="record" value="$(arg record)"/>
+    <arg name="overwrite" value="$(arg overwrite)"/>
     <arg name="bag" value="bridge_a.bag"/>
   </include>
   <include file="$(find vbi_monitor)/launch/monitoring.launch">
@@ -46,6 +48,7 @@
     <arg name="scenario" value="$(arg scenario_b)"/>
     <arg name="timetable" value="$(arg timetable_b)"/>
     <arg name="record" value="$(arg record)"/>
+    <arg name="overwrite" value="$(arg overwrite)"/>
     <arg name="bag" value="bridge_b.bag"/>
   </include>
 </launch>

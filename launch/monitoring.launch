@@ -30,6 +30,7 @@
   <arg name="max_duration" default="0" doc="s of simulated time, then the simulator exits (and ends the launch unless respawn); 0 never"/>
   <arg name="record" default="false"/>
   <arg name="bag" default="vbi_monitor.bag" doc="bag path (relative: in ROS_HOME)"/>
+  <arg name="overwrite" default="false" doc="replace an existing bag file at the path (otherwise the recorder refuses it)"/>
   <arg name="machine" default="" doc="roslaunch machine to run the three nodes on (fleet.launch); empty: this one"/>
   <arg name="set_use_sim_time" default="true" doc="false when an including file sets /use_sim_time"/>
   <arg name="acceleration_noise" default="0.0" doc="m/s^2"/>
@@ -91,6 +92,7 @@
   <!-- vbi_recorder rather than rosbag record: a deep queue, and every lost message counted -->
   <node if="$(arg record)" pkg="vbi_monitor" type="vbi_recorder" name="record_$(arg ns)" output="screen">
     <param name="bag" value="$(arg bag)"/>
+    <param name="overwrite" value="$(arg overwrite)"/>
     <param name="regex" value="/$(arg ns)/(sensors/.*|passages|passage_events|modal_frequencies|analysis/.*)|/diagnostics"/>
   </node>
 </launch>

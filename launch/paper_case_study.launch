@@ -4,6 +4,7 @@
      roslaunch vbi_monitor paper_case_study.launch [record:=true bag:=PATH] [real_time_factor:=1] -->
 <launch>
   <arg name="record" default="false"/>
+  <arg name="overwrite" default="false" doc="replace an existing bag at the path"/>
   <arg name="bag" default="paper_case_study.bag"/>
   <arg name="real_time_factor" default="0" doc="0: as fast as possible (about 3x real time here)"/>
   <arg name="ns" default="bridge"/>
@@ -25,6 +26,7 @@
     <arg name="lead_time" value="60"/>
     <arg name="exit_after" value="1"/>
     <arg name="record" value="$(arg record)"/>
+    <arg name="overwrite" value="$(arg overwrite)"/>
     <arg name="bag" value="$(arg bag)"/>
   </include>
 </launch>

@@ -3,6 +3,7 @@
      ends by itself. roslaunch vbi_monitor paper_sprung_mass.launch [record:=true bag:=PATH] -->
 <launch>
   <arg name="record" default="false"/>
+  <arg name="overwrite" default="false" doc="replace an existing bag at the path"/>
   <arg name="bag" default="paper_sprung_mass.bag"/>
   <arg name="real_time_factor" default="10"/>
   <arg name="ns" default="bridge"/>
@@ -17,6 +18,7 @@
     <arg name="lead_time" value="60"/>
     <arg name="exit_after" value="1"/>
     <arg name="record" value="$(arg record)"/>
+    <arg name="overwrite" value="$(arg overwrite)"/>
     <arg name="bag" value="$(arg bag)"/>
   </include>
 </launch>

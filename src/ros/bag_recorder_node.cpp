@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 
@@ -33,6 +34,21 @@ bool startsWithHeader(const std::string& definition) {
   return false;
 }
 
+// A relative ~bag lands in ROS_HOME (default ~/.ros), where roslaunch keeps a node's files,
+// whatever the working directory it was started from (rosrun keeps the caller's).
+std::string resolveBagPath(const std::string& path) {
+  if (path.empty() || path[0] == '/') return path;
+  std::string home;
+  if (const char* rh = std::getenv("ROS_HOME"); rh && *rh) {
+    home = rh;
+  } else if (const char* h = std::getenv("HOME"); h && *h) {
+    home = std::string(h) + "/.ros";
+  } else {
+    return path;
+  }
+  return home + "/" + path;
+}
+
 std::string parentDirectory(const std::string& path) {
   const auto slash = path.find_last_of('/');
   if (slash == std::string::npos) return ".";
@@ -52,7 +68,11 @@ BagRecorderNode::BagRecorderNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   p_.discovery_period =
       numberParam(pnh_, "discovery_period", p_.discovery_period, Range{0.01, 60, true, true}, "s");
   p_.drain_timeout = numberParam(pnh_, "drain_timeout", p_.drain_timeout, Range::nonNegative(), "s");
+  p_.overwrite = boolParam(pnh_, "overwrite", p_.overwrite);
+  p_.publisher_timeout = numberParam(pnh_, "publisher_timeout", p_.publisher_timeout,
+                                     Range{0.1, 3600, true, true}, "s");
   if (p_.bag.empty()) throw std::runtime_error("parameter " + paramName(pnh_, "bag") + " is required");
+  p_.bag = resolveBagPath(p_.bag);
   if (p_.regex.empty() && p_.topics.empty()) {
     throw std::runtime_error("give " + paramName(pnh_, "regex") + " or " + paramName(pnh_, "topics"));
   }
@@ -72,10 +92,25 @@ BagRecorderNode::BagRecorderNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
     throw std::runtime_error("parameter " + paramName(pnh_, "bag") + " = '" + p_.bag +
                              "': folder '" + dir + "' does not exist or is not writable");
   }
-  if (::stat(p_.bag.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-    throw std::runtime_error("parameter " + paramName(pnh_, "bag") + " = '" + p_.bag + "' is a folder");
-  }
+  // Nothing is replaced unasked, and never anything but a regular file: a FIFO, a device or a
+  // link at the path would be clobbered by the rename at close.
   active_path_ = p_.bag + ".active";
+  for (const std::string& path : {p_.bag, active_path_}) {
+    if (::lstat(path.c_str(), &st) != 0) continue;
+    if (S_ISDIR(st.st_mode)) {
+      throw std::runtime_error("parameter " + paramName(pnh_, "bag") + " = '" + p_.bag + "': '" +
+                               path + "' is a folder");
+    }
+    if (!S_ISREG(st.st_mode)) {
+      throw std::runtime_error("parameter " + paramName(pnh_, "bag") + " = '" + p_.bag + "': '" +
+                               path + "' exists and is not a regular file (never replaced)");
+    }
+    if (!p_.overwrite) {
+      throw std::runtime_error("parameter " + paramName(pnh_, "bag") + " = '" + p_.bag + "': '" +
+                               path + "' exists (set " + paramName(pnh_, "overwrite") +
+                               " true to replace it)");
+    }
+  }
   try {
     bag_.open(active_path_, rosbag::bagmode::Write);
   } catch (const rosbag::BagException& e) {
@@ -83,6 +118,7 @@ BagRecorderNode::BagRecorderNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
                              active_path_ + "': " + e.what());
   }
   open_ = true;
+  started_ = ros::WallTime::now();
   for (const auto& t : p_.topics) subscribe(nh_.resolveName(t));
   discover();
   discovery_timer_ = nh_.createWallTimer(ros::WallDuration(p_.discovery_period),
@@ -101,11 +137,23 @@ BagRecorderNode::BagRecorderNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
 BagRecorderNode::~BagRecorderNode() { close(); }
 
 void BagRecorderNode::discover() {
-  if (!regex_) return;
-  ros::master::V_TopicInfo topics;
-  if (!ros::master::getTopics(topics)) return;
-  for (const auto& t : topics) {
-    if (!subscribers_.count(t.name) && std::regex_match(t.name, *regex_)) subscribe(t.name);
+  if (regex_) {
+    ros::master::V_TopicInfo topics;
+    if (ros::master::getTopics(topics)) {
+      for (const auto& t : topics) {
+        if (!subscribers_.count(t.name) && std::regex_match(t.name, *regex_)) subscribe(t.name);
+      }
+    }
+  }
+  // A recorder that sees no publisher writes an empty bag: say so (e.g. it was started against a
+  // master that the publishers have not registered with again after a restart).
+  publishers_now_ = 0;
+  for (const auto& [topic, sub] : subscribers_) publishers_now_ += static_cast<int>(sub.getNumPublishers());
+  if (publishers_now_ > 0) publishers_seen_ = true;
+  if (publishers_now_ == 0 && (ros::WallTime::now() - started_).toSec() >= p_.publisher_timeout) {
+    ROS_WARN_THROTTLE(10.0, "vbi_recorder: no publisher on the %zu recorded topic(s) for %.1f s "
+                      "(nothing is being recorded; counted on diagnostics)",
+                      subscribers_.size(), (ros::WallTime::now() - started_).toSec());
   }
 }
 
@@ -165,6 +213,9 @@ void BagRecorderNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
   } else if (missing_ > 0) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
                  std::to_string(missing_) + " message(s) missing (sequence gaps)");
+  } else if (!publishers_seen_ && (ros::WallTime::now() - started_).toSec() >= p_.publisher_timeout) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                 "no publisher on the recorded topics: nothing recorded");
   } else {
     stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "recording");
   }
@@ -174,6 +225,7 @@ void BagRecorderNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
   stat.add("messages missing (sequence gaps)", missing_);
   stat.add("sequence restarts", restarts_);
   stat.add("write errors", write_errors_);
+  stat.add("publishers", publishers_now_);
   for (const auto& [topic, publishers] : streams_) {
     for (const auto& [publisher, s] : publishers) {
       if (s.sequence.missing() > 0) {
@@ -222,7 +274,12 @@ void BagRecorderNode::close() {
   updater_.force_update();
   open_ = false;
   bag_.close();
-  if (std::rename(active_path_.c_str(), p_.bag.c_str()) != 0) {
+  struct stat st {};
+  if (::lstat(p_.bag.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    // Appeared while recording: never renamed over; the bag stays at its .active name.
+    ROS_ERROR("vbi_recorder: %s is no longer free (not a regular file): the bag stays at %s",
+              p_.bag.c_str(), active_path_.c_str());
+  } else if (std::rename(active_path_.c_str(), p_.bag.c_str()) != 0) {
     ROS_ERROR("vbi_recorder: cannot rename %s to %s: %s", active_path_.c_str(), p_.bag.c_str(),
               std::strerror(errno));
   }

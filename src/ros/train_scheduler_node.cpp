@@ -48,11 +48,11 @@ TrainSchedulerNode::TrainSchedulerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   } else {
     vbi::RandomTrafficOptions o;
     o.rate_per_hour = numberParam(pnh_, "random/rate_per_hour", o.rate_per_hour,
-                                  Range::positive(), "1/h");
+                                  Range{0.01, 3.6e6, true, true}, "1/h");
     o.speed_min = numberParam(pnh_, "random/speed_min", o.speed_min, Range{0, 200, false, true}, "m/s");
     o.speed_max = numberParam(pnh_, "random/speed_max", o.speed_max,
                               Range{o.speed_min, 200, true, true}, "m/s");
-    o.min_headway = numberParam(pnh_, "random/min_headway", o.min_headway, Range::nonNegative(), "s");
+    o.min_headway = numberParam(pnh_, "random/min_headway", o.min_headway, Range{0, 86400, true, true}, "s");
     o.seed = static_cast<std::uint64_t>(intParam(pnh_, "random/seed", 1, 0, 2147483647));
     if (!pnh_.getParam("random/trains", o.trains) || o.trains.empty()) {
       throw std::runtime_error("parameter " + paramName(pnh_, "random/trains") +
@@ -65,9 +65,10 @@ TrainSchedulerNode::TrainSchedulerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       throw std::runtime_error(std::string("parameter ") + paramName(pnh_, "random") + ": " + e.what());
     }
   }
-  lead_time_ = numberParam(pnh_, "lead_time", 5.0, Range::positive(), "s");
-  start_delay_ = numberParam(pnh_, "start_delay", 0.0, Range::nonNegative(), "s");
-  wait_for_subscribers_ = numberParam(pnh_, "wait_for_subscribers", 10.0, Range::nonNegative(), "s");
+  // Times stay far inside what ros::Time and ros::Duration hold (32-bit seconds).
+  lead_time_ = numberParam(pnh_, "lead_time", 5.0, Range{0, vbi::kMaxTimetableTime, false, true}, "s");
+  start_delay_ = numberParam(pnh_, "start_delay", 0.0, Range{0, vbi::kMaxTimetableTime, true, true}, "s");
+  wait_for_subscribers_ = numberParam(pnh_, "wait_for_subscribers", 10.0, Range{0, 86400, true, true}, "s");
   exit_when_done_ = boolParam(pnh_, "exit_when_done", false);
   next_id_ = static_cast<std::uint32_t>(intParam(pnh_, "first_passage_id", 1, 1, 2147483647));
   resume_ = boolParam(pnh_, "resume", true);

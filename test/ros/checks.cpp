@@ -6,10 +6,13 @@
 #include <ros/ros.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -186,6 +189,46 @@ TEST(BadInput, BadParametersStopEachNodeWithTheParameterNamed) {
   e = runNode(VBI_RECORDER_EXE, "bad_recorder", "_bag:=/tmp/vbi_bad.bag '_regex:=(sensors'");
   EXPECT_EQ(e.code, 2) << e.output;
   EXPECT_NE(e.output.find("is not a regular expression"), std::string::npos) << e.output;
+  {
+    // The recorder replaces nothing unasked, and never a non-regular file; a relative path lands
+    // in ROS_HOME; with no publisher it says so instead of writing an empty bag in silence.
+    const char* ros_home = std::getenv("ROS_HOME");
+    ASSERT_NE(ros_home, nullptr);
+    const std::string dir = std::string(ros_home) + "/recorder_check_" + std::to_string(getpid());
+    ASSERT_EQ(std::system(("rm -rf " + dir + " && mkdir -p " + dir + " && echo old > " + dir +
+                           "/old.bag && mkfifo " + dir + "/fifo.bag").c_str()), 0);
+    e = runNode(VBI_RECORDER_EXE, "bad_recorder_exists", "_bag:=" + dir + "/old.bag _regex:=.*");
+    EXPECT_EQ(e.code, 2) << e.output;
+    EXPECT_NE(e.output.find("old.bag' exists (set /bad_recorder_exists/overwrite true to replace it)"),
+              std::string::npos) << e.output;
+    e = runNode(VBI_RECORDER_EXE, "bad_recorder_fifo",
+                "_bag:=" + dir + "/fifo.bag _regex:=.* _overwrite:=true");
+    EXPECT_EQ(e.code, 2) << e.output;
+    EXPECT_NE(e.output.find("exists and is not a regular file (never replaced)"), std::string::npos)
+        << e.output;
+    e = runNode(VBI_RECORDER_EXE, "bad_recorder_relative", "_bag:=no_such_folder/x.bag _regex:=.*");
+    EXPECT_EQ(e.code, 2) << e.output;
+    EXPECT_NE(e.output.find("folder '" + std::string(ros_home) + "/no_such_folder'"), std::string::npos)
+        << e.output;
+    e = runNode("timeout -s INT 4 " + std::string(VBI_RECORDER_EXE), "recorder_no_publisher",
+                "_bag:=" + dir + "/empty.bag _regex:=/nobody_publishes_this _publisher_timeout:=0.5");
+    EXPECT_NE(e.output.find("no publisher on the 0 recorded topic(s)"), std::string::npos) << e.output;
+    struct stat st {};  // the FIFO is still there (not replaced)
+    EXPECT_EQ(::lstat((dir + "/fifo.bag").c_str(), &st), 0);
+    EXPECT_TRUE(S_ISFIFO(st.st_mode));
+    std::system(("rm -rf " + dir).c_str());
+  }
+  e = runNode(VBI_SIMULATOR_EXE, "bad_simulator_nan_int",
+              "_scenario:=" + privateString("scenario") + " _min_subscribers:=nan");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("min_subscribers must be an integer (got nan): accepted [0, 1000]"),
+            std::string::npos) << e.output;
+  e = runNode(VBI_SCHEDULER_EXE, "bad_scheduler_lead",
+              "_train_library:=" + privateString("train_library") + " _timetable:=" +
+                  privateString("timetable") + " _lead_time:=1e12");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("/bad_scheduler_lead/lead_time = 1e+12 is out of range"), std::string::npos)
+      << e.output;
   e = runNode(VBI_SCHEDULER_EXE, "bad_scheduler",
               "_train_library:=" + privateString("train_library") + " _random:=true");
   EXPECT_EQ(e.code, 2) << e.output;

@@ -30,6 +30,8 @@ struct RecorderParameters {
   int queue_size = 100000;     ///< messages per subscription before the oldest is dropped
   double discovery_period = 0.25;  ///< s (wall) between looks at the master for new topics
   double drain_timeout = 30.0;     ///< s (wall) to write what is queued when asked to stop
+  bool overwrite = false;          ///< replace an existing regular file at ~bag (never anything else)
+  double publisher_timeout = 5.0;  ///< s (wall) without any publisher on the recorded topics: warn
 };
 
 class BagRecorderNode {
@@ -68,6 +70,9 @@ class BagRecorderNode {
   std::uint64_t missing_ = 0, restarts_ = 0;
   std::string last_error_;
   std::vector<uint8_t> buffer_;  ///< a message's bytes, to read its header's seq
+  ros::WallTime started_;
+  bool publishers_seen_ = false;   ///< some recorded topic has had a publisher
+  int publishers_now_ = 0;         ///< publishers on the recorded topics at the last look
 };
 
 }  // namespace vbi_ros

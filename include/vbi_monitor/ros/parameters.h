@@ -60,8 +60,19 @@ inline std::string stringParam(const ros::NodeHandle& pnh, const std::string& ke
 inline int intParam(const ros::NodeHandle& pnh, const std::string& key, int fallback, int min,
                     int max) {
   int v = fallback;
-  if (pnh.hasParam(key) && !pnh.getParam(key, v)) {
-    throw std::runtime_error("parameter " + paramName(pnh, key) + " must be an integer");
+  if (pnh.hasParam(key)) {
+    // Read as XmlRpc: getParam(int) would turn a double (NaN, 1e300, 2.5) into a garbage integer.
+    XmlRpc::XmlRpcValue x;
+    pnh.getParam(key, x);
+    if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+      v = static_cast<int>(x);
+    } else {
+      std::ostringstream os;
+      os << "parameter " << paramName(pnh, key) << " must be an integer";
+      if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble) os << " (got " << static_cast<double>(x) << ")";
+      os << ": accepted [" << min << ", " << max << "]";
+      throw std::runtime_error(os.str());
+    }
   }
   if (v < min || v > max) {
     throw std::runtime_error("parameter " + paramName(pnh, key) + " = " + std::to_string(v) +

@@ -79,7 +79,7 @@ std::vector<TimetableEntry> parseTimetable(const std::string& text, const std::s
     const Range speeds{0.0, 200.0, false, true};
     e.speed = m.has("speed") ? m.number("speed", speeds, "m/s")
                              : m.number("speed_kmh", Range{0.0, 720.0, false, true}, "km/h") / 3.6;
-    e.time = m.number("time", Range::nonNegative(), "s");
+    e.time = m.number("time", Range{0.0, kMaxTimetableTime, true, true}, "s");
     if (e.time < last) m.fail("time", "entries must be in time order");
     last = e.time;
     out.push_back(e);

@@ -44,6 +44,11 @@ TEST(Timetable, EntriesAreCheckedAgainstTheLibrary) {
                   "  - {train: paper_rigid_bar, speed: 3, time: 1}\n")
                 .find("passages[1].time: entries must be in time order"),
             std::string::npos);
+  // Beyond what a ROS stamp can hold: refused with the entry and field named, not a crash later.
+  EXPECT_NE(error("passages:\n  - {train: paper_rigid_bar, speed: 3, time: 1e12}\n")
+                .find("passages[0].time: value 1e+12 is out of range"),
+            std::string::npos)
+      << error("passages:\n  - {train: paper_rigid_bar, speed: 3, time: 1e12}\n");
   EXPECT_NE(error("passages:\n  - {train: paper_rigid_bar, speed: 3, when: 5}\n")
                 .find("unknown key 'when'"),
             std::string::npos);

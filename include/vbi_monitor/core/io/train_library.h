@@ -34,6 +34,10 @@ class TrainLibrary {
   std::map<std::string, TrainDefinition> trains_;
 };
 
+/// s: the latest time a timetable entry (or a scheduler delay) may name, about 31 years; ROS
+/// time counts whole seconds in 32 bits, so much later times cannot be stamped at all.
+constexpr double kMaxTimetableTime = 1e9;
+
 struct TimetableEntry {
   std::string train;
   double speed = 0.0;  ///< m/s
