@@ -19,6 +19,79 @@ PassageManager::PassageManager(VbiSimulation& sim, const PassageManagerOptions& 
   }
 }
 
+namespace {
+int wheelCount(const std::vector<VehicleSpec>& vehicles) {
+  int n = 0;
+  for (const auto& v : vehicles) n += buildVehicle(v).numWheels();
+  return n;
+}
+}  // namespace
+
+void PassageManager::checkLimits(const PassageRequest& r) const {
+  const PassageLimits& l = o_.limits;
+  std::ostringstream why;
+  why << std::setprecision(10);
+  if (r.train_id.size() > l.max_name_length) {
+    why << "train_id of " << r.train_id.size() << " characters: accepted at most "
+        << l.max_name_length;
+  } else if (!(r.speed >= l.min_speed && r.speed <= l.max_speed)) {
+    why << "speed " << r.speed << " m/s out of range: accepted [" << l.min_speed << ", "
+        << l.max_speed << "] m/s";
+  } else if (!std::isfinite(r.entry_time)) {
+    why << "entry time is not finite";
+  } else if (r.entry_time - sim_.time() > l.max_lead_time) {
+    why << "entry time " << r.entry_time + report_offset_ << " s is more than " << l.max_lead_time
+        << " s ahead of now (" << sim_.time() + report_offset_ << " s)";
+  } else if (r.vehicles.empty()) {
+    why << "the train has no vehicles";
+  } else if (static_cast<int>(r.vehicles.size()) > l.max_vehicles) {
+    why << r.vehicles.size() << " vehicles: accepted at most " << l.max_vehicles << " a passage";
+  } else if (static_cast<int>(pending_.size()) >= l.max_pending) {
+    why << pending_.size() << " passages already wait for their entry: accepted at most "
+        << l.max_pending;
+  }
+  for (size_t i = 0; i < r.vehicles.size() && why.str().empty(); ++i) {
+    const VehicleSpec& v = r.vehicles[i];
+    if (v.name.size() > l.max_name_length) {
+      why << "vehicle " << i << ": name of " << v.name.size() << " characters: accepted at most "
+          << l.max_name_length;
+    } else if (i > 0 && !(v.gap >= 0.0 && v.gap <= l.max_gap)) {
+      why << "vehicle " << i << ": gap " << v.gap << " m out of range: accepted [0, " << l.max_gap
+          << "] m";
+    }
+  }
+  if (!why.str().empty()) throw std::invalid_argument(why.str());
+  for (size_t i = 0; i < r.vehicles.size(); ++i) {
+    try {
+      buildVehicle(r.vehicles[i]);
+    } catch (const std::exception& e) {
+      why << "vehicle " << i << " (" << vehicleTypeName(r.vehicles[i].type) << "): " << e.what();
+      throw std::invalid_argument(why.str());
+    }
+  }
+  TrainSpec spec;
+  spec.vehicles = r.vehicles;
+  const double length = spec.length();
+  if (!(length <= l.max_train_length)) {
+    why << "train length " << length << " m: accepted at most " << l.max_train_length << " m";
+  } else if (const int w = wheelCount(r.vehicles); w > l.max_wheels_on_model) {
+    why << w << " wheels: accepted at most " << l.max_wheels_on_model << " on the model at once";
+  }
+  if (!why.str().empty()) throw std::invalid_argument(why.str());
+}
+
+int PassageManager::wheelsOnModel() const {
+  int n = 0;
+  for (const auto& a : active_) n += a.removed ? 0 : a.wheels;
+  return n;
+}
+
+void PassageManager::removeFromModel(Active& a) {
+  if (a.removed) return;
+  for (int id : a.vehicle_ids) sim_.removeVehicle(id);
+  a.removed = true;
+}
+
 double PassageManager::insertTime(const PassageRequest& r) const {
   return r.entry_time - o_.approach_distance / r.speed;
 }
@@ -28,19 +101,11 @@ PassageEventRecord PassageManager::submit(const PassageRequest& r) {
   std::ostringstream why;
   if (seen_ids_.count(r.id)) {
     why << "passage id " << r.id << " was already received";
-  } else if (!(r.speed > 0.0) || !(r.speed <= 200.0) || !std::isfinite(r.speed)) {
-    why << "speed " << r.speed << " m/s out of range: accepted (0, 200]";
-  } else if (!std::isfinite(r.entry_time)) {
-    why << "entry time is not finite";
-  } else if (r.vehicles.empty()) {
-    why << "the train has no vehicles";
   } else {
-    for (size_t i = 0; i < r.vehicles.size() && why.str().empty(); ++i) {
-      try {
-        buildVehicle(r.vehicles[i]);
-      } catch (const std::exception& e) {
-        why << "vehicle " << i << " (" << vehicleTypeName(r.vehicles[i].type) << "): " << e.what();
-      }
+    try {
+      checkLimits(r);
+    } catch (const std::invalid_argument& e) {
+      why << e.what();
     }
     const double late = sim_.time() - insertTime(r);
     if (why.str().empty() && sim_.time() > r.entry_time) {
@@ -76,8 +141,22 @@ void PassageManager::track(const PassageRequest& r, const std::vector<int>& vehi
   spec.speed = r.speed;
   a.offsets = spec.vehicleOffsets();
   a.length = spec.length();
+  for (int id : vehicle_ids)
+    for (const auto& v : sim_.vehicles())
+      if (v.id == id) a.wheels += v.model.numWheels();
+  a.deadline = INFINITY;  // the caller's own train: it runs as long as the caller says
   seen_ids_.insert(r.id);
   active_.push_back(std::move(a));
+}
+
+void PassageManager::interruptActive(const std::string& reason,
+                                     std::vector<PassageEventRecord>& events) {
+  const double t = sim_.time();
+  for (auto& a : active_) {
+    removeFromModel(a);
+    events.push_back({a.request.id, a.request.train_id, PassageEventType::kInterrupted, t, reason});
+  }
+  active_.clear();
 }
 
 void PassageManager::interruptAll(const std::string& reason,
@@ -86,8 +165,8 @@ void PassageManager::interruptAll(const std::string& reason,
   for (const auto& p : pending_) {
     events.push_back({p.id, p.train_id, PassageEventType::kInterrupted, t, reason});
   }
-  for (const auto& a : active_) {
-    for (int id : a.vehicle_ids) sim_.removeVehicle(id);
+  for (auto& a : active_) {
+    removeFromModel(a);
     events.push_back({a.request.id, a.request.train_id, PassageEventType::kInterrupted, t, reason});
   }
   pending_.clear();
@@ -105,7 +184,7 @@ double PassageManager::frontPosition(const Active& a, double t) const {
   return o_.bridge_start - a.request.speed * (a.request.entry_time - t);
 }
 
-void PassageManager::beforeStep(std::vector<PassageEventRecord>&) {
+void PassageManager::beforeStep(std::vector<PassageEventRecord>& events) {
   const double t = sim_.time();
   while (!pending_.empty() && insertTime(pending_.front()) <= t + 1e-12) {
     Active a;
@@ -116,6 +195,21 @@ void PassageManager::beforeStep(std::vector<PassageEventRecord>&) {
     spec.speed = a.request.speed;
     a.offsets = spec.vehicleOffsets();
     a.length = spec.length();
+    a.wheels = wheelCount(spec.vehicles);
+    if (wheelsOnModel() + a.wheels > o_.limits.max_wheels_on_model) {
+      // Trains due together beyond the bound: this one is not put on, and says why.
+      ++refused_for_wheels_;
+      std::ostringstream why;
+      why << "not put on the track: its " << a.wheels << " wheels and the " << wheelsOnModel()
+          << " already on the model exceed the bound of " << o_.limits.max_wheels_on_model;
+      events.push_back({a.request.id, a.request.train_id, PassageEventType::kInterrupted, t, why.str()});
+      continue;
+    }
+    // Its own crossing time at its speed (approach, the rail line, the train), its free decay,
+    // and a margin: beyond it something is wrong and the passage is reported, not left running.
+    a.deadline = insertTime(a.request) +
+                 (o_.approach_distance + (rail_end_ - o_.bridge_start) + a.length) / a.request.speed +
+                 o_.free_decay + o_.limits.deadline_margin;
     const double x0 = frontPosition(a, t);
     for (size_t i = 0; i < spec.vehicles.size(); ++i) {
       a.vehicle_ids.push_back(
@@ -141,15 +235,20 @@ void PassageManager::afterStep(std::vector<PassageEventRecord>& events) {
       a.left_time = t;
       events.push_back({a.request.id, a.request.train_id, PassageEventType::kLeft, t, ""});
     }
-    if (!a.removed && rear > rail_end_) {
-      for (int id : a.vehicle_ids) sim_.removeVehicle(id);
-      a.removed = true;
-    }
+    if (!a.removed && rear > rail_end_) removeFromModel(a);
   }
   for (auto it = active_.begin(); it != active_.end();) {
     if (it->left && it->removed && t >= it->left_time + o_.free_decay - 1e-12) {
       events.push_back({it->request.id, it->request.train_id, PassageEventType::kFreeDecayEnded,
                         t, ""});
+      it = active_.erase(it);
+    } else if (t > it->deadline) {
+      ++deadlines_missed_;
+      removeFromModel(*it);
+      std::ostringstream why;
+      why << std::fixed << std::setprecision(3) << "passed its deadline "
+          << it->deadline + report_offset_ << " s without " << (it->left ? "ending its free decay" : "leaving the bridge");
+      events.push_back({it->request.id, it->request.train_id, PassageEventType::kInterrupted, t, why.str()});
       it = active_.erase(it);
     } else {
       ++it;

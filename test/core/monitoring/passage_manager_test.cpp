@@ -124,5 +124,113 @@ TEST(PassageManager, BadOrLateRequestsAreRefusedWithAReason) {
   EXPECT_EQ(pm.submit(r).type, PassageEventType::kRefused);
 }
 
+// Every bound of PassageLimits refuses at the door, with the value and the bound in the reason.
+TEST(PassageManager, RequestsBeyondTheStatedBoundsAreRefusedWithTheBound) {
+  Bridge b;
+  PassageManagerOptions o{0.0, 25.0, 1.0, 0.1};
+  o.limits.max_pending = 3;
+  PassageManager pm(*b.sim, o);
+  auto refusal = [&](const PassageRequest& r) {
+    const auto e = pm.submit(r);
+    EXPECT_EQ(e.type, PassageEventType::kRefused) << e.detail;
+    return e.detail;
+  };
+  PassageRequest r = sprungMass(1, 1.0);
+  r.speed = 200.0001;  // quoted as given, not rounded to the bound
+  EXPECT_NE(refusal(r).find("speed 200.0001 m/s out of range: accepted [0.5, 200] m/s"),
+            std::string::npos);
+  r = sprungMass(2, 1.0);
+  r.speed = 1e-300;
+  EXPECT_NE(refusal(r).find("out of range: accepted [0.5, 200] m/s"), std::string::npos);
+  r = sprungMass(3, 1.0);
+  r.vehicles.assign(201, r.vehicles[0]);
+  EXPECT_NE(refusal(r).find("201 vehicles: accepted at most 200"), std::string::npos);
+  r = sprungMass(4, 1.0);
+  r.vehicles.push_back(r.vehicles[0]);
+  r.vehicles[1].gap = 1e300;
+  EXPECT_NE(refusal(r).find("vehicle 1: gap 1e+300 m out of range: accepted [0, 500] m"),
+            std::string::npos);
+  r = sprungMass(5, 1.0);
+  r.train_id.assign(1000000, 'x');
+  EXPECT_NE(refusal(r).find("train_id of 1000000 characters: accepted at most 256"),
+            std::string::npos);
+  r = sprungMass(6, 1e7);
+  EXPECT_NE(refusal(r).find("more than 86400 s ahead"), std::string::npos);
+  r = sprungMass(7, 1.0);
+  r.vehicles.assign(40, r.vehicles[0]);
+  for (auto& v : r.vehicles) v.gap = 60.0;
+  EXPECT_NE(refusal(r).find("train length 2340 m: accepted at most 2000 m"), std::string::npos);
+  for (std::uint32_t id = 10; id < 13; ++id) {
+    EXPECT_EQ(pm.submit(sprungMass(id, 1.0)).type, PassageEventType::kScheduled);
+  }
+  EXPECT_NE(refusal(sprungMass(13, 1.0)).find("3 passages already wait for their entry: accepted at most 3"),
+            std::string::npos);
+  EXPECT_EQ(pm.pendingCount(), 3);
+}
+
+TEST(PassageManager, TrainsDueTogetherBeyondTheWheelBoundAreInterruptedWithTheReason) {
+  Bridge b;
+  PassageManagerOptions o{0.0, 25.0, 1.0, 0.1};
+  o.limits.max_wheels_on_model = 1;
+  PassageManager pm(*b.sim, o);
+  ASSERT_EQ(pm.submit(sprungMass(1, 0.1)).type, PassageEventType::kScheduled);
+  ASSERT_EQ(pm.submit(sprungMass(2, 0.1)).type, PassageEventType::kScheduled);
+  std::vector<PassageEventRecord> ev;
+  while (b.sim->time() < 2.0) {
+    pm.beforeStep(ev);
+    b.sim->step();
+    pm.afterStep(ev);
+    EXPECT_LE(pm.wheelsOnModel(), 1);
+  }
+  ASSERT_FALSE(ev.empty());
+  EXPECT_EQ(ev[0].id, 2u);
+  EXPECT_EQ(ev[0].type, PassageEventType::kInterrupted);
+  EXPECT_NE(ev[0].detail.find("exceed the bound of 1"), std::string::npos) << ev[0].detail;
+  EXPECT_EQ(pm.refusedForWheels(), 1);
+  int ended = 0;
+  for (const auto& e : ev) ended += e.id == 1 && e.type == PassageEventType::kFreeDecayEnded;
+  EXPECT_EQ(ended, 1);  // the first train ran normally
+}
+
+TEST(PassageManager, APassagePastItsDeadlineIsReportedAndTakenOff) {
+  Bridge b;
+  PassageManagerOptions o{0.0, 25.0, 1.0, 5.0};
+  o.limits.deadline_margin = -4.0;  // the deadline falls inside its free decay
+  PassageManager pm(*b.sim, o);
+  ASSERT_EQ(pm.submit(sprungMass(1, 0.1)).type, PassageEventType::kScheduled);
+  std::vector<PassageEventRecord> ev;
+  while (b.sim->time() < 4.0) {
+    pm.beforeStep(ev);
+    b.sim->step();
+    pm.afterStep(ev);
+  }
+  ASSERT_EQ(ev.size(), 3u);  // ENTERED, LEFT, INTERRUPTED (never FREE_DECAY_ENDED)
+  EXPECT_EQ(ev[2].type, PassageEventType::kInterrupted);
+  EXPECT_NE(ev[2].detail.find("passed its deadline"), std::string::npos) << ev[2].detail;
+  // The crossing takes (1 + 25 + 0) / 25 s from its insertion at 0.06 s; + 5 s decay - 4 s.
+  EXPECT_NEAR(ev[2].time, 0.1 - 1.0 / 25.0 + 26.0 / 25.0 + 1.0, 2e-3);
+  EXPECT_EQ(pm.deadlinesMissed(), 1);
+  EXPECT_FALSE(pm.busy());
+}
+
+TEST(PassageManager, InterruptingTheActivePassagesKeepsThoseStillToCome) {
+  Bridge b;
+  PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.1});
+  pm.submit(sprungMass(1, 0.1));
+  pm.submit(sprungMass(2, 30.0));
+  std::vector<PassageEventRecord> ev;
+  while (b.sim->time() < 0.5) {
+    pm.beforeStep(ev);
+    b.sim->step();
+    pm.afterStep(ev);
+  }
+  ev.clear();
+  pm.interruptActive("reset", ev);
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].id, 1u);
+  EXPECT_TRUE(b.sim->vehicles().empty());
+  EXPECT_EQ(pm.pendingCount(), 1);
+}
+
 }  // namespace
 }  // namespace vbi

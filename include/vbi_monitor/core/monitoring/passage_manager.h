@@ -31,12 +31,30 @@ struct PassageEventRecord {
   std::string detail;
 };
 
+/// Bounds stated and enforced at the door: one request can never make unbounded work, memory or a
+/// passage that never ends. A request beyond any of them is refused with the bound in the reason.
+struct PassageLimits {
+  int max_vehicles = 200;           ///< vehicles in one passage (an HSLM-A train as axle forces: 50)
+  int max_pending = 1000;           ///< passages accepted and waiting for their entry
+  int max_wheels_on_model = 400;    ///< wheels on the model at once, all passages together
+  std::size_t max_name_length = 256;  ///< characters of a train id or vehicle name
+  double min_speed = 0.5;           ///< m/s (below, a passage would take hours)
+  double max_speed = 200.0;         ///< m/s
+  double max_train_length = 2000.0; ///< m, leading to last axle
+  double max_gap = 500.0;           ///< m between one vehicle's last axle and the next one's first
+  double max_lead_time = 86400.0;   ///< s: entry at most this far ahead of the simulated time
+  /// s added to a passage's own crossing time (approach, rail line and train at its speed, then
+  /// the free decay): past that deadline it is reported INTERRUPTED and taken off the model.
+  double deadline_margin = 60.0;
+};
+
 struct PassageManagerOptions {
   double bridge_start = 0.0;       ///< m
   double bridge_end = 0.0;         ///< m
   double approach_distance = 1.0;  ///< m before the bridge where a train's leading axle is put on
                                    ///< the track, in static equilibrium
   double free_decay = 10.0;        ///< s after LEFT until FREE_DECAY_ENDED
+  PassageLimits limits;
 };
 
 class PassageManager {
@@ -57,6 +75,13 @@ class PassageManager {
   /// Drops every pending and active passage (removing their vehicles) and reports each as
   /// INTERRUPTED with `reason`.
   void interruptAll(const std::string& reason, std::vector<PassageEventRecord>& events);
+  /// Drops only the passages on the model (e.g. after a reset of the bridge state); those still
+  /// waiting for their entry stay scheduled.
+  void interruptActive(const std::string& reason, std::vector<PassageEventRecord>& events);
+  /// Wheels of the passages now on the model.
+  int wheelsOnModel() const;
+  long deadlinesMissed() const { return deadlines_missed_; }
+  long refusedForWheels() const { return refused_for_wheels_; }
 
   /// Every passage waiting for its entry or still on the model (free decay included), in order
   /// of entry: what a restarted simulator reports as interrupted.
@@ -77,7 +102,12 @@ class PassageManager {
     double length = 0.0;          // last axle behind leading axle, m
     bool entered = false, left = false, removed = false;
     double left_time = 0.0;
+    double deadline = 0.0;        // s: reported INTERRUPTED if not done by then
+    int wheels = 0;
   };
+  /// Throws std::invalid_argument naming the field, value and bound the request breaks.
+  void checkLimits(const PassageRequest& r) const;
+  void removeFromModel(Active& a);
   double insertTime(const PassageRequest& r) const;
   double frontPosition(const Active& a, double t) const;
 
@@ -88,6 +118,7 @@ class PassageManager {
   std::vector<Active> active_;
   std::set<std::uint32_t> seen_ids_;
   double report_offset_ = 0.0;
+  long deadlines_missed_ = 0, refused_for_wheels_ = 0;
 };
 
 }  // namespace vbi
