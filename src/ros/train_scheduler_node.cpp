@@ -72,7 +72,11 @@ TrainSchedulerNode::TrainSchedulerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   exit_when_done_ = boolParam(pnh_, "exit_when_done", false);
   next_id_ = static_cast<std::uint32_t>(intParam(pnh_, "first_passage_id", 1, 1, 2147483647));
   resume_ = boolParam(pnh_, "resume", true);
-  pub_ = nh_.advertise<vbi_monitor::TrainPassage>("passages", 100);
+  max_unanswered_ = intParam(pnh_, "max_unanswered", max_unanswered_, 1, 100000);
+  answer_timeout_ = numberParam(pnh_, "answer_timeout", answer_timeout_, Range{0.1, 86400, true, true}, "s");
+  // The queue holds every passage that may be unanswered at once: none is dropped here.
+  pub_ = nh_.advertise<vbi_monitor::TrainPassage>("passages", static_cast<uint32_t>(max_unanswered_));
+  event_sub_ = nh_.subscribe("passage_events", 10000, &TrainSchedulerNode::onEvent, this);
   updater_.setHardwareID("vbi_train_scheduler");
   updater_.add("schedule", this, &TrainSchedulerNode::diagnose);
 }
@@ -89,6 +93,7 @@ void TrainSchedulerNode::publish(const vbi::TimetableEntry& e, const ros::Time& 
   m.entry_time = entry;
   for (const auto& v : t->vehicles) m.vehicles.push_back(toMessage(v));
   pub_.publish(m);
+  unanswered_[m.passage_id] = ros::WallTime::now();
   ++published_;
   ROS_INFO("vbi_train_scheduler: passage %u: '%s' at %.3f m/s, entry at %.3f s", m.passage_id,
            e.train.c_str(), e.speed, entry.toSec());
@@ -118,9 +123,49 @@ void TrainSchedulerNode::publishOrSkip(const vbi::TimetableEntry& e, const ros::
   ++handled_;
 }
 
+void TrainSchedulerNode::onEvent(const vbi_monitor::PassageEvent::ConstPtr& m) {
+  using E = vbi_monitor::PassageEvent;
+  if (m->event != E::SCHEDULED && m->event != E::REFUSED) return;
+  if (unanswered_.erase(m->passage_id) == 0) return;  // not ours, or answered already
+  if (m->event == E::SCHEDULED) {
+    ++accepted_;
+  } else {
+    ++refused_;
+    ROS_WARN("vbi_train_scheduler: passage %u refused by the simulator: %s", m->passage_id,
+             m->detail.c_str());
+  }
+}
+
+void TrainSchedulerNode::expireUnanswered() {
+  const ros::WallTime now = ros::WallTime::now();
+  for (auto it = unanswered_.begin(); it != unanswered_.end();) {
+    if ((now - it->second).toSec() > answer_timeout_) {
+      ++unanswered_lost_;
+      ROS_WARN_THROTTLE(5.0, "vbi_train_scheduler: passage %u had no answer from the simulator "
+                        "within %.1f s: counted as lost on diagnostics", it->first, answer_timeout_);
+      it = unanswered_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
 void TrainSchedulerNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
-  stat.summary(diagnostic_msgs::DiagnosticStatus::OK, random_ ? "random traffic" : "timetable");
+  if (unanswered_lost_ > 0) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                 std::to_string(unanswered_lost_) + " passage(s) never answered by the simulator");
+  } else if (refused_ > 0) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                 std::to_string(refused_) + " passage(s) refused by the simulator");
+  } else {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, random_ ? "random traffic" : "timetable");
+  }
   stat.add("passages published", published_);
+  stat.add("passages accepted by the simulator", accepted_);
+  stat.add("passages refused by the simulator", refused_);
+  stat.add("passages awaiting an answer", static_cast<int>(unanswered_.size()));
+  stat.add("passages lost: no answer within answer_timeout", unanswered_lost_);
+  stat.add("publishing paused: too many unanswered", held_);
   stat.add("resumed after a lost run", resumed_ ? "yes" : "no");
   stat.add("passages skipped: due while the scheduler was down", skipped_);
   stat.add("timetable entries left", static_cast<int>(timetable_.size() - next_entry_));
@@ -162,12 +207,21 @@ void TrainSchedulerNode::run() {
   ros::Rate rate(50.0);
   while (ros::ok()) {
     const ros::Time now = ros::Time::now();
-    while (next_entry_ < timetable_.size()) {
+    ros::spinOnce();  // answers first, so the unanswered count is current
+    expireUnanswered();
+    // At most ~max_unanswered passages in flight: the rest wait here, never in a queue that drops.
+    auto room = [&]() {
+      const bool full = static_cast<int>(unanswered_.size()) >= max_unanswered_;
+      if (full && !holding_) ++held_;  // counted once per pause
+      holding_ = full;
+      return !full;
+    };
+    while (next_entry_ < timetable_.size() && room()) {
       const ros::Time entry = start + ros::Duration(timetable_[next_entry_].time);
       if ((entry - now).toSec() > lead_time_) break;  // (ros::Time cannot go negative)
       publishOrSkip(timetable_[next_entry_++], entry, now);
     }
-    while (next_random_) {
+    while (next_random_ && room()) {
       const ros::Time entry = start + ros::Duration(next_random_->time);
       if ((entry - now).toSec() > lead_time_) break;
       publishOrSkip(*next_random_, entry, now);
@@ -175,7 +229,8 @@ void TrainSchedulerNode::run() {
     }
     updater_.update();
     const bool done = next_entry_ >= timetable_.size() && !next_random_;
-    if (done && exit_when_done_) break;
+    // Exit once every passage has its answer (or was counted lost): nothing goes unaccounted.
+    if (done && exit_when_done_ && unanswered_.empty()) break;
     ros::spinOnce();
     rate.sleep();
   }

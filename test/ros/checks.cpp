@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
@@ -371,6 +372,53 @@ TEST(BadInput, UnacceptablePassagesAreRefusedAndTheSimulationGoesOn) {
   EXPECT_TRUE(values.count("step time mean (us)"));
   EXPECT_TRUE(values.count("lag behind wall clock (s)"));
   EXPECT_EQ(values["non-finite samples withheld"], "0");
+}
+
+// 5c. Every passage the scheduler publishes is accounted for: the simulator's answer (accepted or
+// refused), or counted lost when none comes; never more than ~max_unanswered in flight.
+TEST(BadInput, EveryPublishedPassageIsAnsweredOrCountedLost) {
+  ros::NodeHandle nh;
+  std::vector<std::uint32_t> ids;
+  ros::Publisher answers = nh.advertise<vbi_monitor::PassageEvent>("/probe_sched/passage_events", 100);
+  ros::Subscriber passages = nh.subscribe<vbi_monitor::TrainPassage>(
+      "/probe_sched/passages", 1000, [&](const vbi_monitor::TrainPassage::ConstPtr& m) {
+        ids.push_back(m->passage_id);
+      });
+  std::map<std::string, std::string> values;
+  ros::Subscriber diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& a) {
+        for (const auto& st : a->status)
+          if (st.name.find("probe_sched/scheduler") != std::string::npos)
+            for (const auto& kv : st.values) values[kv.key] = kv.value;
+      });
+  auto spinFor = [&](double seconds, const std::function<bool()>& done) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::ok() && !done() && ros::WallTime::now() < end) {
+      ros::spinOnce();
+      ros::WallDuration(0.01).sleep();
+    }
+  };
+  while (answers.getNumSubscribers() == 0) spinFor(0.1, [] { return false; });
+  spinFor(0.5, [&] { return ids.size() >= 5; });  // the first five, before any is answered
+  spinFor(0.3, [] { return false; });
+  ASSERT_EQ(ids.size(), 5u) << "published beyond ~max_unanswered before any answer";
+  for (int k = 0; k < 3; ++k) {  // accept two, refuse one: room for three more
+    vbi_monitor::PassageEvent e;
+    e.passage_id = ids[k];
+    e.event = k < 2 ? vbi_monitor::PassageEvent::SCHEDULED : vbi_monitor::PassageEvent::REFUSED;
+    e.detail = "test answer";
+    answers.publish(e);
+  }
+  spinFor(0.5, [&] { return ids.size() >= 8; });
+  EXPECT_EQ(ids.size(), 8u);
+  // The rest go out as the unanswered ones expire (1 s each round): all 20 in about 4 s.
+  spinFor(15.0, [&] { return ids.size() >= 20 && values["passages awaiting an answer"] == "0"; });
+  EXPECT_EQ(ids.size(), 20u);
+  EXPECT_EQ(values["passages published"], "20");
+  EXPECT_EQ(values["passages accepted by the simulator"], "2");
+  EXPECT_EQ(values["passages refused by the simulator"], "1");
+  EXPECT_EQ(values["passages lost: no answer within answer_timeout"], "17");
+  EXPECT_EQ(values["passages awaiting an answer"], "0");
 }
 
 // 5b. NaN samples into the analysis node are counted and reported; the next window is analysed.

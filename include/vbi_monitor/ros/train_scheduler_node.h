@@ -4,11 +4,13 @@
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "vbi_monitor/PassageEvent.h"
 #include "vbi_monitor/core/io/train_library.h"
 
 namespace vbi_ros {
@@ -25,6 +27,10 @@ class TrainSchedulerNode {
   void publishOrSkip(const vbi::TimetableEntry& e, const ros::Time& entry, const ros::Time& now);
   void advanceRandom();
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  /// The simulator's answer (SCHEDULED or REFUSED) to a passage this node published.
+  void onEvent(const vbi_monitor::PassageEvent::ConstPtr& m);
+  /// Passages unanswered for longer than ~answer_timeout are counted as lost.
+  void expireUnanswered();
 
   ros::NodeHandle nh_, pnh_;
   vbi::TrainLibrary library_;
@@ -47,6 +53,14 @@ class TrainSchedulerNode {
   long handled_ = 0;      ///< entries published or skipped, counted from the first run
   long skipped_ = 0;
   ros::Time start_;       ///< the schedule's time origin
+  // Every passage published is accounted for: answered (accepted or refused) or counted lost.
+  ros::Subscriber event_sub_;
+  std::map<std::uint32_t, ros::WallTime> unanswered_;  ///< published, no answer yet
+  int max_unanswered_ = 500;   ///< publishing waits while this many are unanswered
+  double answer_timeout_ = 30.0;  ///< s (wall)
+  long accepted_ = 0, refused_ = 0, unanswered_lost_ = 0;
+  long held_ = 0;           ///< times publishing paused at ~max_unanswered
+  bool holding_ = false;
 };
 
 }  // namespace vbi_ros
