@@ -4,9 +4,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "vbi_monitor/core/io/csv_writer.h"
 #include "vbi_monitor/core/fem/mode_description.h"
@@ -17,7 +20,7 @@ namespace {
 
 const char* kUsage =
     "usage: vbi_simulate SCENARIO.yaml [--output FILE.csv] [--dt S] [--duration S]\n"
-    "                    [--vehicle-dofs] [--modes] [--quiet]\n"
+    "                    [--vehicle-dofs] [--modes] [--modes-output FILE.csv] [--quiet]\n"
     "  --output FILE.csv  write t, <sensor>.displacement/.velocity/.acceleration (m, m/s,\n"
     "                     m/s^2, positive up) and wheel<j>.contact_force (N, compression > 0)\n"
     "  --dt S             time step in s (overrides time.dt)\n"
@@ -25,6 +28,9 @@ const char* kUsage =
     "  --vehicle-dofs     also write vehicle<i>.<dof>.displacement/.acceleration for every\n"
     "                     vehicle DOF (body bounce m, pitch rad, wheels m)\n"
     "  --modes            print the model's lowest eigenfrequencies\n"
+    "  --modes-output FILE.csv  write them as mode,frequency_hz,description (quoted), then\n"
+    "                     <sensor>.amplitude for each sensor (mass-normalised mode shape at the\n"
+    "                     sensor, m per sqrt(kg)), one row per mode\n"
     "  --quiet            no progress output\n";
 
 double parsePositive(const char* flag, const char* text) {
@@ -38,10 +44,41 @@ double parsePositive(const char* flag, const char* text) {
   return v;
 }
 
+/// A CSV field in double quotes, inner quotes doubled (RFC 4180): descriptions hold commas.
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+/// The machine-readable twin of --modes: what the simulator node publishes on
+/// modal_frequencies, so scripts match peaks with the analysis node's rule.
+void writeModes(const std::string& path, const vbi::ScenarioRunner& runner,
+                const vbi::ModalResult& m, const std::vector<vbi::ModeDescription>& desc) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  out << "mode,frequency_hz,description";
+  for (const auto& s : runner.sensors()) out << "," << s.name() << ".amplitude";
+  out << "\n";
+  char buf[32];
+  for (int i = 0; i < m.frequencies_hz.size(); ++i) {
+    std::snprintf(buf, sizeof(buf), "%.17g", m.frequencies_hz[i]);
+    out << i + 1 << "," << buf << "," << quoted(desc[i].text);
+    const Eigen::VectorXd phi = m.shapes.col(i);
+    for (const auto& s : runner.sensors()) {
+      std::snprintf(buf, sizeof(buf), "%.17g", s.read(phi, phi, phi).displacement);
+      out << "," << buf;
+    }
+    out << "\n";
+  }
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scenario_path, output;
+  std::string scenario_path, output, modes_output;
   double dt = 0.0, duration = 0.0;
   bool quiet = false, modes = false, vehicle_dofs = false;
   for (int i = 1; i < argc; ++i) {
@@ -68,6 +105,8 @@ int main(int argc, char** argv) {
       vehicle_dofs = true;
     } else if (a == "--modes") {
       modes = true;
+    } else if (a == "--modes-output") {
+      modes_output = value();
     } else if (!a.empty() && a[0] == '-') {
       std::cerr << "vbi_simulate: unknown option '" << a << "'\n" << kUsage;
       return 2;
@@ -95,14 +134,18 @@ int main(int argc, char** argv) {
                                                               : "refactor every step");
     std::printf("duration   %.4f s (%ld steps)\n", runner.duration(),
                 static_cast<long>(std::ceil(runner.duration() / sc.dt - 1e-9)));
-    if (modes) {
+    if (modes || !modes_output.empty()) {
       const vbi::ModalResult m = runner.eigenAnalysis();
       const auto desc = vbi::describeModes(runner.simulation().model(), m);
-      std::printf("modes     ");
-      for (int i = 0; i < m.frequencies_hz.size(); ++i) std::printf(" %.4f", m.frequencies_hz[i]);
-      std::printf(" Hz\n");
-      for (int i = 0; i < m.frequencies_hz.size(); ++i) {
-        std::printf("mode %-4d  %9.4f Hz  %s\n", i + 1, m.frequencies_hz[i], desc[i].text.c_str());
+      if (!modes_output.empty()) writeModes(modes_output, runner, m, desc);
+      if (modes) {
+        std::printf("modes     ");
+        for (int i = 0; i < m.frequencies_hz.size(); ++i) std::printf(" %.4f", m.frequencies_hz[i]);
+        std::printf(" Hz\n");
+        for (int i = 0; i < m.frequencies_hz.size(); ++i) {
+          std::printf("mode %-4d  %9.4f Hz  %s\n", i + 1, m.frequencies_hz[i],
+                      desc[i].text.c_str());
+        }
       }
     }
 

@@ -1,11 +1,13 @@
 // The command-line simulator as a user runs it: exit codes, CSV layout, determinism.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 
 namespace {
@@ -96,6 +98,48 @@ TEST(VbiSimulateCli, VehicleDofColumnsFollowTheContactForces) {
             "vehicle0.body.pitch.acceleration,vehicle0.wheel0.displacement,"
             "vehicle0.wheel0.acceleration,vehicle0.wheel1.displacement,"
             "vehicle0.wheel1.acceleration");
+}
+
+TEST(VbiSimulateCli, ModesOutputWritesFrequencyDescriptionAndAmplitudeAtEachSensor) {
+  const std::string modes = ::testing::TempDir() + "/cli_modes.csv";
+  const Result r = run(kScenario + " -q --duration 0.001 --modes --modes-output " + modes);
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::istringstream in(slurp(modes));
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "mode,frequency_hz,description,midspan.amplitude");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 5u);  // the default num_modes
+  double previous = 0.0, first_amplitude = 0.0;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    // mode,frequency,"description, with commas",amplitude
+    const std::string& row = rows[i];
+    const size_t q0 = row.find(",\""), q1 = row.rfind("\",");
+    ASSERT_NE(q0, std::string::npos) << row;
+    ASSERT_NE(q1, std::string::npos) << row;
+    EXPECT_EQ(row.substr(0, row.find(',')), std::to_string(i + 1));
+    const double f = std::stod(row.substr(row.find(',') + 1));
+    EXPECT_GT(f, previous) << row;
+    previous = f;
+    char printed[32];
+    std::snprintf(printed, sizeof(printed), " %.4f", f);
+    EXPECT_NE(r.out.find(printed), std::string::npos) << "--modes does not print" << printed;
+    EXPECT_NE(row.substr(q0 + 2, q1 - q0 - 2).find("vertical bending"), std::string::npos) << row;
+    const double amplitude = std::stod(row.substr(q1 + 2));
+    if (i == 0) first_amplitude = amplitude;
+    // Odd modes of the simply supported beam move midspan, even ones have a node there.
+    if (i % 2 == 0) {
+      EXPECT_GT(std::abs(amplitude), 0.5 * std::abs(first_amplitude)) << row;
+    } else {
+      EXPECT_LT(std::abs(amplitude), 1e-6 * std::abs(first_amplitude)) << row;
+    }
+  }
+  EXPECT_GT(std::abs(first_amplitude), 0.0);
+  const Result bad = run(kScenario + " -q --duration 0.001 --modes-output /nonexistent/dir/m.csv");
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.out.find("/nonexistent/dir/m.csv: cannot open for writing"), std::string::npos)
+      << bad.out;
 }
 
 TEST(VbiSimulateCli, BadInputExitsWithUsageErrorAndAMessage) {

@@ -1,0 +1,237 @@
+"""One function per figure. Each draws data already read and computed (see cli.py), writes the
+PNG and prints its path."""
+
+import os
+import textwrap
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402 (after the backend is chosen)
+
+from . import InputError  # noqa: E402
+
+DPI = 150
+
+# Units shown on the plots: SI values are scaled for readability.
+QUANTITY_UNITS = {
+    "displacement": ("mm", 1e3),
+    "velocity": ("mm/s", 1e3),
+    "acceleration": ("m/s²", 1.0),
+}
+
+EVENT_NAMES = {0: "SCHEDULED", 1: "ENTERED", 2: "LEFT", 3: "FREE_DECAY_ENDED", 4: "REFUSED",
+               5: "INTERRUPTED"}
+EVENT_COLORS = {0: "0.5", 1: "tab:green", 2: "tab:red", 3: "tab:purple", 4: "k", 5: "k"}
+
+
+def save(fig, path):
+    d = os.path.dirname(os.path.abspath(path))
+    try:
+        os.makedirs(d, exist_ok=True)
+        fig.savefig(path, dpi=DPI)
+    except OSError as e:
+        raise InputError("cannot write '%s': %s" % (path, e.strerror or e))
+    finally:
+        plt.close(fig)
+    print(path)
+
+
+def draw_modes(ax, frequencies, fmax, matched=-1):
+    """Model eigenfrequencies as labelled vertical dashed lines (those up to fmax); the matched
+    mode (0-based index) drawn heavier."""
+    first = True
+    for i, f in enumerate(frequencies):
+        if f > fmax:
+            continue
+        ax.axvline(f, color="tab:red", ls="--", lw=2.0 if i == matched else 1.0,
+                   label="model eigenfrequencies" if first else None)
+        first = False
+        label = "f%d = %.3f Hz" % (i + 1, f)
+        ax.annotate(label, xy=(f, 0.0), xycoords=("data", "axes fraction"),
+                    xytext=(3, 4), textcoords="offset points", rotation=90, va="bottom",
+                    ha="left", fontsize=8, color="tab:red",
+                    bbox=dict(fc="white", ec="none", alpha=0.75, pad=1.0))
+
+
+def verification(out, t, sensor, xs, beam, fe, ref, edge_times, n_modes, title):
+    """Figures 3 and 5: the simulation (solid) against the modal reference (dashed), midpoint
+    displacement and velocity. fe, ref: (displacement, velocity) arrays at the times t."""
+    ref_label = ("first-mode analytical" if n_modes == 1
+                 else "%d-mode modal solution" % n_modes)
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
+    uw, sw = QUANTITY_UNITS["displacement"]
+    uv, sv = QUANTITY_UNITS["velocity"]
+    for ax, fe_q, rf, q, unit, scale in ((axes[0], fe[0], ref[0], "displacement", uw, sw),
+                                         (axes[1], fe[1], ref[1], "velocity", uv, sv)):
+        ax.plot(t, fe_q * scale, color="tab:blue", lw=1.3, label="VBI element (vbi_simulate)")
+        ax.plot(t, rf * scale, color="k", ls="--", lw=1.3, label=ref_label)
+        ax.set_ylabel("%s %s (%s)" % ("midpoint" if abs(xs - beam["x_start"] - 0.5 * beam["length"])
+                                      < 1e-6 * beam["length"] else "sensor", q, unit))
+        ax.grid(True, alpha=0.3)
+        i_fe, i_rf = int(np.argmax(np.abs(fe_q))), int(np.argmax(np.abs(rf)))
+        ax.set_title("peak: %.4g %s at %.3f s (VBI element), %.4g %s at %.3f s (%s)"
+                     % (fe_q[i_fe] * scale, unit, t[i_fe], rf[i_rf] * scale, unit,
+                        t[i_rf], "first mode" if n_modes == 1 else "modal"),
+                     loc="left", fontsize=8)
+    # wheels entering / leaving the beam
+    labelled = False
+    for te in sorted(edge_times):
+        if t[0] < te < t[-1]:
+            for ax in axes:
+                ax.axvline(te, color="0.6", ls=":", lw=0.9,
+                           label=None if labelled or ax is not axes[0]
+                           else "a wheel enters / leaves the beam")
+            labelled = True
+    axes[0].legend(loc="best", fontsize=8)
+    axes[1].set_xlabel("time (s)")
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    save(fig, out)
+
+
+def passage(out, t, x, parts, filtered, quantity, highpass, lowpass, t_split, title):
+    """Figures 13 and 14: the signal and its high-/low-pass filtered versions in three rows,
+    the passage and the free decay in two columns. parts: [(title, selection)], filtered:
+    [(highpass part, lowpass part)] in the same order."""
+    unit, scale = QUANTITY_UNITS[quantity]
+    fig, axes = plt.subplots(3, 2, figsize=(12, 8), sharex="col")
+    rows = [("time history", "tab:blue"),
+            ("high-pass %g Hz" % highpass, "tab:green"),
+            ("low-pass %g Hz" % lowpass, "tab:orange")]
+    for col, ((part, sel), (hp_part, lp_part)) in enumerate(zip(parts, filtered)):
+        tp = t[sel]
+        for row, (y, (label, color)) in enumerate(zip((x[sel], hp_part, lp_part), rows)):
+            ax = axes[row, col]
+            ax.plot(tp, y * scale, color=color, lw=0.9)
+            ax.grid(True, alpha=0.3)
+            ax.set_ylabel("%s\n%s (%s)" % (label, quantity, unit) if col == 0
+                          else "%s (%s)" % (quantity, unit))
+        axes[0, col].set_title("%s (%s %.3f s)" % (part, "t <" if col == 0 else "t ≥", t_split),
+                               fontsize=10)
+        axes[2, col].set_xlabel("time (s)")
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    save(fig, out)
+
+
+def spectrum(out, freq, amp, fmax, quantity, pad_factor, modes, peak, match, log, title):
+    """Figure 15: the amplitude spectrum with the model's eigenfrequencies (ModelModes or None),
+    the dominant peak (frequency, amplitude or None) and its match (signal.ModeMatch or None)."""
+    unit, scale = QUANTITY_UNITS[quantity]
+    show = freq <= fmax
+    fig, ax = plt.subplots(figsize=(8, 4.8))
+    ax.plot(freq[show], amp[show] * scale, color="tab:blue", lw=1.2,
+            label="FFT of the %s (Hann, zero-padded x%d)" % (quantity, pad_factor))
+    draw_modes(ax, modes.frequencies if modes else [], fmax,
+               match.model_index if match else -1)
+    if peak:
+        fp, ap = peak
+        ax.plot([fp], [ap * scale], "v", color="k", ms=7,
+                label="dominant peak %.3f Hz" % fp)
+    if log:
+        ax.set_yscale("log")
+    ax.set_xlim(0.0, fmax)
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("amplitude (%s)" % unit)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    save(fig, out)
+
+
+def bag_velocity_passages(out, t, v, sensor, events, comparisons, title):
+    """Figure 13 of a monitored run: the velocity stream with the passage events and the
+    analysed free-decay windows."""
+    unit, scale = QUANTITY_UNITS["velocity"]
+    fig, ax = plt.subplots(figsize=(11, 4.8))
+    ax.plot(t, v * scale, color="tab:blue", lw=0.8, label="%s velocity" % sensor)
+    seen = set()
+    for e in events:
+        te = e.header.stamp.to_sec()
+        name = EVENT_NAMES.get(e.event, str(e.event))
+        ax.axvline(te, color=EVENT_COLORS.get(e.event, "k"), ls="--", lw=1.0,
+                   label=name if name not in seen else None)
+        seen.add(name)
+        ax.annotate("%s #%d" % (name, e.passage_id), xy=(te, 1.0),
+                    xycoords=("data", "axes fraction"), xytext=(3, -4),
+                    textcoords="offset points", rotation=90, va="top", fontsize=7,
+                    bbox=dict(fc="white", ec="none", alpha=0.75, pad=1.0))
+    for k, c in enumerate(comparisons):
+        ax.axvspan(c.window_start.to_sec(), c.window_end.to_sec(), color="tab:orange",
+                   alpha=0.12, label="analysed free-decay window" if k == 0 else None)
+    ax.set_xlabel("simulated time (s)")
+    ax.set_ylabel("velocity (%s)" % unit)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    save(fig, out)
+
+
+def bag_free_decay(out, t, v, windows, ns, sensor, title):
+    """Figure 14 of a monitored run: the recorded window and the analysis node's high-pass and
+    low-pass filtered windows. windows: {"highpass": msg, "lowpass": msg} (either may be
+    missing); t, v: the recorded velocity within the window."""
+    unit, scale = QUANTITY_UNITS["velocity"]
+    fig, axes = plt.subplots(3, 1, figsize=(10, 8), sharex=True)
+    axes[0].plot(t, v * scale, color="tab:blue", lw=0.9)
+    for ax, kind, color in ((axes[1], "highpass", "tab:green"),
+                            (axes[2], "lowpass", "tab:orange")):
+        m = windows.get(kind)
+        if m is None:
+            ax.text(0.5, 0.5, "no %s window in the bag" % kind, transform=ax.transAxes,
+                    ha="center")
+            continue
+        tt = m.header.stamp.to_sec() + np.arange(len(m.samples)) / m.sample_rate
+        ax.plot(tt, np.asarray(m.samples) * scale, color=color, lw=0.9)
+        ax.set_title("%s/analysis/%s: %s" % (ns, kind, m.quantity), loc="left", fontsize=9)
+    axes[0].set_title("%s/sensors/%s/velocity (as recorded)" % (ns, sensor), loc="left",
+                      fontsize=9)
+    for ax in axes:
+        ax.set_ylabel("velocity (%s)" % unit)
+        ax.grid(True, alpha=0.3)
+    axes[2].set_xlabel("simulated time (s)")
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    save(fig, out)
+
+
+def bag_spectrum(out, s, fmax, modes, comparison, title):
+    """Figure 15 of a monitored run: the analysis node's spectrum message `s` with the bag's
+    model eigenfrequencies (ModelModes or None) and the identified frequencies of the
+    modal_comparison message (or None), each labelled with the mode the node matched."""
+    unit, scale = QUANTITY_UNITS["velocity"]
+    freq = np.asarray(s.frequencies)
+    amp = np.asarray(s.amplitudes)
+    show = freq <= fmax
+    fig, ax = plt.subplots(figsize=(8, 5))
+    ax.plot(freq[show], amp[show] * scale, color="tab:blue", lw=1.2,
+            label="FFT of the band-passed window")
+    matched = -1
+    if comparison is not None and len(comparison.model_indices):
+        matched = int(comparison.model_indices[0])
+    draw_modes(ax, modes.frequencies if modes else [], fmax, matched)
+    if comparison is not None:
+        indices = list(comparison.model_indices)
+        for i, fi in enumerate(comparison.identified_frequencies):
+            if fi > fmax or freq.size == 0:
+                continue
+            ai = float(np.interp(fi, freq, amp))
+            ax.plot([fi], [ai * scale], "v", color="k", ms=7,
+                    label="identified frequencies" if i == 0 else None)
+            mode = (" (mode %d)" % (indices[i] + 1)
+                    if i < len(indices) and indices[i] >= 0 else "")
+            ax.annotate("%.4f Hz%s" % (fi, mode), xy=(fi, ai * scale), xytext=(6, 4),
+                        textcoords="offset points", fontsize=8)
+        title += "\n" + "\n".join(textwrap.wrap(comparison.verdict, 90))
+    ax.set_xlim(0.0, fmax)
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("amplitude (%s)" % unit)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    save(fig, out)
