@@ -26,7 +26,8 @@ roslaunch -p "${VBI_DEMO_PORT:-11411}" vbi_monitor paper_case_study.launch \
 sim=./.build/devel/lib/vbi_monitor/vbi_simulate
 plot() { /usr/bin/python3 scripts/plot_results.py "$@"; }
 echo "== the same case with the command-line simulator"
-$sim config/scenarios/paper_case_study.yaml --modes --quiet --output "$out/paper_case_study.csv"
+$sim config/scenarios/paper_case_study.yaml --modes --quiet --output "$out/paper_case_study.csv" \
+  --modes-output "$out/paper_case_study_modes.csv"
 echo "== the verification cases (sections 3.1 and 3.2)"
 $sim config/scenarios/paper_sprung_mass.yaml --quiet --output "$out/paper_sprung_mass.csv"
 $sim config/scenarios/paper_rigid_bar.yaml --quiet --output "$out/paper_rigid_bar.csv"
@@ -39,8 +40,9 @@ plot verification "$out/paper_rigid_bar.csv" --scenario config/scenarios/paper_r
 # The last wheel leaves the bridge (x = 104.7 m) at (104.7 + 66.45 + 11) / (60 / 3.6) s.
 plot passage "$out/paper_case_study.csv" --sensor A2 --highpass 0.5 --lowpass 20 \
   --t-split 10.929 --out "$out/figure13_14_A2.png"
+# The modes file lets the peak be matched as the analysis node does (close modes by A2's amplitude).
 plot spectrum "$out/paper_case_study.csv" --sensor A2 --start 11.429 --duration 10 \
-  --scenario config/scenarios/paper_case_study.yaml --max-frequency 20 \
+  --modes-file "$out/paper_case_study_modes.csv" --max-frequency 20 \
   --out "$out/figure15_A2.png"
 plot bag "$out/paper_case_study.bag" --out-dir "$out/bag_figures" --sensor A2
 echo "demo: results in $out"

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Smoke test of scripts/plot_results.py: runs vbi_simulate on the two paper scenarios, makes the
 # verification, passage and spectrum figures from the CSVs, checks that every PNG was written
-# and is non-empty, and that bad input (an unknown column, a malformed CSV) exits with status 2.
+# and is non-empty, that the case study's A2 peak is matched with the analysis node's mode from
+# vbi_simulate --modes-output, and that bad input (an unknown column, a malformed CSV) exits
+# with status 2. Runs the unit checks of the modes-file reader (plot_modes_reader_test.py).
 #
 # Usage, from the repository root:
 #   bash test/scripts/plot_results_test.sh [BUILD_DIR] [BAG]
@@ -30,9 +32,9 @@ export MPLCONFIGDIR="$TMP/mpl"   # keep matplotlib's cache out of $HOME
 checks=0
 # Runs the script, checks exit 0, that each expected PNG exists, is non-empty, is a PNG and was
 # printed on stdout.  check_png "PNG1 [PNG2 ...]" ARGS...
+# The script's stdout stays in $out for further checks.
 check_png() {
   local pngs="$1"; shift
-  local out
   out="$("$PY" "$SCRIPT" "$@")" || fail "plot_results.py $* exited with $?"
   for p in $pngs; do
     [ -s "$p" ] || fail "$p missing or empty after: plot_results.py $*"
@@ -81,6 +83,28 @@ check_png "$TMP/spectrum_sprung.png" spectrum "$TMP/sprung_decay.csv" --sensor m
 check_png "$TMP/spectrum_bar.png" spectrum "$TMP/bar_decay.csv" --sensor midspan \
   --start 2.5 --duration 5 --scenario "$BAR" --simulator "$SIM" --out "$TMP/spectrum_bar.png"
 
+# The case study at A2 (free decay after 10.929 s): its first modes lie within 0.1 %. From the
+# modes file the peak is matched as the analysis node does (close modes by their amplitude at
+# A2: mode 1); from the frequencies alone the nearest is mode 2.
+CASE=config/scenarios/paper_case_study.yaml
+"$SIM" "$CASE" --quiet --output "$TMP/case.csv" --modes-output "$TMP/case_modes.csv" >/dev/null
+check_png "$TMP/spectrum_case.png" spectrum "$TMP/case.csv" --sensor A2 --start 11.429 \
+  --duration 10 --modes-file "$TMP/case_modes.csv" --max-frequency 20 \
+  --out "$TMP/spectrum_case.png"
+grep -q '^match: peak 3\.52[0-9]* Hz matches mode 1 3\.52[0-9]* Hz .*within the 1 % tolerance' \
+  <<<"$out" || fail "case study at A2: peak not matched with mode 1 from the modes file: $out"
+case_modes="$(awk -F, 'NR > 1 { printf "%s%s", (NR > 2 ? "," : ""), $2 }' "$TMP/case_modes.csv")"
+check_png "$TMP/spectrum_case_f.png" spectrum "$TMP/case.csv" --sensor A2 --start 11.429 \
+  --duration 10 --modes "$case_modes" --max-frequency 20 --out "$TMP/spectrum_case_f.png"
+grep -q '^match: .* matches mode 2 .*(nearest frequency)' <<<"$out" ||
+  fail "case study at A2: the nearest frequency alone should be mode 2: $out"
+checks=$((checks + 2))
+
+# The modes-file reader and the match rule, unit by unit.
+"$PY" test/scripts/plot_modes_reader_test.py 2>"$TMP/unit.txt" ||
+  fail "test/scripts/plot_modes_reader_test.py: $(cat "$TMP/unit.txt")"
+checks=$((checks + 1))
+
 # Bad input: exit status 2 with the file / column named.
 check_error "nosuch.velocity" passage "$TMP/sprung_decay.csv" --sensor nosuch --t-split 0.9 \
   --out "$TMP/bad.png"
@@ -94,6 +118,8 @@ check_error "column 'midspan.velocity'" passage "$TMP/malformed.csv" --sensor mi
 check_error "$TMP/missing.csv" passage "$TMP/missing.csv" --sensor midspan --t-split 1 \
   --out "$TMP/bad.png"
 check_error "wheel" verification "$TMP/sprung.csv" --scenario "$BAR" --out "$TMP/bad.png"
+check_error "sensor 'midspan'" spectrum "$TMP/sprung_decay.csv" --sensor midspan --start 1.5 \
+  --duration 4 --modes-file "$TMP/case_modes.csv" --out "$TMP/bad.png"
 [ ! -e "$TMP/bad.png" ] || fail "a failed run wrote $TMP/bad.png"
 
 if [ -n "$BAG" ]; then
