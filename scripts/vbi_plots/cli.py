@@ -181,9 +181,11 @@ def cmd_spectrum(args):
                      % (fp, match.model_index + 1, match.model_frequency_hz,
                         100 * match.relative_error))
     name = os.path.basename(args.scenario) if args.scenario else os.path.basename(csv.path)
+    src = ("--modes-file" if args.modes_file else "--modes" if args.modes
+           else "vbi_simulate --modes-output")
     title = ("%s: %s %s, window %.3f-%.3f s%s%s"
              % (name, sensor, args.quantity, t0, t1,
-                " (modes from %s)" % modes.source if modes else "", extra))
+                " (modes from %s)" % src if modes else "", extra))
     figures.spectrum(args.out, freq, amp, fmax, args.quantity, args.pad_factor, modes, peak,
                      match, args.log, title)
 

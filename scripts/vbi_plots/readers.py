@@ -467,7 +467,7 @@ def read_modes_file(path):
         amps.append([number(k) for k in range(3, len(header))])
     if not freqs:
         raise InputError("modes file '%s' has no mode rows" % path)
-    return ModelModes(freqs, descs, sensors, amps, source="modes file %s" % os.path.basename(path))
+    return ModelModes(freqs, descs, sensors, amps, source="modes file '%s'" % path)
 
 
 def parse_modes(text):
