@@ -90,6 +90,8 @@ add_library(vbi_monitor_core
   src/core/io/train_library.cpp
   src/core/monitoring/restart_checkpoint.cpp
   src/core/monitoring/sequence_gap_counter.cpp
+  src/core/monitoring/live_simulation.cpp
+  src/core/monitoring/real_time_pacer.cpp
 )
 target_include_directories(vbi_monitor_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -4,11 +4,13 @@
 // data server, but its XML-RPC server (xmlrpcpp) always listens on every interface, where any
 // host could call the node's slave API (publisherUpdate, shutdown). With any other
 // ROS_HOSTNAME / ROS_IP nothing changes (a deliberately exposed graph, README "Network
-// exposure").
+// exposure"). The first socket it confines prints one line to stderr, so that it is seen.
 #include <dlfcn.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 
+#include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -27,6 +29,15 @@ bool loopbackOnly() {
 
 using BindFn = int (*)(int, const struct sockaddr*, socklen_t);
 
+// Once per process: servers are bound from several threads.
+void announce() {
+  static std::atomic<bool> done{false};
+  if (done.exchange(true)) return;
+  std::fprintf(stderr,
+               "vbi_monitor: ROS_HOSTNAME/ROS_IP confine the graph to this machine: sockets bound "
+               "to any address are bound to loopback instead\n");
+}
+
 }  // namespace
 
 extern "C" int bind(int fd, const struct sockaddr* addr, socklen_t len) {
@@ -38,6 +49,7 @@ extern "C" int bind(int fd, const struct sockaddr* addr, socklen_t len) {
       std::memcpy(&a, addr, sizeof a);
       if (a.sin_addr.s_addr == htonl(INADDR_ANY)) {
         a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        announce();
         return real(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a);
       }
     } else if (addr->sa_family == AF_INET6 && len >= sizeof(sockaddr_in6)) {
@@ -45,6 +57,7 @@ extern "C" int bind(int fd, const struct sockaddr* addr, socklen_t len) {
       std::memcpy(&a, addr, sizeof a);
       if (std::memcmp(&a.sin6_addr, &in6addr_any, sizeof a.sin6_addr) == 0) {
         a.sin6_addr = in6addr_loopback;
+        announce();
         return real(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a);
       }
     }

@@ -58,27 +58,36 @@ void storeProgress(const ros::NodeHandle& pnh, const std::string& key,
 }
 
 namespace {
-// Reads the dictionary under `key` with `parse`; a malformed one is reported and ignored.
+// Reads the dictionary under `key` with `parse`; throws MalformedCheckpoint naming the parameter.
 template <class T, class Parse>
-std::optional<T> loadStruct(const ros::NodeHandle& pnh, const std::string& key,
-                            std::string& problem, Parse parse) {
-  problem.clear();
+std::optional<T> parseStruct(const ros::NodeHandle& pnh, const std::string& key, Parse parse) {
   XmlRpcValue s;
   if (!pnh.hasParam(key) || !pnh.getParam(key, s)) return std::nullopt;
   try {
     if (s.getType() != XmlRpcValue::TypeStruct) throw std::runtime_error("not a dictionary");
     return parse(s);
   } catch (const std::exception& e) {
-    problem = "parameter " + pnh.resolveName(key) + ": " + e.what();
+    throw MalformedCheckpoint("parameter " + pnh.resolveName(key) + ": " + e.what());
+  }
+}
+
+// The same, a malformed one reported in `problem` and ignored.
+template <class T, class Parse>
+std::optional<T> loadStruct(const ros::NodeHandle& pnh, const std::string& key,
+                            std::string& problem, Parse parse) {
+  problem.clear();
+  try {
+    return parseStruct<T>(pnh, key, parse);
+  } catch (const MalformedCheckpoint& e) {
+    problem = e.what();
     return std::nullopt;
   }
 }
 }  // namespace
 
 std::optional<vbi::SimulatorCheckpoint> loadCheckpoint(const ros::NodeHandle& pnh,
-                                                       const std::string& key,
-                                                       std::string& problem) {
-  return loadStruct<vbi::SimulatorCheckpoint>(pnh, key, problem, [](XmlRpcValue& s) {
+                                                       const std::string& key) {
+  return parseStruct<vbi::SimulatorCheckpoint>(pnh, key, [](XmlRpcValue& s) {
     vbi::SimulatorCheckpoint c;
     c.origin = number(s, "origin");
     c.last_stamp = number(s, "last_stamp");

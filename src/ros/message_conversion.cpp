@@ -1,5 +1,6 @@
 #include "vbi_monitor/ros/message_conversion.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace vbi_ros {
@@ -88,6 +89,28 @@ vbi::PassageRequest fromMessage(const vbi_monitor::TrainPassage& m, const ros::T
   r.entry_time = (m.entry_time - origin).toSec();
   for (const auto& v : m.vehicles) r.vehicles.push_back(fromMessage(v));
   return r;
+}
+
+sensor_msgs::Imu toImu(const vbi::SensorSample& s, const ros::Time& stamp,
+                       const std::string& frame_prefix, double acceleration_noise_std) {
+  sensor_msgs::Imu imu;
+  imu.header.stamp = stamp;
+  imu.header.frame_id = frame_prefix + s.name;
+  imu.orientation_covariance[0] = -1.0;       // orientation not provided
+  imu.angular_velocity_covariance[0] = -1.0;  // angular velocity not provided
+  imu.linear_acceleration.z = s.acceleration;
+  // x and y are exactly zero in a vertical-plane model; the variance is the noise's (a tiny
+  // floor keeps the matrix from reading as "unknown", which all zeros means).
+  const double var = std::max(acceleration_noise_std * acceleration_noise_std, 1e-12);
+  imu.linear_acceleration_covariance = {var, 0, 0, 0, var, 0, 0, 0, var};
+  return imu;
+}
+
+geometry_msgs::Vector3Stamped toVelocity(const vbi::SensorSample& s, const std_msgs::Header& header) {
+  geometry_msgs::Vector3Stamped v;
+  v.header = header;
+  v.vector.z = s.velocity;
+  return v;
 }
 
 uint8_t toMessage(vbi::PassageEventType t) {

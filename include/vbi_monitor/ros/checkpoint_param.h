@@ -5,6 +5,7 @@
 #include <ros/ros.h>
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "vbi_monitor/core/monitoring/restart_checkpoint.h"
@@ -16,11 +17,17 @@ void storeCheckpoint(const ros::NodeHandle& pnh, const std::string& key,
 void storeProgress(const ros::NodeHandle& pnh, const std::string& key,
                    const vbi::SchedulerProgress& p);
 
-/// The checkpoint under `key`, if there is one. A malformed one is reported in `problem` (naming
-/// the parameter and field) and ignored: the node then starts afresh rather than not at all.
+/// A checkpoint on the parameter server that cannot be read; what() names the parameter and
+/// the field ("parameter /ns/node/checkpoint: missing field 'pace'").
+class MalformedCheckpoint : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The checkpoint under `key`, if there is one. Throws MalformedCheckpoint if it is malformed
+/// (the node then ignores it and starts afresh rather than not at all).
 std::optional<vbi::SimulatorCheckpoint> loadCheckpoint(const ros::NodeHandle& pnh,
-                                                       const std::string& key,
-                                                       std::string& problem);
+                                                       const std::string& key);
 std::optional<vbi::SchedulerProgress> loadProgress(const ros::NodeHandle& pnh,
                                                    const std::string& key, std::string& problem);
 

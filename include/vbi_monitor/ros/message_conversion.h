@@ -1,7 +1,9 @@
 // The one place where core types and ROS messages meet.
 #pragma once
 
+#include <geometry_msgs/Vector3Stamped.h>
 #include <ros/time.h>
+#include <sensor_msgs/Imu.h>
 
 #include <string>
 #include <vector>
@@ -9,6 +11,7 @@
 #include "vbi_monitor/PassageEvent.h"
 #include "vbi_monitor/TrainPassage.h"
 #include "vbi_monitor/VehicleDescription.h"
+#include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/passage_manager.h"
 #include "vbi_monitor/core/io/scenario.h"
 
@@ -20,6 +23,14 @@ vbi::VehicleSpec fromMessage(const vbi_monitor::VehicleDescription& m);
 
 /// A passage request in simulated seconds: t_sim = (entry_time - time_origin).
 vbi::PassageRequest fromMessage(const vbi_monitor::TrainPassage& m, const ros::Time& time_origin);
+
+/// A sensor sample as an Imu: linear_acceleration.z, frame_id = frame_prefix + sensor name,
+/// orientation and angular velocity marked "not provided" (covariance -1), the acceleration's
+/// variance that of the noise (std in m/s^2) with a tiny floor (all zeros would read "unknown").
+sensor_msgs::Imu toImu(const vbi::SensorSample& s, const ros::Time& stamp,
+                       const std::string& frame_prefix, double acceleration_noise_std);
+/// The sample's velocity (vector.z, m/s) under `header` (the Imu's).
+geometry_msgs::Vector3Stamped toVelocity(const vbi::SensorSample& s, const std_msgs::Header& header);
 
 uint8_t toMessage(vbi::PassageEventType t);
 const char* eventName(uint8_t event);

@@ -5,13 +5,12 @@
 #include <ros/ros.h>
 
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "vbi_monitor/TrainPassage.h"
-#include "vbi_monitor/core/monitoring/passage_manager.h"
-#include "vbi_monitor/core/monitoring/scenario_runner.h"
+#include "vbi_monitor/core/monitoring/live_simulation.h"
+#include "vbi_monitor/core/monitoring/real_time_pacer.h"
 
 namespace vbi_ros {
 
@@ -55,19 +54,14 @@ class SimulatorNode {
   void publishClock(const ros::Time& t);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
   void writeCheckpoint();
-  double samplePeriod() const;  ///< s between samples
   ros::Time stamp(double t_sim) const { return origin_ + ros::Duration(t_sim); }
 
   ros::NodeHandle nh_, pnh_;
   SimulatorParameters p_;
   bool sim_time_ = false;
   ros::Time origin_;    ///< stamp of simulated time 0 (kept by a resumed run)
-  double run_t0_ = 0.0; ///< simulated s when this run started (> 0 after a resume)
-  std::unique_ptr<vbi::ScenarioRunner> runner_;
-  std::unique_ptr<vbi::PassageManager> passages_;
-  int decimation_ = 1;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  std::unique_ptr<vbi::LiveSimulation> live_;
+  vbi::RealTimePacer pacer_{0.0};
 
   ros::Subscriber passage_sub_;
   ros::Publisher clock_pub_, event_pub_, modal_pub_;
@@ -77,12 +71,6 @@ class SimulatorNode {
   // statistics for diagnostics
   long samples_published_ = 0, non_finite_samples_ = 0, state_resets_ = 0;
   long passages_accepted_ = 0, passages_refused_ = 0;
-  double step_time_sum_ = 0.0;
-  long step_count_ = 0;
-  double lag_ = 0.0, max_lag_ = 0.0;
-  double rtf_achieved_ = 0.0;
-  ros::WallTime rtf_wall_mark_;
-  double rtf_sim_mark_ = 0.0;
   std::string last_refusal_;
   bool resumed_ = false;
   double last_sample_stamp_ = 0.0;  ///< s (ROS time) of the last sample published
@@ -91,7 +79,7 @@ class SimulatorNode {
   bool holding_ = true;  ///< before the clock runs (waiting for listeners and passages)
   int event_listeners_ = 0, sample_listeners_ = 0;  ///< subscribers awaited before running
   std::vector<vbi::OpenPassage> unreported_;        ///< a lost run's passages not yet reported
-  ros::WallTime checkpoint_wall_, run_wall0_;
+  ros::WallTime checkpoint_wall_;
 };
 
 }  // namespace vbi_ros

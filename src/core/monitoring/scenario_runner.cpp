@@ -10,6 +10,12 @@
 namespace vbi {
 
 ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_override)
+    : ScenarioRunner(std::move(s), dt_override, duration_override, true) {}
+
+ScenarioRunner::ScenarioRunner(Scenario s, OpenEnded) : ScenarioRunner(std::move(s), 0.0, 0.0, false) {}
+
+ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_override,
+                               bool timed)
     : scenario_(std::move(s)) {
   if (dt_override > 0.0) scenario_.dt = dt_override;
   model_ = scenario_.buildModel();
@@ -35,7 +41,9 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
   for (const auto& sp : scenario_.sensors) {
     sensors_.emplace_back(sp.name, *model_, LinePoint{*model_->findLine(sp.line), sp.x});
   }
-  if (duration_override > 0.0) {
+  if (!timed) {
+    duration_ = 0.0;  // stepped by the owner, without a set end
+  } else if (duration_override > 0.0) {
     duration_ = duration_override;
   } else if (scenario_.duration) {
     duration_ = *scenario_.duration;

@@ -46,6 +46,11 @@ class ScenarioRunner {
   /// dt_override / duration_override > 0 replace the scenario's values.
   explicit ScenarioRunner(Scenario scenario, double dt_override = 0.0,
                           double duration_override = 0.0);
+  /// Tag: a run with no set end, stepped by its owner (a live simulation).
+  struct OpenEnded {};
+  /// Built without a run duration: the scenario's is neither needed nor checked; duration() is
+  /// 0, so run() records the initial state only.
+  ScenarioRunner(Scenario scenario, OpenEnded);
 
   const Scenario& scenario() const { return scenario_; }
   VbiSimulation& simulation() { return *sim_; }
@@ -70,6 +75,8 @@ class ScenarioRunner {
   ModalResult eigenAnalysis() const;
 
  private:
+  ScenarioRunner(Scenario scenario, double dt_override, double duration_override, bool timed);
+
   Scenario scenario_;
   std::shared_ptr<StructuralModel> model_;
   std::unique_ptr<VbiSimulation> sim_;

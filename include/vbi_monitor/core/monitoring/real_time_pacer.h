@@ -1,0 +1,42 @@
+// Keeps a simulation in step with the wall clock at a real-time factor: how long to wait before
+// the state at a simulated time is due, how far behind it runs, and the pace it achieves.
+#pragma once
+
+#include <chrono>
+#include <functional>
+
+namespace vbi {
+
+class RealTimePacer {
+ public:
+  using Clock = std::chrono::steady_clock;
+  /// The wall clock; a test injects its own.
+  using Now = std::function<Clock::time_point()>;
+
+  /// factor: simulated s per wall s; 0 = as fast as possible (never waits).
+  explicit RealTimePacer(double factor, Now now = &Clock::now);
+
+  /// Starts the pace: the state at simulated `t_sim` s is due now.
+  void start(double t_sim);
+  /// The wait (>= 0) before the state at `t_sim` is due. Behind the clock it is zero and the
+  /// lag is recorded: falling behind delays, never skips.
+  Clock::duration waitFor(double t_sim);
+  /// Call after the wait, once per sample: measures the achieved factor over ~1 s of wall time.
+  void record(double t_sim);
+
+  double factor() const { return factor_; }
+  double lag() const { return lag_; }         ///< s behind the clock at the last waitFor
+  double maxLag() const { return max_lag_; }  ///< s, largest lag since start
+  double achievedFactor() const { return achieved_; }  ///< over the last ~1 s; 0 before
+  /// Simulated s per wall s since start (0 before any wall time has passed).
+  double averageFactor(double t_sim) const;
+
+ private:
+  double factor_;
+  Now now_;
+  Clock::time_point wall0_, mark_wall_;
+  double sim0_ = 0.0, mark_sim_ = 0.0;
+  double lag_ = 0.0, max_lag_ = 0.0, achieved_ = 0.0;
+};
+
+}  // namespace vbi

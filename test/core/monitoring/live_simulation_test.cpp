@@ -1,0 +1,190 @@
+#include "vbi_monitor/core/monitoring/live_simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "vbi_monitor/core/io/scenario_loader.h"
+#include "vbi_monitor/core/monitoring/scenario_runner.h"
+
+namespace vbi {
+namespace {
+
+Scenario sprungMassScenario() {
+  return loadScenario(std::string(VBI_SOURCE_DIR) + "/config/scenarios/paper_sprung_mass.yaml");
+}
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+PassageRequest sprungMassPassage(std::uint32_t id, double entry_time) {
+  const Scenario sc = sprungMassScenario();
+  PassageRequest r;
+  r.id = id;
+  r.train_id = "sm";
+  r.speed = sc.train->speed;
+  r.entry_time = entry_time;
+  r.vehicles = sc.train->vehicles;
+  return r;
+}
+
+TEST(LiveSimulation, RefusesASensorRateThatDoesNotDivideTheSimulationRate) {
+  LiveSimulationOptions o;
+  o.sensor_rate = 300.0;  // dt = 1 ms: 1000 / 300 is not whole
+  try {
+    LiveSimulation live(sprungMassScenario(), o);
+    FAIL() << "a sensor rate of 300 Hz was accepted";
+  } catch (const LiveSimulationOptionError& e) {
+    EXPECT_EQ(e.option(), "sensor_rate");
+    EXPECT_NE(std::string(e.what()).find("sensor_rate = 300 Hz must divide the simulation rate "
+                                         "1/dt = 1000 Hz (accepted: 1000/k Hz for a whole k)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(LiveSimulation, RefusesAnOptionOutOfRangeNamingIt) {
+  LiveSimulationOptions o;
+  o.noise.velocity_std = -1.0;
+  try {
+    LiveSimulation live(sprungMassScenario(), o);
+    FAIL() << "a negative noise std was accepted";
+  } catch (const LiveSimulationOptionError& e) {
+    EXPECT_EQ(e.option(), "noise.velocity_std");
+    EXPECT_EQ(e.detail(), " = -1 is out of range: accepted >= 0 m/s");
+  }
+}
+
+// Without noise and gravity, the scenario's own train gives vbi_simulate's rows exactly.
+TEST(LiveSimulation, PlayedScenarioTrainGivesTheScenarioRunnersRowsBitForBit) {
+  const Scenario sc = sprungMassScenario();
+  ScenarioRunner runner(sc);
+  std::vector<std::vector<double>> rows;
+  runner.run([&](const std::vector<double>& row) { rows.push_back(row); });
+
+  LiveSimulationOptions o;
+  o.sensor_rate = 200.0;  // every 5th row
+  o.play_scenario_train = true;
+  LiveSimulation live(sc, o);
+  ASSERT_EQ(live.decimation(), 5);
+  ASSERT_EQ(live.numSensors(), 1);
+  std::vector<PassageEventRecord> events;
+  int compared = 0;
+  for (size_t k = 0; k < rows.size(); k += 5) {
+    const std::vector<SensorSample>& s = live.readSensors();
+    ASSERT_TRUE(sameBits(live.time(), rows[k][0])) << "row " << k;
+    EXPECT_TRUE(sameBits(s[0].displacement, rows[k][1])) << "t = " << rows[k][0];
+    EXPECT_TRUE(sameBits(s[0].velocity, rows[k][2])) << "t = " << rows[k][0];
+    // + 0.0 (no gravity) may turn a -0 into +0: equal as numbers, as vbi_simulate's CSV reads.
+    EXPECT_EQ(s[0].acceleration, rows[k][3]) << "t = " << rows[k][0];
+    EXPECT_TRUE(s[0].finite);
+    ++compared;
+    live.advance(events);
+  }
+  EXPECT_GT(compared, 100);
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.front().type, PassageEventType::kEntered);
+  EXPECT_EQ(events.front().id, 0u);
+}
+
+TEST(LiveSimulation, SubmittedPassageIsScheduledEntersLeavesAndEndsItsFreeDecay) {
+  LiveSimulationOptions o;
+  o.free_decay = 0.5;
+  LiveSimulation live(sprungMassScenario(), o);
+  std::vector<PassageEventRecord> events;
+  events.push_back(live.submit(sprungMassPassage(3, 0.2)));
+  while (live.time() < 3.0 && events.back().type != PassageEventType::kFreeDecayEnded) {
+    live.advance(events);
+  }
+  ASSERT_EQ(events.size(), 4u);
+  const PassageEventType expected[] = {PassageEventType::kScheduled, PassageEventType::kEntered,
+                                       PassageEventType::kLeft, PassageEventType::kFreeDecayEnded};
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(events[i].type, expected[i]) << "event " << i;
+    EXPECT_EQ(events[i].id, 3u);
+  }
+  EXPECT_EQ(live.numVehicles(), 0);
+  EXPECT_TRUE(live.openPassages().empty());
+}
+
+std::vector<double> noisySamples(std::uint64_t seed) {
+  LiveSimulationOptions o;
+  o.noise.acceleration_std = 0.01;
+  o.noise.velocity_std = 0.001;
+  o.noise.seed = seed;
+  LiveSimulation live(sprungMassScenario(), o);
+  std::vector<double> x;
+  std::vector<PassageEventRecord> events;
+  for (int k = 0; k < 20; ++k) {
+    const auto& s = live.readSensors();
+    x.push_back(s[0].acceleration);
+    x.push_back(s[0].velocity);
+    live.advance(events);
+  }
+  return x;
+}
+
+TEST(LiveSimulation, SameSeedGivesTheSameNoiseAndAnotherSeedOther) {
+  const std::vector<double> a = noisySamples(7), b = noisySamples(7), c = noisySamples(8);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  // At rest, the samples are the noise alone: not all zero.
+  EXPECT_NE(a[0], 0.0);
+}
+
+TEST(LiveSimulation, GravityIsAddedToTheAccelerationOnly) {
+  LiveSimulationOptions o;
+  o.include_gravity = true;
+  LiveSimulation live(sprungMassScenario(), o);
+  const auto& s = live.readSensors();
+  EXPECT_EQ(s[0].acceleration, kStandardGravity);  // at rest
+  EXPECT_EQ(s[0].velocity, 0.0);
+}
+
+TEST(LiveSimulation, ResetAfterANonFiniteStateBringsTheBridgeToRest) {
+  LiveSimulationOptions o;
+  LiveSimulation live(sprungMassScenario(), o);
+  // A force near the largest double: the bridge's state overflows within a few steps.
+  PassageRequest r;
+  r.id = 9;
+  r.train_id = "overload";
+  r.speed = 20.0;
+  r.entry_time = 0.1;
+  VehicleSpec v;
+  v.type = VehicleType::kMovingForce;
+  v.load = std::numeric_limits<double>::max();
+  r.vehicles = {v};
+  ASSERT_EQ(live.submit(r).type, PassageEventType::kScheduled);
+  std::vector<PassageEventRecord> events;
+  while (live.stateFinite() && live.time() < 1.0) live.advance(events);
+  ASSERT_FALSE(live.stateFinite()) << "the overload did not overflow the state";
+
+  events.clear();
+  live.resetToRest(events);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].type, PassageEventType::kInterrupted);
+  EXPECT_EQ(events[0].id, 9u);
+  EXPECT_TRUE(live.stateFinite());
+  EXPECT_EQ(live.numVehicles(), 0);
+  live.advance(events);
+  const auto& s = live.readSensors();
+  EXPECT_TRUE(s[0].finite);
+  EXPECT_EQ(s[0].displacement, 0.0);
+  EXPECT_EQ(s[0].velocity, 0.0);
+  EXPECT_EQ(s[0].acceleration, 0.0);
+}
+
+TEST(LiveSimulation, ResumedClockContinuesAtTheGivenTime) {
+  LiveSimulationOptions o;
+  LiveSimulation live(sprungMassScenario(), o);
+  live.resumeClock(12.5);
+  std::vector<PassageEventRecord> events;
+  live.advance(events);
+  EXPECT_NEAR(live.time(), 12.5 + live.samplePeriod(), 1e-12);
+}
+
+}  // namespace
+}  // namespace vbi
