@@ -86,7 +86,8 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   p_.bridge_end = live_->bridgeEnd();
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  event_pub_ = nh_.advertise<vbi_monitor::PassageEvent>("passage_events", 100);
+  // Deep enough for every passage the bounds admit to be reported at once (a reset, a restart).
+  event_pub_ = nh_.advertise<vbi_monitor::PassageEvent>("passage_events", 5000);
   modal_pub_ = nh_.advertise<vbi_monitor::ModalFrequencies>("modal_frequencies", 1, true);
   for (const auto& name : live_->sensorNames()) {
     imu_pubs_.push_back(nh_.advertise<sensor_msgs::Imu>("sensors/" + name + "/imu", 1000));
@@ -150,7 +151,16 @@ void SimulatorNode::publishModalFrequencies() {
   ROS_INFO("vbi_simulator: eigenfrequencies (Hz):%s", os.str().c_str());
 }
 
-void SimulatorNode::onPassage(const vbi_monitor::TrainPassage::ConstPtr& msg) {
+void SimulatorNode::onPassage(const ros::MessageEvent<vbi_monitor::TrainPassage const>& event) {
+  const vbi_monitor::TrainPassage::ConstPtr msg = event.getConstMessage();
+  // A gap in a publisher's sequence is a passage lost on the way (e.g. a queue overflowed):
+  // counted, so no passage published goes unaccounted on either end.
+  if (const auto lost = passage_sequences_[event.getPublisherName()].push(msg->header.seq)) {
+    passages_lost_in_transit_ += lost;
+    ROS_WARN("vbi_simulator: %lu passage message(s) from %s lost before seq %u (counted on "
+             "diagnostics)", static_cast<unsigned long>(lost), event.getPublisherName().c_str(),
+             msg->header.seq);
+  }
   vbi::PassageEventRecord ev;
   try {
     ev = live_->submit(fromMessage(*msg, origin_));
@@ -159,6 +169,11 @@ void SimulatorNode::onPassage(const vbi_monitor::TrainPassage::ConstPtr& msg) {
           e.what()};
   }
   if (ev.type == vbi::PassageEventType::kRefused) {
+    // A refused id is echoed shortened: a huge one must not travel back, or into the log.
+    if (ev.train_id.size() > 64) {
+      ev.train_id = ev.train_id.substr(0, 64) + "... (" + std::to_string(ev.train_id.size()) +
+                    " characters)";
+    }
     ++passages_refused_;
     last_refusal_ = "passage " + std::to_string(ev.id) + ": " + ev.detail;
     ROS_WARN("vbi_simulator: refused passage %u (%s): %s", ev.id, ev.train_id.c_str(),
@@ -239,6 +254,7 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
   stat.add("passages interrupted by a lost run", passages_lost_);
   stat.add("passages accepted", passages_accepted_);
   stat.add("passages refused", passages_refused_);
+  stat.add("passages lost in transit (sequence gaps)", passages_lost_in_transit_);
   stat.add("passages pending", live_->pendingPassages());
   stat.add("passages active", live_->activePassages());
   stat.add("DOFs", live_->numDofs());

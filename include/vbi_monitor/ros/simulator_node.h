@@ -4,11 +4,13 @@
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "vbi_monitor/TrainPassage.h"
+#include "vbi_monitor/core/monitoring/sequence_gap_counter.h"
 #include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/real_time_pacer.h"
 
@@ -47,7 +49,7 @@ class SimulatorNode {
   void run();
 
  private:
-  void onPassage(const vbi_monitor::TrainPassage::ConstPtr& msg);
+  void onPassage(const ros::MessageEvent<vbi_monitor::TrainPassage const>& event);
   void publishEvents(const std::vector<vbi::PassageEventRecord>& events);
   void publishSamples();
   void publishModalFrequencies();
@@ -71,6 +73,9 @@ class SimulatorNode {
   // statistics for diagnostics
   long samples_published_ = 0, non_finite_samples_ = 0, state_resets_ = 0;
   long passages_accepted_ = 0, passages_refused_ = 0;
+  /// Per publisher of passages: messages lost on the way (their header sequence numbers).
+  std::map<std::string, vbi::SequenceGapCounter> passage_sequences_;
+  std::uint64_t passages_lost_in_transit_ = 0;
   std::string last_refusal_;
   bool resumed_ = false;
   double last_sample_stamp_ = 0.0;  ///< s (ROS time) of the last sample published

@@ -111,7 +111,8 @@ bool LiveSimulation::stateFinite() const {
 
 void LiveSimulation::resetToRest(std::vector<PassageEventRecord>& events) {
   VbiSimulation& sim = runner_->simulation();
-  passages_->interruptAll("simulation reset after a non-finite state", events);
+  // Only what was on the bridge is lost with the state; passages still to come stay scheduled.
+  passages_->interruptActive("simulation reset after a non-finite state", events);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sim.displacement().size());
   sim.setBridgeState(zero, zero, zero);
 }

@@ -158,6 +158,11 @@ TEST(LiveSimulation, ResetAfterANonFiniteStateBringsTheBridgeToRest) {
   v.load = std::numeric_limits<double>::max();
   r.vehicles = {v};
   ASSERT_EQ(live.submit(r).type, PassageEventType::kScheduled);
+  PassageRequest later = r;  // still to come when the state breaks: it must stay scheduled
+  later.id = 10;
+  later.entry_time = 30.0;
+  later.vehicles[0].load = 1e5;
+  ASSERT_EQ(live.submit(later).type, PassageEventType::kScheduled);
   std::vector<PassageEventRecord> events;
   while (live.stateFinite() && live.time() < 1.0) live.advance(events);
   ASSERT_FALSE(live.stateFinite()) << "the overload did not overflow the state";
@@ -167,6 +172,8 @@ TEST(LiveSimulation, ResetAfterANonFiniteStateBringsTheBridgeToRest) {
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].type, PassageEventType::kInterrupted);
   EXPECT_EQ(events[0].id, 9u);
+  ASSERT_EQ(live.openPassages().size(), 1u);
+  EXPECT_EQ(live.openPassages()[0].id, 10u);
   EXPECT_TRUE(live.stateFinite());
   EXPECT_EQ(live.numVehicles(), 0);
   live.advance(events);
