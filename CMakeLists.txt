@@ -71,6 +71,8 @@ add_library(vbi_monitor_core
   src/core/fem/sparse_cholesky.cpp
   src/core/vbi/vehicle_condensation.cpp
   src/core/vbi/bridge_solver.cpp
+  src/core/vbi/woodbury_bridge_solver.cpp
+  src/core/vbi/refactoring_bridge_solver.cpp
   src/core/vbi/vbi_simulation.cpp
   src/core/fem/eigen_analysis.cpp
   src/core/vbi/rail_irregularity.cpp

@@ -36,7 +36,7 @@ struct LargeModelParameters {
 };
 
 struct LargeModel {
-  std::shared_ptr<vbi::StructuralModel> model;
+  vbi::StructuralModel model;  ///< assembled
   int rail_line = 0;
   double bridge_start = 0.0;  ///< m, first bearing
   double bridge_end = 0.0;    ///< m, last bearing
@@ -44,8 +44,7 @@ struct LargeModel {
 
 inline LargeModel buildLargeModel(const LargeModelParameters& p = {}) {
   LargeModel out;
-  out.model = std::make_shared<vbi::StructuralModel>();
-  vbi::StructuralModel& m = *out.model;
+  vbi::StructuralModel& m = out.model;
   const double bridge = p.spans * p.span_length;
   const double rail_length = bridge + 2.0 * p.approach_length;
   const int rail_elements = static_cast<int>(std::lround(rail_length / p.rail_element));
@@ -76,7 +75,7 @@ inline LargeModel buildLargeModel(const LargeModelParameters& p = {}) {
   }
   const auto [a, b] = vbi::rayleighCoefficients(p.rayleigh_zeta, p.rayleigh_f1, p.rayleigh_f2);
   m.setRayleighDamping(a, b);
-  m.finalize();
+  m.assemble();
   return out;
 }
 

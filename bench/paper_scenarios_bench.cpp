@@ -40,10 +40,10 @@ class PaperCase : public vbi_bench::StepCase {
   PaperCase(const std::string& name, CouplingSolver mode) : scenario_(scenario(name)) {
     scenario_.solver = mode;
     const auto model = scenario_.buildModel();
-    const auto& rail = model->lines()[*model->findLine(scenario_.rail_line)];
+    const auto& rail = model.lines()[*model.findLine(scenario_.rail_line)];
     // The train starts on the bridge (the case study's rail line also runs over approach
     // tracks: the bridge is track.bridge_start..bridge_end) and may run on to the rail's end.
-    x_begin_ = scenario_.bridgeExtent(*model).first;
+    x_begin_ = scenario_.bridgeExtent(model).first;
     x_end_ = rail.xEnd();
     // The train as the file gives it, but with its last axle just inside the near support.
     scenario_.train->first_axle_x = x_begin_ + scenario_.train->length() + kMargin;

@@ -4,7 +4,7 @@
 
 namespace vbi {
 
-std::vector<ModeDescription> describeModes(StructuralModel& model, const ModalResult& modes) {
+std::vector<ModeDescription> describeModes(const StructuralModel& model, const ModalResult& modes) {
   std::vector<ModeDescription> out;
   const auto& lines = model.lines();
   for (int m = 0; m < modes.shapes.cols(); ++m) {

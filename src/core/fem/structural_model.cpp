@@ -46,6 +46,7 @@ int StructuralModel::addLine(const std::string& name, double x_start, double len
 
 int StructuralModel::addLine(const std::string& name, std::vector<double> node_x,
                              std::vector<BeamSection> sections) {
+  requireDescribing("addLine");
   if (node_x.size() < 2 || sections.size() + 1 != node_x.size()) {
     throw std::invalid_argument("line '" + name + "': needs n+1 nodes for n >= 1 sections");
   }
@@ -63,8 +64,21 @@ int StructuralModel::addLine(const std::string& name, std::vector<double> node_x
   line.first_node = num_nodes_;
   num_nodes_ += static_cast<int>(line.node_x.size());
   lines_.push_back(std::move(line));
-  invalidate();
   return static_cast<int>(lines_.size()) - 1;
+}
+
+void StructuralModel::requireAssembled(const char* what) const {
+  if (!assembled_) {
+    throw std::logic_error(std::string("StructuralModel::") + what +
+                           ": the model is not assembled (call assemble() first)");
+  }
+}
+
+void StructuralModel::requireDescribing(const char* what) const {
+  if (assembled_) {
+    throw std::logic_error(std::string("StructuralModel::") + what +
+                           ": the model is already assembled (describe it before assemble())");
+  }
 }
 
 void StructuralModel::requireLine(int line) const {
@@ -96,6 +110,7 @@ std::optional<int> StructuralModel::nodeAt(const LinePoint& p, double tol) const
 }
 
 void StructuralModel::addSupport(const LinePoint& at, SupportType type) {
+  requireDescribing("addSupport");
   auto node = nodeAt(at);
   if (!node) {
     std::ostringstream os;
@@ -104,10 +119,10 @@ void StructuralModel::addSupport(const LinePoint& at, SupportType type) {
     throw std::invalid_argument(os.str());
   }
   supports_.emplace_back(*node, type);
-  invalidate();
 }
 
 void StructuralModel::addSpringDashpot(const SpringDashpot& s) {
+  requireDescribing("addSpringDashpot");
   for (const LinePoint* p : {&s.a, s.b ? &*s.b : nullptr}) {
     if (p && !contains(*p)) {
       requireLine(p->line);
@@ -122,25 +137,24 @@ void StructuralModel::addSpringDashpot(const SpringDashpot& s) {
                                 "not both zero");
   }
   springs_.push_back(s);
-  invalidate();
 }
 
 void StructuralModel::addPointMass(const PointMass& m) {
+  requireDescribing("addPointMass");
   if (!contains(m.at)) throw std::invalid_argument("point mass off its line");
   if (!(m.mass > 0.0) || !std::isfinite(m.mass)) {
     throw std::invalid_argument("point mass must be finite and > 0");
   }
   masses_.push_back(m);
-  invalidate();
 }
 
 void StructuralModel::setRayleighDamping(double a, double b) {
+  requireDescribing("setRayleighDamping");
   if (!(a >= 0.0) || !(b >= 0.0) || !std::isfinite(a) || !std::isfinite(b)) {
     throw std::invalid_argument("Rayleigh coefficients must be finite and >= 0");
   }
   rayleigh_a_ = a;
   rayleigh_b_ = b;
-  invalidate();
 }
 
 std::array<int, 4> StructuralModel::elementGlobalDofs(int line, int e) const {
@@ -148,8 +162,8 @@ std::array<int, 4> StructuralModel::elementGlobalDofs(int line, int e) const {
   return {2 * n0, 2 * n0 + 1, 2 * n0 + 2, 2 * n0 + 3};
 }
 
-void StructuralModel::finalize() {
-  if (finalized_) return;
+void StructuralModel::assemble() {
+  requireDescribing("assemble");
   if (lines_.empty()) throw std::invalid_argument("structural model has no lines");
   const int ndof = 2 * num_nodes_;
   std::vector<bool> fixed(ndof, false);
@@ -186,9 +200,8 @@ void StructuralModel::finalize() {
   }
   // Point masses and springs act through the shape functions of the element under them
   // (the interpolation rows); the reduced rows are built with the new numbering.
-  finalized_ = true;  // interpolate() below needs the numbering
   for (const auto& pm : masses_) {
-    const InterpolationRow r = interpolate(pm.at);
+    const InterpolationRow r = rowAt(pm.at, 0);
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j)
         if (r.dof[i] >= 0 && r.dof[j] >= 0)
@@ -207,9 +220,9 @@ void StructuralModel::finalize() {
       for (const auto& [j, wj] : v) t.emplace_back(i, j, value * wi * wj);
   };
   for (const auto& s : springs_) {
-    const InterpolationRow ra = interpolate(s.a);
+    const InterpolationRow ra = rowAt(s.a, 0);
     std::optional<InterpolationRow> rb;
-    if (s.b) rb = interpolate(*s.b);
+    if (s.b) rb = rowAt(*s.b, 0);
     if (s.stiffness > 0.0) add_pair(tk, ra, rb ? &*rb : nullptr, s.stiffness);
     if (s.damping > 0.0) add_pair(tc, ra, rb ? &*rb : nullptr, s.damping);
   }
@@ -223,33 +236,38 @@ void StructuralModel::finalize() {
   m_.makeCompressed();
   k_.makeCompressed();
   c_.makeCompressed();
+  assembled_ = true;
 }
 
-const SparseMatrix& StructuralModel::massMatrix() {
-  finalize();
+const SparseMatrix& StructuralModel::massMatrix() const {
+  requireAssembled("massMatrix");
   return m_;
 }
-const SparseMatrix& StructuralModel::dampingMatrix() {
-  finalize();
+const SparseMatrix& StructuralModel::dampingMatrix() const {
+  requireAssembled("dampingMatrix");
   return c_;
 }
-const SparseMatrix& StructuralModel::stiffnessMatrix() {
-  finalize();
+const SparseMatrix& StructuralModel::stiffnessMatrix() const {
+  requireAssembled("stiffnessMatrix");
   return k_;
 }
-int StructuralModel::numDofs() {
-  finalize();
+int StructuralModel::numDofs() const {
+  requireAssembled("numDofs");
   return num_free_;
 }
 
-int StructuralModel::reducedIndex(int global_dof) {
-  finalize();
+int StructuralModel::reducedIndex(int global_dof) const {
+  requireAssembled("reducedIndex");
   if (global_dof < 0 || global_dof >= static_cast<int>(reduced_.size())) return -1;
   return reduced_[global_dof];
 }
 
-InterpolationRow StructuralModel::interpolate(const LinePoint& p, int derivative) {
-  finalize();
+InterpolationRow StructuralModel::interpolate(const LinePoint& p, int derivative) const {
+  requireAssembled("interpolate");
+  return rowAt(p, derivative);
+}
+
+InterpolationRow StructuralModel::rowAt(const LinePoint& p, int derivative) const {
   requireLine(p.line);
   const BeamLine& line = lines_[p.line];
   const int e = line.elementAt(p.x);
@@ -273,8 +291,8 @@ InterpolationRow StructuralModel::interpolate(const LinePoint& p, int derivative
   return r;
 }
 
-int StructuralModel::nodeVerticalDof(const LinePoint& p) {
-  finalize();
+int StructuralModel::nodeVerticalDof(const LinePoint& p) const {
+  requireAssembled("nodeVerticalDof");
   auto node = nodeAt(p);
   if (!node) throw std::invalid_argument("nodeVerticalDof: not a node");
   const int r = reduced_[2 * *node];

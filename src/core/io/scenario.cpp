@@ -62,18 +62,18 @@ TimeIntegrator Scenario::makeIntegrator() const {
   return TimeIntegrator::hhtAlpha(dt, hht_alpha);
 }
 
-std::shared_ptr<StructuralModel> Scenario::buildModel() const {
-  auto model = std::make_shared<StructuralModel>();
+StructuralModel Scenario::buildModel() const {
+  StructuralModel model;
   auto fail = [&](const std::string& what) { throw ConfigError(source + ": " + what); };
   for (const auto& l : lines) {
     try {
-      model->addLine(l.name, l.x_start, l.length, l.elements, l.section);
+      model.addLine(l.name, l.x_start, l.length, l.elements, l.section);
     } catch (const std::invalid_argument& e) {
       fail(std::string("structure.lines: ") + e.what());
     }
   }
   auto line_index = [&](const std::string& name, const std::string& where) {
-    auto i = model->findLine(name);
+    auto i = model.findLine(name);
     if (!i) fail(where + ": no line named '" + name + "'");
     return *i;
   };
@@ -82,7 +82,7 @@ std::shared_ptr<StructuralModel> Scenario::buildModel() const {
     const std::string where = "structure.supports[" + std::to_string(i) + "]";
     const int li = line_index(s.line, where + ".line");
     try {
-      model->addSupport({li, s.x}, s.type);
+      model.addSupport({li, s.x}, s.type);
     } catch (const std::invalid_argument& e) {
       fail(where + ".x: " + e.what());
     }
@@ -102,7 +102,7 @@ std::shared_ptr<StructuralModel> Scenario::buildModel() const {
       sd.stiffness = s.stiffness;
       sd.damping = s.damping;
       try {
-        model->addSpringDashpot(sd);
+        model.addSpringDashpot(sd);
       } catch (const std::invalid_argument& e) {
         fail(where + ": " + e.what());
       }
@@ -112,17 +112,17 @@ std::shared_ptr<StructuralModel> Scenario::buildModel() const {
     const auto& m = point_masses[i];
     const std::string where = "structure.point_masses[" + std::to_string(i) + "]";
     try {
-      model->addPointMass({{line_index(m.line, where + ".line"), m.x}, m.mass});
+      model.addPointMass({{line_index(m.line, where + ".line"), m.x}, m.mass});
     } catch (const std::invalid_argument& e) {
       fail(where + ": " + e.what());
     }
   }
   if (rayleigh) {
     const auto [a, b] = rayleighCoefficients(rayleigh->zeta, rayleigh->f1_hz, rayleigh->f2_hz);
-    model->setRayleighDamping(a, b);
+    model.setRayleighDamping(a, b);
   }
   line_index(rail_line, "track.rail_line");
-  model->finalize();
+  model.assemble();
   return model;
 }
 

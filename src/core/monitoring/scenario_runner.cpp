@@ -12,9 +12,9 @@ namespace vbi {
 ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_override)
     : scenario_(std::move(s)) {
   if (dt_override > 0.0) scenario_.dt = dt_override;
-  model_ = scenario_.buildModel();
-  const int rail = *model_->findLine(scenario_.rail_line);
-  sim_ = std::make_unique<VbiSimulation>(model_, rail, scenario_.makeIntegrator(),
+  StructuralModel model = scenario_.buildModel();
+  const int rail = *model.findLine(scenario_.rail_line);
+  sim_ = std::make_unique<VbiSimulation>(std::move(model), rail, scenario_.makeIntegrator(),
                                          scenario_.solver, scenario_.gravity,
                                          scenario_.buildIrregularity());
   if (scenario_.train) {
@@ -32,8 +32,9 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
     }
     if (t.static_start) sim_->placeInStaticEquilibrium(ids);
   }
+  const StructuralModel& structure = sim_->model();
   for (const auto& sp : scenario_.sensors) {
-    sensors_.emplace_back(sp.name, *model_, LinePoint{*model_->findLine(sp.line), sp.x});
+    sensors_.emplace_back(sp.name, structure, LinePoint{*structure.findLine(sp.line), sp.x});
   }
   if (duration_override > 0.0) {
     duration_ = duration_override;
@@ -44,7 +45,7 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
       throw ConfigError(scenario_.source +
                         ": time.duration: 'auto' needs a train (give a duration in s)");
     }
-    duration_ = scenario_.autoDuration(*model_) + scenario_.free_decay;
+    duration_ = scenario_.autoDuration(structure) + scenario_.free_decay;
   }
 }
 
@@ -153,7 +154,8 @@ RunSummary ScenarioRunner::run(const std::function<void(const std::vector<double
 ModalResult ScenarioRunner::eigenAnalysis() const {
   EigenAnalysisOptions o;
   o.num_modes = scenario_.num_modes;
-  return computeModes(model_->stiffnessMatrix(), model_->massMatrix(), o);
+  const StructuralModel& structure = sim_->model();
+  return computeModes(structure.stiffnessMatrix(), structure.massMatrix(), o);
 }
 
 }  // namespace vbi

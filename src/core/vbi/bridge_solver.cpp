@@ -1,115 +1,19 @@
 #include "vbi_monitor/core/vbi/bridge_solver.h"
 
-#include <algorithm>
+#include <stdexcept>
+
+#include "vbi_monitor/core/vbi/refactoring_bridge_solver.h"
+#include "vbi_monitor/core/vbi/woodbury_bridge_solver.h"
 
 namespace vbi {
 
-BridgeSolver::BridgeSolver(const SparseMatrix& k, CouplingSolver mode) : k_(k), mode_(mode) {
-  factor_.compute(k_);
-  if (mode_ == CouplingSolver::kRefactorEveryStep) {
-    for (int c = 0; c < k_.outerSize(); ++c)
-      for (SparseMatrix::InnerIterator it(k_, c); it; ++it)
-        k_triplets_.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()),
-                                 it.value());
+std::unique_ptr<BridgeSolver> makeBridgeSolver(const SparseMatrix& k, CouplingSolver mode) {
+  switch (mode) {
+    case CouplingSolver::kFactorOnce: return std::make_unique<WoodburyBridgeSolver>(k);
+    case CouplingSolver::kRefactorEveryStep: return std::make_unique<RefactoringBridgeSolver>(k);
   }
-}
-
-const Eigen::VectorXd& BridgeSolver::column(int dof) {
-  auto it = columns_.find(dof);
-  if (it == columns_.end()) {
-    // Wheels move towards +x and a line's DOFs are numbered along it: a wheel that needs the
-    // column of `dof` will soon need those after it. Solving several right-hand sides at once
-    // costs a fraction per column of solving them one by one (BLAS-3 in the supernodal solve).
-    std::vector<int> block;
-    const int n = static_cast<int>(k_.rows());
-    for (int d = dof; d < n && static_cast<int>(block.size()) < kPrefetchColumns; ++d) {
-      if (!columns_.count(d)) block.push_back(d);
-    }
-    Eigen::MatrixXd e = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(block.size()));
-    for (size_t c = 0; c < block.size(); ++c) e(block[c], static_cast<Eigen::Index>(c)) = 1.0;
-    const Eigen::MatrixXd cols = factor_.solve(e);
-    for (size_t c = 0; c < block.size(); ++c) {
-      // Prefetched columns are kept until used (or for kPrefetchGrace steps).
-      columns_.emplace(block[c], Column{cols.col(static_cast<Eigen::Index>(c)),
-                                        step_ + (c == 0 ? 0 : kPrefetchGrace)});
-    }
-    column_solves_ += static_cast<long>(block.size());
-    ++block_solves_;
-    it = columns_.find(dof);
-  }
-  it->second.last_used = step_;  // used now (a prefetched column starts ageing)
-  return it->second.values;
-}
-
-void BridgeSolver::evictOldColumns() {
-  // Wheels move forward a node at a time: drop columns no wheel has used for a few steps.
-  if (columns_.size() < 64) return;
-  for (auto it = columns_.begin(); it != columns_.end();) {
-    it = (step_ - it->second.last_used > 4) ? columns_.erase(it) : std::next(it);
-  }
-}
-
-Eigen::VectorXd BridgeSolver::solve(const Eigen::VectorXd& b,
-                                    const std::vector<InterpolationRow>& rows,
-                                    const Eigen::MatrixXd& s, const Eigen::VectorXd& h) {
-  ++step_;
-  const int nw = static_cast<int>(rows.size());
-  const int n = static_cast<int>(b.size());
-  if (mode_ == CouplingSolver::kRefactorEveryStep) {
-    std::vector<Eigen::Triplet<double>> t = k_triplets_;
-    Eigen::VectorXd rhs = b;
-    for (int i = 0; i < nw; ++i) {
-      for (int p = 0; p < 4; ++p) {
-        const int di = rows[i].dof[p];
-        if (di < 0) continue;
-        rhs[di] += rows[i].weight[p] * h[i];
-        for (int j = 0; j < nw; ++j) {
-          if (s(i, j) == 0.0) continue;
-          for (int q = 0; q < 4; ++q) {
-            const int dj = rows[j].dof[q];
-            if (dj >= 0) t.emplace_back(di, dj, rows[i].weight[p] * s(i, j) * rows[j].weight[q]);
-          }
-        }
-      }
-    }
-    SparseMatrix a(n, n);
-    a.setFromTriplets(t.begin(), t.end());
-    SparseCholesky f;
-    f.compute(a);
-    return f.solve(rhs);
-  }
-
-  // Factor once + Woodbury, with z_j = K^-1 N_j^T = sum_p w_jp col(d_jp) from cached columns
-  // (never formed as an n x n_wheels matrix).
-  Eigen::VectorXd y = factor_.solve(b);
-  if (nw == 0) return y;
-  struct Term {
-    const Eigen::VectorXd* col;
-    double w;
-    int wheel;
-  };
-  std::vector<Term> terms;
-  terms.reserve(4 * nw);
-  for (int j = 0; j < nw; ++j)
-    for (int p = 0; p < 4; ++p)
-      if (rows[j].dof[p] >= 0) terms.push_back({&column(rows[j].dof[p]), rows[j].weight[p], j});
-  evictOldColumns();
-  for (const Term& t : terms) y += (t.w * h[t.wheel]) * *t.col;  // y = K^-1 (b + N^T h)
-  Eigen::MatrixXd nz = Eigen::MatrixXd::Zero(nw, nw);  // N K^-1 N^T
-  Eigen::VectorXd ny = Eigen::VectorXd::Zero(nw);
-  for (int i = 0; i < nw; ++i) {
-    for (int p = 0; p < 4; ++p) {
-      const int d = rows[i].dof[p];
-      if (d < 0) continue;
-      const double wi = rows[i].weight[p];
-      ny[i] += wi * y[d];
-      for (const Term& t : terms) nz(i, t.wheel) += wi * t.w * (*t.col)[d];
-    }
-  }
-  const Eigen::MatrixXd small = Eigen::MatrixXd::Identity(nw, nw) + s * nz;
-  const Eigen::VectorXd c = small.partialPivLu().solve(s * ny);
-  for (const Term& t : terms) y -= (t.w * c[t.wheel]) * *t.col;
-  return y;
+  throw std::invalid_argument("makeBridgeSolver: unknown coupling solver " +
+                              std::to_string(static_cast<int>(mode)));
 }
 
 }  // namespace vbi

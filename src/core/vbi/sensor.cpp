@@ -5,7 +5,7 @@
 
 namespace vbi {
 
-SensorPoint::SensorPoint(std::string name, StructuralModel& model, const LinePoint& at)
+SensorPoint::SensorPoint(std::string name, const StructuralModel& model, const LinePoint& at)
     : name_(std::move(name)), at_(at) {
   if (!model.contains(at)) {
     std::ostringstream os;

@@ -4,37 +4,42 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "vbi_monitor/core/vbi/refactoring_bridge_solver.h"
+
 namespace vbi {
 
 namespace {
-SparseMatrix effectiveMatrix(StructuralModel& m, const TimeIntegrator& ti) {
+SparseMatrix effectiveMatrix(const StructuralModel& m, const TimeIntegrator& ti) {
   SparseMatrix k = ti.massCoefficient() * m.massMatrix() +
                    ti.dampingCoefficient() * m.dampingMatrix() +
                    ti.stiffnessCoefficient() * m.stiffnessMatrix();
   k.makeCompressed();
   return k;
 }
+
+/// Height (m) of the rail under a wheel: the structure's displacement d at the wheel's row plus
+/// the rail irregularity there.
+double railHeight(const InterpolationRow& row, const Eigen::VectorXd& d, double irregularity) {
+  return row.dot(d) + irregularity;
+}
 }  // namespace
 
-VbiSimulation::VbiSimulation(std::shared_ptr<StructuralModel> model, int rail_line,
+VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
                              const TimeIntegrator& integrator, CouplingSolver solver,
                              double gravity, RailIrregularity irregularity)
     : model_(std::move(model)),
       rail_line_(rail_line),
       integrator_(integrator),
       gravity_(gravity),
-      irregularity_(std::move(irregularity)),
-      m_(model_->massMatrix()),
-      c_(model_->dampingMatrix()),
-      k_(model_->stiffnessMatrix()),
-      solver_(effectiveMatrix(*model_, integrator_), solver) {
-  if (rail_line < 0 || rail_line >= static_cast<int>(model_->lines().size())) {
+      irregularity_(std::move(irregularity)) {
+  if (rail_line < 0 || rail_line >= static_cast<int>(model_.lines().size())) {
     throw std::invalid_argument("rail line index out of range");
   }
   if (!std::isfinite(gravity) || gravity < 0.0) {
     throw std::invalid_argument("gravity must be finite and >= 0");
   }
-  const int n = model_->numDofs();
+  solver_ = makeBridgeSolver(effectiveMatrix(model_, integrator_), solver);
+  const int n = model_.numDofs();
   d_ = Eigen::VectorXd::Zero(n);
   v_ = d_;
   a_ = d_;
@@ -52,8 +57,20 @@ void VbiSimulation::setBridgeState(const Eigen::VectorXd& d, const Eigen::Vector
 
 InterpolationRow VbiSimulation::wheelRow(double x) const {
   const LinePoint p{rail_line_, x};
-  if (!model_->contains(p)) return InterpolationRow{};
-  return model_->interpolate(p);
+  if (!model_.contains(p)) return InterpolationRow{};
+  return model_.interpolate(p);
+}
+
+Eigen::VectorXd VbiSimulation::locateWheels(const MovingVehicle& mv, double t,
+                                            std::vector<InterpolationRow>& rows) const {
+  const int nw = mv.model.numWheels();
+  Eigen::VectorXd irregularity(nw);
+  for (int j = 0; j < nw; ++j) {
+    const double x = mv.wheelPosition(j, t);
+    rows.push_back(wheelRow(x));
+    irregularity[j] = irregularity_.elevation(x);
+  }
+  return irregularity;
 }
 
 int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed) {
@@ -76,7 +93,8 @@ int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed
         "Newmark average acceleration (gamma = 1/2) cannot integrate stably: use HHT-alpha "
         "(alpha -0.05, the default) or Newmark with gamma > 1/2");
   }
-  VehicleCondensation cond(vehicle, integrator_);
+  Condensations cond{VehicleCondensation(vehicle, integrator_),
+                     VehicleCondensation(vehicle, 0.0, 0.0, 1.0, CondensationForm::kDirect)};
 
   MovingVehicle mv;
   mv.id = next_id_++;
@@ -85,75 +103,59 @@ int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed
   mv.t_start = t_;
   mv.wheel_offsets = vehicle.wheelOffsets();
   mv.external_load = vehicle.externalLoad(gravity_);
-  mv.wheel_rows.resize(vehicle.numWheels());
   mv.lift_off.assign(vehicle.numWheels(), LiftOffStats{});
   mv.model = std::move(vehicle);
-  restOnRail(mv);
+  restOnRail(mv, cond.rest);
   vehicles_.push_back(std::move(mv));
   condensations_.push_back(std::move(cond));
   return vehicles_.back().id;
 }
 
-void VbiSimulation::restOnRail(MovingVehicle& mv) const {
+void VbiSimulation::restOnRail(MovingVehicle& mv, const VehicleCondensation& rest) const {
   // Static equilibrium with the wheels on the rail as it is now: K q = f + L f_c, u_w given.
-  const int nw = mv.model.numWheels(), nu = mv.model.numFreeBodyDofs();
+  const int nw = mv.model.numWheels();
+  mv.wheel_rows.clear();
+  const Eigen::VectorXd r = locateWheels(mv, t_, mv.wheel_rows);
   Eigen::VectorXd w(nw);
-  for (int j = 0; j < nw; ++j) {
-    const double x = mv.wheelPosition(j, t_);
-    mv.wheel_rows[j] = wheelRow(x);
-    w[j] = mv.wheel_rows[j].dot(d_) + irregularity_.elevation(x);
-  }
-  const Eigen::MatrixXd& k = mv.model.stiffness();
+  for (int j = 0; j < nw; ++j) w[j] = railHeight(mv.wheel_rows[j], d_, r[j]);
   const Eigen::VectorXd& f = mv.external_load;
-  mv.q.resize(nu + nw);
-  mv.q.tail(nw) = w;
-  if (nu > 0) {
-    mv.q.head(nu) = k.topLeftCorner(nu, nu).llt().solve(f.head(nu) - k.topRightCorner(nu, nw) * w);
-  }
-  mv.qd = Eigen::VectorXd::Zero(nu + nw);
+  mv.q = rest.recover(f, w);
+  mv.qd = Eigen::VectorXd::Zero(mv.q.size());
   mv.qdd = mv.qd;
-  mv.contact_force = (k * mv.q - f).tail(nw);
+  mv.contact_force = (mv.model.stiffness() * mv.q - f).tail(nw);
   for (int j = 0; j < nw; ++j) mv.lift_off[j].min_force = mv.contact_force[j];
 }
 
 void VbiSimulation::placeInStaticEquilibrium(const std::vector<int>& ids) {
   // Static condensation of each vehicle onto its wheels: f_c = S w - g with the static K.
-  std::vector<MovingVehicle*> chosen;
-  for (auto& mv : vehicles_)
+  std::vector<size_t> chosen;
+  for (size_t i = 0; i < vehicles_.size(); ++i)
     for (int id : ids)
-      if (mv.id == id) chosen.push_back(&mv);
+      if (vehicles_[i].id == id) chosen.push_back(i);
   int nw_total = 0;
-  for (auto* mv : chosen) nw_total += mv->model.numWheels();
+  for (size_t i : chosen) nw_total += vehicles_[i].model.numWheels();
   if (nw_total == 0) return;
   std::vector<InterpolationRow> rows;
   Eigen::MatrixXd s_all = Eigen::MatrixXd::Zero(nw_total, nw_total);
   Eigen::VectorXd h_all(nw_total);
   int off = 0;
-  for (auto* mv : chosen) {
-    const int nw = mv->model.numWheels(), nu = mv->model.numFreeBodyDofs();
-    const Eigen::MatrixXd& k = mv->model.stiffness();
-    const Eigen::VectorXd& f = mv->external_load;
-    Eigen::MatrixXd s = k.bottomRightCorner(nw, nw);
-    Eigen::VectorXd g = f.tail(nw);
-    if (nu > 0) {
-      const Eigen::LLT<Eigen::MatrixXd> kuu(k.topLeftCorner(nu, nu));
-      s -= k.bottomLeftCorner(nw, nu) * kuu.solve(k.topRightCorner(nu, nw));
-      g -= k.bottomLeftCorner(nw, nu) * kuu.solve(f.head(nu));
-    }
+  for (size_t i : chosen) {
+    const MovingVehicle& mv = vehicles_[i];
+    const VehicleCondensation& rest = condensations_[i].rest;
+    const int nw = rest.numWheels();
+    const Eigen::MatrixXd& s = rest.schurComplement();
+    const Eigen::VectorXd g = rest.loadTerm(mv.external_load);
+    const Eigen::VectorXd r = locateWheels(mv, t_, rows);
     Eigen::VectorXd w0(nw);  // wheel heights on the rail as it is now
-    for (int j = 0; j < nw; ++j) {
-      const double x = mv->wheelPosition(j, t_);
-      rows.push_back(wheelRow(x));
-      w0[j] = rows.back().dot(d_) + irregularity_.elevation(x);
-    }
+    for (int j = 0; j < nw; ++j) w0[j] = railHeight(rows[off + j], d_, r[j]);
     s_all.block(off, off, nw, nw) = s;
     h_all.segment(off, nw) = g - s * w0;
     off += nw;
   }
   // (K + N^T S N) d_s = N^T (g - S w0): the extra deflection under these vehicles.
-  BridgeSolver statics(k_, CouplingSolver::kRefactorEveryStep);
+  RefactoringBridgeSolver statics(model_.stiffnessMatrix());
   d_ += statics.solve(Eigen::VectorXd::Zero(d_.size()), rows, s_all, h_all);
-  for (auto* mv : chosen) restOnRail(*mv);
+  for (size_t i : chosen) restOnRail(vehicles_[i], condensations_[i].rest);
 }
 
 bool VbiSimulation::removeVehicle(int id) {
@@ -170,7 +172,7 @@ bool VbiSimulation::removeVehicle(int id) {
 bool VbiSimulation::anyWheelOnRail() const {
   for (const auto& mv : vehicles_)
     for (int j = 0; j < mv.model.numWheels(); ++j)
-      if (model_->contains({rail_line_, mv.wheelPosition(j, t_)})) return true;
+      if (model_.contains({rail_line_, mv.wheelPosition(j, t_)})) return true;
   return false;
 }
 
@@ -188,8 +190,8 @@ void VbiSimulation::step() {
   // Bridge right-hand side from its history (no external load besides the wheels).
   Eigen::VectorXd hm, hc, hk;
   ti.history(d_, v_, a_, hm, hc, hk);
-  Eigen::VectorXd rhs_b = m_ * hm + c_ * hc;
-  if (alpha != 0.0) rhs_b += k_ * hk;
+  Eigen::VectorXd rhs_b = model_.massMatrix() * hm + model_.dampingMatrix() * hc;
+  if (alpha != 0.0) rhs_b += model_.stiffnessMatrix() * hk;
 
   // Vehicles: their step right-hand sides, condensed to the wheels.
   int nw_total = 0;
@@ -202,15 +204,11 @@ void VbiSimulation::step() {
   int off = 0;
   for (size_t i = 0; i < vehicles_.size(); ++i) {
     MovingVehicle& mv = vehicles_[i];
-    const VehicleCondensation& cond = condensations_[i];
+    const VehicleCondensation& cond = condensations_[i].step;
     const int nw = mv.model.numWheels();
     // HHT: the contact force at t_n enters both subsystems with weight -alpha.
     if (alpha != 0.0) {
-      for (int j = 0; j < nw; ++j) {
-        const InterpolationRow& r = mv.wheel_rows[j];
-        for (int p = 0; p < 4; ++p)
-          if (r.dof[p] >= 0) rhs_b[r.dof[p]] += alpha * r.weight[p] * mv.contact_force[j];
-      }
+      for (int j = 0; j < nw; ++j) mv.wheel_rows[j].scatterAdd(mv.contact_force[j], rhs_b, alpha);
     }
     Eigen::VectorXd vm, vc, vk;
     ti.history(mv.q, mv.qd, mv.qdd, vm, vc, vk);
@@ -219,11 +217,7 @@ void VbiSimulation::step() {
     rv.tail(nw) -= alpha * mv.contact_force;
     const Eigen::VectorXd g = cond.loadTerm(rv);
     const Eigen::MatrixXd& s = cond.schurComplement();
-    for (int j = 0; j < nw; ++j) {
-      const double x = mv.wheelPosition(j, t1);
-      rows.push_back(wheelRow(x));
-      r_all[off + j] = irregularity_.elevation(x);
-    }
+    r_all.segment(off, nw) = locateWheels(mv, t1, rows);
     s_all.block(off, off, nw, nw) = s;
     g_all.segment(off, nw) = g;
     h_all.segment(off, nw) = g - s * r_all.segment(off, nw);
@@ -231,19 +225,19 @@ void VbiSimulation::step() {
     off += nw;
   }
 
-  const Eigen::VectorXd d1 = solver_.solve(rhs_b, rows, s_all, h_all);
+  const Eigen::VectorXd d1 = solver_->solve(rhs_b, rows, s_all, h_all);
   ti.update(d1, d_, v_, a_);
   d_ = d1;
 
   off = 0;
   for (size_t i = 0; i < vehicles_.size(); ++i) {
     MovingVehicle& mv = vehicles_[i];
-    const VehicleCondensation& cond = condensations_[i];
+    const VehicleCondensation& cond = condensations_[i].step;
     const int nw = mv.model.numWheels();
     Eigen::VectorXd w(nw);
     for (int j = 0; j < nw; ++j) {
       mv.wheel_rows[j] = rows[off + j];
-      w[j] = rows[off + j].dot(d_) + r_all[off + j];
+      w[j] = railHeight(rows[off + j], d_, r_all[off + j]);
     }
     const Eigen::VectorXd q1 = cond.recover(rhs_v[i], w);
     const Eigen::VectorXd previous_force = mv.contact_force;

@@ -1,40 +1,59 @@
 #include "vbi_monitor/core/vbi/vehicle_condensation.h"
 
+#include <sstream>
 #include <stdexcept>
 
 namespace vbi {
 
 VehicleCondensation::VehicleCondensation(const VehicleModel& v, const TimeIntegrator& ti)
-    : nu_(v.numFreeBodyDofs()), nw_(v.numWheels()) {
-  const Eigen::MatrixXd khat = ti.massCoefficient() * v.mass() +
-                               ti.dampingCoefficient() * v.damping() +
-                               ti.stiffnessCoefficient() * v.stiffness();
-  const Eigen::MatrixXd kww = khat.bottomRightCorner(nw_, nw_);
+    : VehicleCondensation(v, ti.massCoefficient(), ti.dampingCoefficient(),
+                          ti.stiffnessCoefficient(), CondensationForm::kProjected) {}
+
+VehicleCondensation::VehicleCondensation(const VehicleModel& v, double a, double b, double c,
+                                         CondensationForm form)
+    : nu_(v.numFreeBodyDofs()),
+      nw_(v.numWheels()),
+      form_(form),
+      khat_(a * v.mass() + b * v.damping() + c * v.stiffness()) {
+  const Eigen::MatrixXd kww = khat_.bottomRightCorner(nw_, nw_);
   if (nu_ == 0) {
     kuu_.compute(Eigen::MatrixXd(0, 0));  // an empty but computed factor (copyable, no UB)
     p_.resize(0, nw_);
     s_ = kww;
     return;
   }
-  kuu_.compute(khat.topLeftCorner(nu_, nu_));
+  kuu_.compute(khat_.topLeftCorner(nu_, nu_));
   if (kuu_.info() != Eigen::Success) {
-    throw std::invalid_argument("vehicle '" + v.typeName() +
-                                "': effective body matrix is not positive definite");
+    std::ostringstream os;
+    os << "vehicle '" << v.typeName() << "': effective body matrix (" << a << " M + " << b
+       << " C + " << c << " K) is not positive definite";
+    throw std::invalid_argument(os.str());
   }
-  p_ = kuu_.solve(khat.topRightCorner(nu_, nw_));
-  s_ = kww - khat.bottomLeftCorner(nw_, nu_) * p_;
-  s_ = 0.5 * (s_ + s_.transpose()).eval();
+  p_ = kuu_.solve(khat_.topRightCorner(nu_, nw_));
+  s_ = kww - khat_.bottomLeftCorner(nw_, nu_) * p_;
+  if (form_ == CondensationForm::kProjected) s_ = 0.5 * (s_ + s_.transpose()).eval();
 }
 
 Eigen::VectorXd VehicleCondensation::loadTerm(const Eigen::VectorXd& rhs) const {
   if (nu_ == 0) return rhs;
-  return rhs.tail(nw_) - p_.transpose() * rhs.head(nu_);
+  if (form_ == CondensationForm::kProjected) {
+    return rhs.tail(nw_) - p_.transpose() * rhs.head(nu_);
+  }
+  Eigen::VectorXd g = rhs.tail(nw_);
+  g -= khat_.bottomLeftCorner(nw_, nu_) * kuu_.solve(rhs.head(nu_));
+  return g;
 }
 
 Eigen::VectorXd VehicleCondensation::recover(const Eigen::VectorXd& rhs,
                                              const Eigen::VectorXd& w) const {
   Eigen::VectorXd q(nu_ + nw_);
-  if (nu_ > 0) q.head(nu_) = kuu_.solve(rhs.head(nu_)) - p_ * w;
+  if (nu_ > 0) {
+    if (form_ == CondensationForm::kProjected) {
+      q.head(nu_) = kuu_.solve(rhs.head(nu_)) - p_ * w;
+    } else {
+      q.head(nu_) = kuu_.solve(rhs.head(nu_) - khat_.topRightCorner(nu_, nw_) * w);
+    }
+  }
   q.tail(nw_) = w;
   return q;
 }

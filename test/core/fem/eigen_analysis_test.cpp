@@ -24,6 +24,7 @@ struct SimplySupportedBeam {
     line = model.addLine("beam", 0.0, l, elements, {e, i, m});
     model.addSupport({line, 0.0}, SupportType::kPinned);
     model.addSupport({line, l}, SupportType::kRoller);
+    model.assemble();
   }
   double exactHz(int n) const {
     return std::pow(n * kPi / l, 2) * std::sqrt(e * i / m) / (2.0 * kPi);

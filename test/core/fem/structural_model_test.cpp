@@ -25,14 +25,12 @@ double relativeAsymmetry(const SparseMatrix& a) {
 }
 
 /// Adds -P (downward) at point p to the load vector through the interpolation row.
-void addDownwardPointLoad(StructuralModel& model, const LinePoint& p, double load,
+void addDownwardPointLoad(const StructuralModel& model, const LinePoint& p, double load,
                           Eigen::VectorXd& f) {
-  const InterpolationRow r = model.interpolate(p);
-  for (int k = 0; k < 4; ++k)
-    if (r.dof[k] >= 0) f[r.dof[k]] -= load * r.weight[k];
+  model.interpolate(p).scatterAdd(-load, f);
 }
 
-Eigen::VectorXd solveStatic(StructuralModel& model, const Eigen::VectorXd& f) {
+Eigen::VectorXd solveStatic(const StructuralModel& model, const Eigen::VectorXd& f) {
   Eigen::SimplicialLDLT<SparseMatrix> ldlt(model.stiffnessMatrix());
   EXPECT_EQ(ldlt.info(), Eigen::Success);
   return ldlt.solve(f);
@@ -51,6 +49,7 @@ TEST(StructuralModel, AssembledMatricesAreSymmetric) {
   model.addSpringDashpot({{rail, 25.0}, std::nullopt, 1e8, 2e3});
   model.addPointMass({{girder, 7.1}, 1500.0});
   model.setRayleighDamping(0.3, 1e-3);
+  model.assemble();
   // Symmetry is exact up to the rounding of the triplet sums (each pair (i,j), (j,i) is summed
   // from the same products): 1e-14 relative leaves room only for that rounding.
   EXPECT_LT(relativeAsymmetry(model.stiffnessMatrix()), 1e-14);
@@ -65,6 +64,7 @@ TEST(StructuralModel, FreeFreeLineHasTranslationAndRotationRigidBodyModes) {
   // Non-uniform spacing so the check does not rely on equal elements.
   const int line = model.addLine("free", {0.0, 1.0, 2.5, 4.0, 7.0, 8.0, 10.0},
                                  std::vector<BeamSection>(6, kSection));
+  model.assemble();
   ASSERT_EQ(model.numDofs(), 14);
   const auto& xs = model.lines()[line].node_x;
   Eigen::VectorXd translation = Eigen::VectorXd::Zero(14), rotation = translation;
@@ -102,6 +102,7 @@ TEST(StructuralModel, SimplySupportedMidspanDeflectionMatchesBeamTheory) {
     const int line = model.addLine("beam", 0.0, l, elements, kSection);
     model.addSupport({line, 0.0}, SupportType::kPinned);
     model.addSupport({line, l}, SupportType::kRoller);
+    model.assemble();
     Eigen::VectorXd f = Eigen::VectorXd::Zero(model.numDofs());
     addDownwardPointLoad(model, {line, 0.5 * l}, p, f);
     const Eigen::VectorXd d = solveStatic(model, f);
@@ -120,6 +121,7 @@ TEST(StructuralModel, SimplySupportedMidspanDeflectionMatchesBeamTheory) {
   const int line = model.addLine("beam", 0.0, l, 11, kSection);
   model.addSupport({line, 0.0}, SupportType::kPinned);
   model.addSupport({line, l}, SupportType::kRoller);
+  model.assemble();
   Eigen::VectorXd f = Eigen::VectorXd::Zero(model.numDofs());
   addDownwardPointLoad(model, {line, 0.5 * l}, p, f);
   const double w = model.interpolate({line, 0.5 * l}).dot(solveStatic(model, f));
@@ -132,6 +134,7 @@ TEST(StructuralModel, CantileverTipDeflectionMatchesBeamTheory) {
   StructuralModel model;
   const int line = model.addLine("cantilever", 0.0, l, 16, kSection);
   model.addSupport({line, 0.0}, SupportType::kClamped);
+  model.assemble();
   Eigen::VectorXd f = Eigen::VectorXd::Zero(model.numDofs());
   addDownwardPointLoad(model, {line, l}, p, f);
   const Eigen::VectorXd d = solveStatic(model, f);
@@ -160,12 +163,14 @@ TEST(StructuralModel, SpringToGroundAndPointMassEnterThroughShapeFunctions) {
       model.addSpringDashpot({{line, 3.0}, std::nullopt, k_mid, c_mid});  // inside element 1
       model.addPointMass({{line, 7.5}, mass});                            // inside element 3
     }
+    model.assemble();
     return model;
   };
   StructuralModel plain = build(false), with = build(true);
   // The soft springs alone: exactly k_soft on the end w DOFs of the free-free K.
   StructuralModel bare;
   bare.addLine("beam", 0.0, 10.0, 5, kSection);
+  bare.assemble();
   const Eigen::MatrixXd dk_soft = dense(plain.stiffnessMatrix()) - dense(bare.stiffnessMatrix());
   Eigen::MatrixXd expect_soft = Eigen::MatrixXd::Zero(12, 12);
   expect_soft(0, 0) = k_soft;
@@ -220,6 +225,7 @@ TEST(StructuralModel, SpringBetweenTwoLinesCouplesTheirDofs) {
     const int a = model.addLine("rail", 0.0, 4.0, 2, kSection);
     const int b = model.addLine("slab", 0.0, 4.0, 2, kSection);
     if (spring) model.addSpringDashpot({{a, 2.0}, LinePoint{b, 2.0}, k, 0.0});
+    model.assemble();
     return model;
   };
   StructuralModel plain = build(false), with = build(true);
@@ -254,14 +260,20 @@ TEST(StructuralModel, RayleighCoefficientsGiveTheDampingRatioAtBothFrequencies) 
 
   // In the model: C = a M + b K, and the modal damping ratio of modes 1 and 3 of a simply
   // supported beam is zeta when f1, f2 are those modes' frequencies.
-  StructuralModel model;
-  const int line = model.addLine("beam", 0.0, 25.0, 40, kSection);
-  model.addSupport({line, 0.0}, SupportType::kPinned);
-  model.addSupport({line, 25.0}, SupportType::kRoller);
-  const ModalResult modes = computeModes(model.stiffnessMatrix(), model.massMatrix(), {3});
+  auto build = [&](double a_model, double b_model) {
+    StructuralModel model;
+    const int line = model.addLine("beam", 0.0, 25.0, 40, kSection);
+    model.addSupport({line, 0.0}, SupportType::kPinned);
+    model.addSupport({line, 25.0}, SupportType::kRoller);
+    model.setRayleighDamping(a_model, b_model);
+    model.assemble();
+    return model;
+  };
+  const StructuralModel undamped = build(0.0, 0.0);
+  const ModalResult modes = computeModes(undamped.stiffnessMatrix(), undamped.massMatrix(), {3});
   const auto [am, bm] =
       rayleighCoefficients(zeta, modes.frequencies_hz[0], modes.frequencies_hz[2]);
-  model.setRayleighDamping(am, bm);
+  const StructuralModel model = build(am, bm);
   const Eigen::MatrixXd c = dense(model.dampingMatrix());
   const Eigen::MatrixXd expect =
       am * dense(model.massMatrix()) + bm * dense(model.stiffnessMatrix());
@@ -283,6 +295,66 @@ TEST(StructuralModel, SupportOffANodeIsRejected) {
   EXPECT_NO_THROW(model.addSupport({line, 2.5}, SupportType::kPinned));
   EXPECT_THROW(model.addPointMass({{line, 11.0}, 10.0}), std::invalid_argument);
   EXPECT_THROW(model.addLine("beam", 0.0, 1.0, 1, kSection), std::invalid_argument);
+}
+
+TEST(StructuralModel, AccessorsBeforeAssemblyThrow) {
+  StructuralModel model;
+  const int line = model.addLine("beam", 0.0, 10.0, 4, kSection);
+  model.addSupport({line, 0.0}, SupportType::kPinned);
+  EXPECT_FALSE(model.isAssembled());
+  EXPECT_THROW(model.massMatrix(), std::logic_error);
+  EXPECT_THROW(model.dampingMatrix(), std::logic_error);
+  EXPECT_THROW(model.stiffnessMatrix(), std::logic_error);
+  EXPECT_THROW(model.numDofs(), std::logic_error);
+  EXPECT_THROW(model.interpolate({line, 5.0}), std::logic_error);
+  EXPECT_THROW(model.nodeVerticalDof({line, 5.0}), std::logic_error);
+  EXPECT_THROW(model.reducedIndex(2), std::logic_error);
+  try {
+    model.stiffnessMatrix();
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("not assembled"), std::string::npos) << e.what();
+  }
+  // The description alone is readable before assembly.
+  EXPECT_EQ(model.lines().size(), 1u);
+  EXPECT_TRUE(model.contains({line, 5.0}));
+  model.assemble();
+  EXPECT_TRUE(model.isAssembled());
+  EXPECT_EQ(model.numDofs(), 2 * 5 - 1);
+}
+
+TEST(StructuralModel, DescribingAfterAssemblyThrows) {
+  StructuralModel model;
+  const int line = model.addLine("beam", 0.0, 10.0, 4, kSection);
+  model.assemble();
+  EXPECT_THROW(model.addLine("slab", 0.0, 10.0, 4, kSection), std::logic_error);
+  EXPECT_THROW(model.addSupport({line, 0.0}, SupportType::kPinned), std::logic_error);
+  EXPECT_THROW(model.addSpringDashpot({{line, 1.0}, std::nullopt, 1e6, 0.0}), std::logic_error);
+  EXPECT_THROW(model.addPointMass({{line, 1.0}, 10.0}), std::logic_error);
+  EXPECT_THROW(model.setRayleighDamping(0.1, 0.0), std::logic_error);
+  EXPECT_THROW(model.assemble(), std::logic_error);
+  EXPECT_EQ(model.numDofs(), 10);  // unchanged
+}
+
+TEST(InterpolationRow, ScatterAddsScaledWeightsAtTheFreeDofsOnly) {
+  InterpolationRow r;
+  r.dof = {{3, -1, 0, 2}};
+  r.weight << 0.5, 7.0, -0.25, 2.0;
+  Eigen::VectorXd v(5);
+  v << 1.0, 1.0, 1.0, 1.0, 1.0;
+  r.scatterAdd(4.0, v);
+  // By hand: v[3] += 0.5 * 4, v[0] += -0.25 * 4, v[2] += 2 * 4; the constrained weight 7 is
+  // dropped and v[1], v[4] stay.
+  Eigen::VectorXd expect(5);
+  expect << 0.0, 1.0, 9.0, 3.0, 1.0;
+  EXPECT_EQ(v, expect);
+  r.scatterAdd(1.0, v, -2.0);  // v += -2 N^T
+  expect << 0.5, 1.0, 5.0, 2.0, 1.0;
+  EXPECT_EQ(v, expect);
+  // The scatter is the transpose of dot(): u . (N^T x) = x (N u).
+  const Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(5, 1.0, 3.0);
+  Eigen::VectorXd nt = Eigen::VectorXd::Zero(5);
+  r.scatterAdd(3.0, nt);
+  EXPECT_DOUBLE_EQ(u.dot(nt), 3.0 * r.dot(u));
 }
 
 }  // namespace

@@ -120,7 +120,7 @@ TEST(PaperCaseStudy, TrainStandingOnSpanTwoGivesTheStaticDeflection) {
   s.train->speed = 1e-9;
   ScenarioRunner r(s, 0.0, 0.2);
   VbiSimulation& sim = r.simulation();
-  StructuralModel& model = sim.model();
+  const StructuralModel& model = sim.model();
   // Independent static solution: K d = f with every wheel's share of the weight at its position.
   Eigen::VectorXd f = Eigen::VectorXd::Zero(model.numDofs());
   double weight = 0.0;

@@ -9,12 +9,13 @@ namespace vbi {
 namespace {
 
 struct Bridge {
-  std::shared_ptr<StructuralModel> model = std::make_shared<StructuralModel>();
+  StructuralModel model;
   std::unique_ptr<VbiSimulation> sim;
   Bridge() {
-    const int l = model->addLine("beam", 0.0, 25.0, 50, {2.87e9, 2.9, 2303.0});
-    model->addSupport({l, 0.0}, SupportType::kPinned);
-    model->addSupport({l, 25.0}, SupportType::kPinned);
+    const int l = model.addLine("beam", 0.0, 25.0, 50, {2.87e9, 2.9, 2303.0});
+    model.addSupport({l, 0.0}, SupportType::kPinned);
+    model.addSupport({l, 25.0}, SupportType::kPinned);
+    model.assemble();
     sim = std::make_unique<VbiSimulation>(model, l, TimeIntegrator::hhtAlpha(1e-3),
                                           CouplingSolver::kFactorOnce, 9.81);
   }

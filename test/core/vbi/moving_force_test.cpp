@@ -49,14 +49,15 @@ struct History {
 };
 
 History runMovingForce(const Beam& b, int elements, double dt, double p, double v) {
-  auto model = std::make_shared<StructuralModel>();
-  const int line = model->addLine("beam", 0.0, b.l, elements, {b.e, b.i, b.m});
-  model->addSupport({line, 0.0}, SupportType::kPinned);
-  model->addSupport({line, b.l}, SupportType::kRoller);
+  StructuralModel model;
+  const int line = model.addLine("beam", 0.0, b.l, elements, {b.e, b.i, b.m});
+  model.addSupport({line, 0.0}, SupportType::kPinned);
+  model.addSupport({line, b.l}, SupportType::kRoller);
+  model.assemble();
   VbiSimulation sim(model, line, TimeIntegrator::newmark(dt), CouplingSolver::kFactorOnce, 9.81,
                     {});
   sim.addVehicle(makeMovingForce(p), 0.0, v);
-  const InterpolationRow mid = model->interpolate({line, 0.5 * b.l});
+  const InterpolationRow mid = model.interpolate({line, 0.5 * b.l});
   History h;
   const int steps = static_cast<int>(std::floor(b.l / v / dt + 1e-9));
   for (int k = 0; k < steps; ++k) {
@@ -138,10 +139,11 @@ TEST(MovingForce, ContactForceEqualsTheLoadAndVehicleHasNoDynamics) {
   // and off it (the beam end at x = L is crossed at the end of the run).
   const Beam b;
   const double p = 1.2e5, v = 40.0, dt = 1e-3;
-  auto model = std::make_shared<StructuralModel>();
-  const int line = model->addLine("beam", 0.0, b.l, 50, {b.e, b.i, b.m});
-  model->addSupport({line, 0.0}, SupportType::kPinned);
-  model->addSupport({line, b.l}, SupportType::kRoller);
+  StructuralModel model;
+  const int line = model.addLine("beam", 0.0, b.l, 50, {b.e, b.i, b.m});
+  model.addSupport({line, 0.0}, SupportType::kPinned);
+  model.addSupport({line, b.l}, SupportType::kRoller);
+  model.assemble();
   for (double alpha : {0.0, -0.05}) {
     VbiSimulation sim(model, line,
                       alpha == 0.0 ? TimeIntegrator::newmark(dt) : TimeIntegrator::hhtAlpha(dt),

@@ -250,13 +250,14 @@ class ModalReference {
 /// The finite-element solution: midspan displacement after each of n_steps steps.
 std::vector<double> feMidspan(const BeamData& b, int elements, const TimeIntegrator& ti,
                               VehicleModel vehicle, double speed, int n_steps) {
-  auto model = std::make_shared<StructuralModel>();
-  const int line = model->addLine("beam", 0.0, b.l, elements, {b.e, b.i, b.m});
-  model->addSupport({line, 0.0}, SupportType::kPinned);
-  model->addSupport({line, b.l}, SupportType::kRoller);
+  StructuralModel model;
+  const int line = model.addLine("beam", 0.0, b.l, elements, {b.e, b.i, b.m});
+  model.addSupport({line, 0.0}, SupportType::kPinned);
+  model.addSupport({line, b.l}, SupportType::kRoller);
+  model.assemble();
   VbiSimulation sim(model, line, ti, CouplingSolver::kFactorOnce, kG, {});
   sim.addVehicle(std::move(vehicle), 0.0, speed);
-  const InterpolationRow mid = model->interpolate({line, 0.5 * b.l});
+  const InterpolationRow mid = model.interpolate({line, 0.5 * b.l});
   std::vector<double> w;
   for (int k = 0; k < n_steps; ++k) {
     sim.step();

@@ -31,11 +31,15 @@ const BeamData kYangWuBeam{2.87e9, 2.90, 2303.0, 25.0};      // paper section 3.
 const BeamData kStiffBeam{2.943e10, 8.65, 36000.0, 30.0};    // Yang & Wu's rigid-bar beam
 const BeamData kRigidBarBeam{2.943e9, 8.65, 36000.0, 30.0};  // paper section 3.2
 
-std::shared_ptr<StructuralModel> simplySupported(const BeamData& b, int elements, double x0 = 0.0) {
-  auto model = std::make_shared<StructuralModel>();
-  const int line = model->addLine("beam", x0, b.l, elements, {b.e, b.i, b.m});
-  model->addSupport({line, x0}, SupportType::kPinned);
-  model->addSupport({line, x0 + b.l}, SupportType::kRoller);
+/// An assembled simply supported beam with Rayleigh damping C = a M + b K.
+StructuralModel simplySupported(const BeamData& b, int elements, double x0 = 0.0,
+                                double rayleigh_a = 0.0, double rayleigh_b = 0.0) {
+  StructuralModel model;
+  const int line = model.addLine("beam", x0, b.l, elements, {b.e, b.i, b.m});
+  model.addSupport({line, x0}, SupportType::kPinned);
+  model.addSupport({line, x0 + b.l}, SupportType::kRoller);
+  model.setRayleighDamping(rayleigh_a, rayleigh_b);
+  model.assemble();
   return model;
 }
 
@@ -47,13 +51,13 @@ struct History {
 };
 
 /// Runs `steps` steps with one vehicle whose leading axle starts at x_front.
-History simulate(std::shared_ptr<StructuralModel> model, const TimeIntegrator& ti,
+History simulate(StructuralModel model, const TimeIntegrator& ti,
                  CouplingSolver solver, const VehicleModel& vehicle, double x_front, double speed,
                  int steps, RailIrregularity irr = {}) {
   VbiSimulation sim(model, 0, ti, solver, kG, std::move(irr));
   sim.addVehicle(vehicle, x_front, speed);
-  const auto& line = model->lines()[0];
-  const InterpolationRow mid = model->interpolate({0, 0.5 * (line.xStart() + line.xEnd())});
+  const auto& line = model.lines()[0];
+  const InterpolationRow mid = model.interpolate({0, 0.5 * (line.xStart() + line.xEnd())});
   History r;
   for (int k = 0; k < steps; ++k) {
     sim.step();
@@ -105,16 +109,16 @@ TEST(VbiSimulation, DampedBeamFreeVibrationDecaysAtTheRayleighRatio) {
   //   q(t) = exp(-zeta w t) (cos w_d t + zeta / sqrt(1 - zeta^2) sin w_d t),
   // with zeta = 2% from Rayleigh damping fitted at modes 1 and 3.
   const BeamData& b = kYangWuBeam;
-  auto model = simplySupported(b, 50);
-  const ModalResult modes = computeModes(model->stiffnessMatrix(), model->massMatrix(), {3});
+  const StructuralModel undamped = simplySupported(b, 50);
+  const ModalResult modes = computeModes(undamped.stiffnessMatrix(), undamped.massMatrix(), {3});
   const double zeta = 0.02;
   const auto [ra, rb] =
       rayleighCoefficients(zeta, modes.frequencies_hz[0], modes.frequencies_hz[2]);
-  model->setRayleighDamping(ra, rb);
+  const StructuralModel model = simplySupported(b, 50, 0.0, ra, rb);
   const Eigen::VectorXd phi = modes.shapes.col(0);
   const double w = 2.0 * 3.14159265358979323846 * modes.frequencies_hz[0];
   const double wd = w * std::sqrt(1.0 - zeta * zeta);
-  const InterpolationRow mid = model->interpolate({0, 0.5 * b.l});
+  const InterpolationRow mid = model.interpolate({0, 0.5 * b.l});
   const double amp = mid.dot(phi);
   for (double alpha : {0.0, -0.05}) {
     const double dt = 1e-3;
@@ -373,11 +377,11 @@ TEST(VbiSimulation, VehicleStandingOnStaticallyDeflectedBeamStaysInEquilibrium) 
   const BeamData& b = kYangWuBeam;
   auto model = simplySupported(b, 50);
   const double mv = 5750.0, mw = 500.0, weight = (mv + mw) * kG;
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(model->numDofs());
-  const InterpolationRow r = model->interpolate({0, 0.5 * b.l});
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(model.numDofs());
+  const InterpolationRow r = model.interpolate({0, 0.5 * b.l});
   for (int k = 0; k < 4; ++k)
     if (r.dof[k] >= 0) f[r.dof[k]] -= weight * r.weight[k];
-  Eigen::SimplicialLDLT<SparseMatrix> ldlt(model->stiffnessMatrix());
+  Eigen::SimplicialLDLT<SparseMatrix> ldlt(model.stiffnessMatrix());
   const Eigen::VectorXd d = ldlt.solve(f);
   const double w_static = -weight * std::pow(b.l, 3) / (48.0 * b.ei());
   for (double alpha : {0.0, -0.05}) {
@@ -601,10 +605,11 @@ TEST(VbiSimulation, HhtAlphaStaysBoundedWithHeavyWheelInertia) {
 // the paper's rigid bar diverged to ~250 m). Such a vehicle is therefore refused with that
 // integrator, with a message saying what to use instead.
 TEST(VbiSimulation, NewmarkAverageAccelerationRefusesAWheelCarryingMass) {
-  auto model = std::make_shared<StructuralModel>();
-  const int l = model->addLine("beam", 0.0, 30.0, 30, {2.943e9, 8.65, 36000.0});
-  model->addSupport({l, 0.0}, SupportType::kPinned);
-  model->addSupport({l, 30.0}, SupportType::kRoller);
+  StructuralModel model;
+  const int l = model.addLine("beam", 0.0, 30.0, 30, {2.943e9, 8.65, 36000.0});
+  model.addSupport({l, 0.0}, SupportType::kPinned);
+  model.addSupport({l, 30.0}, SupportType::kRoller);
+  model.assemble();
   VbiSimulation sim(model, l, TimeIntegrator::newmark(1e-3), CouplingSolver::kFactorOnce, 9.81);
   try {
     sim.addVehicle(makeMovingMass(180e3), 0.0, 27.78);

@@ -16,6 +16,6 @@ struct ModeDescription {
   std::string text;       ///< e.g. "vertical bending of 'girder_2', 1 half-wave"
 };
 
-std::vector<ModeDescription> describeModes(StructuralModel& model, const ModalResult& modes);
+std::vector<ModeDescription> describeModes(const StructuralModel& model, const ModalResult& modes);
 
 }  // namespace vbi

@@ -40,6 +40,13 @@ struct InterpolationRow {
     }
     return s;
   }
+  /// Adds scale N^T value to v: v[dof[k]] += (scale * weight[k]) * value for the free DOFs (the
+  /// product in that order, so a scaled load keeps the rounding of scale * N^T).
+  void scatterAdd(double value, Eigen::VectorXd& v, double scale = 1.0) const {
+    for (int k = 0; k < 4; ++k) {
+      if (dof[k] >= 0) v[dof[k]] += scale * weight[k] * value;
+    }
+  }
 };
 
 struct BeamLine {
@@ -66,6 +73,10 @@ struct PointMass {
   double mass = 0.0;  ///< kg
 };
 
+/// Built in two phases: the add* calls and setRayleighDamping() describe the structure, then
+/// assemble() numbers the free DOFs and assembles M, C, K. Describing after assemble() throws
+/// std::logic_error (an assembled model does not change); so do the accessors that need the
+/// assembly when called before it.
 class StructuralModel {
  public:
   /// Adds a uniform line of `elements` elements from x_start to x_start + length. Returns its index.
@@ -83,32 +94,43 @@ class StructuralModel {
   /// C = a M + b K (+ discrete dashpots).
   void setRayleighDamping(double mass_coefficient, double stiffness_coefficient);
 
-  /// Assembles M, C, K on the free DOFs. Called automatically by the accessors.
-  void finalize();
+  /// Eliminates the constrained DOFs and assembles M, C, K on the free ones. Throws
+  /// std::invalid_argument for a model without lines, std::logic_error if already assembled.
+  void assemble();
+  bool isAssembled() const { return assembled_; }
 
-  const SparseMatrix& massMatrix();
-  const SparseMatrix& dampingMatrix();
-  const SparseMatrix& stiffnessMatrix();
-  int numDofs();
+  /// The assembled matrices on the free DOFs (after assemble()).
+  const SparseMatrix& massMatrix() const;
+  const SparseMatrix& dampingMatrix() const;
+  const SparseMatrix& stiffnessMatrix() const;
+  /// Number of free DOFs (after assemble()).
+  int numDofs() const;
   int numNodes() const { return num_nodes_; }
 
   const std::vector<BeamLine>& lines() const { return lines_; }
   std::optional<int> findLine(const std::string& name) const;
   bool contains(const LinePoint& p) const;
 
-  /// Interpolation of w (derivative 0), dw/dx (1) or d2w/dx2 (2) at a point on a line.
-  InterpolationRow interpolate(const LinePoint& p, int derivative = 0);
-  /// Reduced index of the vertical DOF of the node at p (throws if p is not a node or constrained).
-  int nodeVerticalDof(const LinePoint& p);
+  /// Interpolation of w (derivative 0), dw/dx (1) or d2w/dx2 (2) at a point on a line (after
+  /// assemble()).
+  InterpolationRow interpolate(const LinePoint& p, int derivative = 0) const;
+  /// Reduced index of the vertical DOF of the node at p (throws if p is not a node or constrained;
+  /// after assemble()).
+  int nodeVerticalDof(const LinePoint& p) const;
   /// Node index on line `line` at x, if x is a node within tol.
   std::optional<int> nodeAt(const LinePoint& p, double tol = 1e-6) const;
 
-  /// Global DOF (before elimination) for node n: 2n (w) and 2n + 1 (theta).
-  int reducedIndex(int global_dof);
+  /// Reduced index of global DOF (before elimination) 2n (w) or 2n + 1 (theta) of node n, -1 if
+  /// constrained or out of range (after assemble()).
+  int reducedIndex(int global_dof) const;
 
  private:
   void requireLine(int line) const;
-  void invalidate() { finalized_ = false; }
+  /// Throws std::logic_error naming `what` if the model is (not) assembled.
+  void requireAssembled(const char* what) const;
+  void requireDescribing(const char* what) const;
+  /// interpolate() without the check: assemble() uses it once the numbering exists.
+  InterpolationRow rowAt(const LinePoint& p, int derivative) const;
   std::array<int, 4> elementGlobalDofs(int line, int element) const;
 
   std::vector<BeamLine> lines_;
@@ -119,7 +141,7 @@ class StructuralModel {
   double rayleigh_b_ = 0.0;
   int num_nodes_ = 0;
 
-  bool finalized_ = false;
+  bool assembled_ = false;
   std::vector<int> reduced_;  // global DOF -> reduced DOF or -1
   int num_free_ = 0;
   SparseMatrix m_, c_, k_;

@@ -127,8 +127,9 @@ struct Scenario {
   std::vector<SensorSpec> sensors;
 
   TimeIntegrator makeIntegrator() const;
-  /// Builds the structural model. Throws ConfigError naming the scenario file on bad references.
-  std::shared_ptr<StructuralModel> buildModel() const;
+  /// Builds and assembles the structural model. Throws ConfigError naming the scenario file on
+  /// bad references.
+  StructuralModel buildModel() const;
   RailIrregularity buildIrregularity() const;
   /// The bridge's extent along the rail line (m): track.bridge_start/end or the rail line's.
   std::pair<double, double> bridgeExtent(const StructuralModel& model) const;

@@ -71,7 +71,6 @@ class ScenarioRunner {
 
  private:
   Scenario scenario_;
-  std::shared_ptr<StructuralModel> model_;
   std::unique_ptr<VbiSimulation> sim_;
   std::vector<SensorPoint> sensors_;
   double duration_ = 0.0;

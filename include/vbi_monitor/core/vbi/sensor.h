@@ -16,7 +16,7 @@ struct SensorReading {
 /// A point on a line, interpolated with the element's Hermitian shape functions.
 class SensorPoint {
  public:
-  SensorPoint(std::string name, StructuralModel& model, const LinePoint& at);
+  SensorPoint(std::string name, const StructuralModel& model, const LinePoint& at);
   const std::string& name() const { return name_; }
   const LinePoint& location() const { return at_; }
   SensorReading read(const Eigen::VectorXd& d, const Eigen::VectorXd& v,

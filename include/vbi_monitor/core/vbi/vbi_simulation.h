@@ -48,9 +48,10 @@ struct MovingVehicle {
 
 class VbiSimulation {
  public:
-  /// model: the bridge (and approach track); rail_line: the line the wheels run on. Wheels
-  /// outside that line's extent roll on rigid ground following the irregularity.
-  VbiSimulation(std::shared_ptr<StructuralModel> model, int rail_line,
+  /// model: the bridge (and approach track), assembled; the simulation owns it. rail_line: the
+  /// line the wheels run on. Wheels outside that line's extent roll on rigid ground following
+  /// the irregularity.
+  VbiSimulation(StructuralModel model, int rail_line,
                 const TimeIntegrator& integrator, CouplingSolver solver, double gravity,
                 RailIrregularity irregularity = {});
 
@@ -75,10 +76,10 @@ class VbiSimulation {
   double time() const { return t_; }
   long stepCount() const { return steps_; }
   const TimeIntegrator& integrator() const { return integrator_; }
-  StructuralModel& model() { return *model_; }
+  const StructuralModel& model() const { return model_; }
   int railLine() const { return rail_line_; }
   const RailIrregularity& irregularity() const { return irregularity_; }
-  const BridgeSolver& bridgeSolver() const { return solver_; }
+  const BridgeSolver& bridgeSolver() const { return *solver_; }
 
   const Eigen::VectorXd& displacement() const { return d_; }
   const Eigen::VectorXd& velocity() const { return v_; }
@@ -90,24 +91,33 @@ class VbiSimulation {
   void setBridgeState(const Eigen::VectorXd& d, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
 
  private:
-  InterpolationRow wheelRow(double x) const;
-  /// Sets a vehicle at rest in static equilibrium on the rail as it is now (wheel rows, body
-  /// DOFs, zero rates, contact forces).
-  void restOnRail(MovingVehicle& mv) const;
+  /// A vehicle's condensations: the time step's and the static one (Khat_v = K).
+  struct Condensations {
+    VehicleCondensation step;
+    VehicleCondensation rest;
+  };
 
-  std::shared_ptr<StructuralModel> model_;
+  InterpolationRow wheelRow(double x) const;
+  /// The wheels of mv at time t: their rows (appended to rows) and the rail irregularity under
+  /// them (m).
+  Eigen::VectorXd locateWheels(const MovingVehicle& mv, double t,
+                               std::vector<InterpolationRow>& rows) const;
+  /// Sets a vehicle at rest in static equilibrium on the rail as it is now (wheel rows, body
+  /// DOFs, zero rates, contact forces); rest: its static condensation.
+  void restOnRail(MovingVehicle& mv, const VehicleCondensation& rest) const;
+
+  StructuralModel model_;
   int rail_line_;
   TimeIntegrator integrator_;
   double gravity_;
   RailIrregularity irregularity_;
-  SparseMatrix m_, c_, k_;
-  BridgeSolver solver_;
+  std::unique_ptr<BridgeSolver> solver_;
   Eigen::VectorXd d_, v_, a_;
   double t_ = 0.0;
   long steps_ = 0;
   int next_id_ = 0;
   std::vector<MovingVehicle> vehicles_;
-  std::vector<VehicleCondensation> condensations_;  // parallel to vehicles_
+  std::vector<Condensations> condensations_;  // parallel to vehicles_
 };
 
 }  // namespace vbi

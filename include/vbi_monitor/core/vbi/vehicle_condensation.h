@@ -2,6 +2,7 @@
 // the vehicle's time-discretised equations are reduced to a relation between the contact
 // forces and the wheel displacements, f_c = (S u_w - g) / (1 + alpha), so the wheel-rail contact
 // enters the bridge step as N^T S N (stiffness) and N^T (g - S r) (load), with no iteration.
+// With the coefficients (0, 0, 1) the same reduction gives the vehicle's static rest on its wheels.
 #pragma once
 
 #include <Eigen/Dense>
@@ -11,23 +12,44 @@
 
 namespace vbi {
 
+/// How the condensed terms are evaluated. Both are the same in exact arithmetic; they differ in
+/// rounding, and each keeps the bits of the computation it replaced.
+enum class CondensationForm {
+  /// P = Kuu^-1 Kuw precomputed, S symmetrised, g = r_w - P^T r_u, u = Kuu^-1 r_u - P w: the
+  /// time step's form.
+  kProjected,
+  /// S as computed (not symmetrised), g = r_w - Kwu (Kuu^-1 r_u), u = Kuu^-1 (r_u - Kuw w): the
+  /// static rest's form.
+  kDirect,
+};
+
 class VehicleCondensation {
  public:
-  /// Precomputes Khat_v, the factor of its body block and the Schur complement (constant for a
-  /// fixed dt). Throws std::invalid_argument if the body block is not positive definite.
+  /// Condenses Khat_v = a M + b C + c K onto the wheels: precomputes the factor of its body block
+  /// and the Schur complement. Throws std::invalid_argument if the body block is not positive
+  /// definite.
+  VehicleCondensation(const VehicleModel& vehicle, double mass_coefficient,
+                      double damping_coefficient, double stiffness_coefficient,
+                      CondensationForm form = CondensationForm::kProjected);
+  /// The time step's condensation (constant for a fixed dt): the integrator's coefficients.
   VehicleCondensation(const VehicleModel& vehicle, const TimeIntegrator& integrator);
 
   int numWheels() const { return nw_; }
   int numBodyDofs() const { return nu_; }
-  /// S = Kww - Kwu Kuu^-1 Kuw (n_wheels x n_wheels, symmetric).
+  CondensationForm form() const { return form_; }
+  /// Khat_v = a M + b C + c K on the reduced DOFs [u; w].
+  const Eigen::MatrixXd& effectiveMatrix() const { return khat_; }
+  /// S = Kww - Kwu Kuu^-1 Kuw (n_wheels x n_wheels; symmetric in the projected form).
   const Eigen::MatrixXd& schurComplement() const { return s_; }
-  /// g = r_w - Kwu Kuu^-1 r_u for the step's right-hand side r = [r_u; r_w].
+  /// g = r_w - Kwu Kuu^-1 r_u for the right-hand side r = [r_u; r_w].
   Eigen::VectorXd loadTerm(const Eigen::VectorXd& rhs) const;
   /// The reduced vehicle DOFs q = [u; w] once the wheel displacements w are known.
   Eigen::VectorXd recover(const Eigen::VectorXd& rhs, const Eigen::VectorXd& wheel_disp) const;
 
  private:
   int nu_, nw_;
+  CondensationForm form_;
+  Eigen::MatrixXd khat_;
   Eigen::LLT<Eigen::MatrixXd> kuu_;
   Eigen::MatrixXd p_;  // Kuu^-1 Kuw
   Eigen::MatrixXd s_;

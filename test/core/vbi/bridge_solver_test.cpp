@@ -1,0 +1,91 @@
+// The coupling solvers against an independent dense solve of (K + N^T S N) d = b + N^T h.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "vbi_monitor/core/vbi/bridge_solver.h"
+#include "vbi_monitor/core/vbi/refactoring_bridge_solver.h"
+#include "vbi_monitor/core/vbi/woodbury_bridge_solver.h"
+
+namespace vbi {
+namespace {
+
+/// A random sparse SPD matrix (banded, diagonally dominant), n x n.
+SparseMatrix randomSpd(int n, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < std::min(n, i + 4); ++j) a(i, j) = a(j, i) = u(rng);
+  for (int i = 0; i < n; ++i) a(i, i) = 8.0 + u(rng);
+  return a.sparseView();
+}
+
+/// A wheel row: four distinct DOFs (one of them constrained when `with_constrained`) with
+/// random weights.
+InterpolationRow randomRow(int n, bool with_constrained, std::mt19937& rng) {
+  std::uniform_int_distribution<int> first(0, n - 4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  InterpolationRow r;
+  const int d0 = first(rng);
+  for (int k = 0; k < 4; ++k) {
+    r.dof[k] = d0 + k;
+    r.weight[k] = u(rng);
+  }
+  if (with_constrained) r.dof[1] = -1;
+  return r;
+}
+
+/// The dense reference: N (n_wheels x n) from the rows, then a plain LU of K + N^T S N.
+Eigen::VectorXd denseSolve(const SparseMatrix& k, const std::vector<InterpolationRow>& rows,
+                           const Eigen::MatrixXd& s, const Eigen::VectorXd& b,
+                           const Eigen::VectorXd& h) {
+  const int n = static_cast<int>(k.rows()), nw = static_cast<int>(rows.size());
+  Eigen::MatrixXd nmat = Eigen::MatrixXd::Zero(nw, n);
+  for (int i = 0; i < nw; ++i)
+    for (int p = 0; p < 4; ++p)
+      if (rows[i].dof[p] >= 0) nmat(i, rows[i].dof[p]) += rows[i].weight[p];
+  const Eigen::MatrixXd a = Eigen::MatrixXd(k) + nmat.transpose() * s * nmat;
+  return a.fullPivLu().solve(b + nmat.transpose() * h);
+}
+
+TEST(BridgeSolver, BothStrategiesMatchADenseSolveWithWheels) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int n = 40;
+  const SparseMatrix k = randomSpd(n, rng);
+  auto woodbury = makeBridgeSolver(k, CouplingSolver::kFactorOnce);
+  auto refactoring = makeBridgeSolver(k, CouplingSolver::kRefactorEveryStep);
+  ASSERT_NE(dynamic_cast<WoodburyBridgeSolver*>(woodbury.get()), nullptr);
+  ASSERT_NE(dynamic_cast<RefactoringBridgeSolver*>(refactoring.get()), nullptr);
+  EXPECT_EQ(woodbury->mode(), CouplingSolver::kFactorOnce);
+  EXPECT_EQ(refactoring->mode(), CouplingSolver::kRefactorEveryStep);
+  // Several steps, so the Woodbury solver also runs from its column cache.
+  for (int step = 0; step < 5; ++step) {
+    const int nw = 3;
+    std::vector<InterpolationRow> rows;
+    for (int i = 0; i < nw; ++i) rows.push_back(randomRow(n, i == 1, rng));
+    // S symmetric positive definite (a condensed vehicle's contact stiffness), coupled wheels.
+    const Eigen::MatrixXd g = Eigen::MatrixXd::Random(nw, nw);
+    const Eigen::MatrixXd s = 5.0 * (g * g.transpose() + Eigen::MatrixXd::Identity(nw, nw));
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(n), h = Eigen::VectorXd::Random(nw);
+    const Eigen::VectorXd expect = denseSolve(k, rows, s, b, h);
+    const double scale = expect.norm();
+    // Both are direct solves of a well-conditioned (cond ~ 10) system: rounding, 1e-12.
+    EXPECT_LT((woodbury->solve(b, rows, s, h) - expect).norm(), 1e-12 * scale) << step;
+    EXPECT_LT((refactoring->solve(b, rows, s, h) - expect).norm(), 1e-12 * scale) << step;
+  }
+  EXPECT_GT(woodbury->columnSolves(), 0);
+  EXPECT_EQ(refactoring->columnSolves(), 0);
+  // No wheel: both are one solve with K.
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
+  const Eigen::VectorXd base = Eigen::MatrixXd(k).ldlt().solve(b);
+  const std::vector<InterpolationRow> none;
+  EXPECT_LT((woodbury->solve(b, none, {}, {}) - base).norm(), 1e-12 * base.norm());
+  EXPECT_LT((refactoring->solve(b, none, {}, {}) - base).norm(), 1e-12 * base.norm());
+  EXPECT_LT((woodbury->solveBase(b) - base).norm(), 1e-12 * base.norm());
+  EXPECT_LT((refactoring->solveBase(b) - base).norm(), 1e-12 * base.norm());
+}
+
+}  // namespace
+}  // namespace vbi
