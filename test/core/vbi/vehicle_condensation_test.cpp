@@ -34,8 +34,9 @@ TEST(VehicleCondensation, StiffnessOnlyCoefficientsGiveTheStaticSchurComplement)
     const Eigen::MatrixXd& k = v.stiffness();
     // Dense reference: S = Kww - Kwu Kuu^-1 Kuw with a full inverse.
     const Eigen::MatrixXd kuu_inv = Eigen::MatrixXd(k.topLeftCorner(nu, nu)).inverse();
-    const Eigen::MatrixXd expect_s = k.bottomRightCorner(nw, nw) -
-                                     k.bottomLeftCorner(nw, nu) * kuu_inv * k.topRightCorner(nu, nw);
+    const Eigen::MatrixXd expect_s =
+        k.bottomRightCorner(nw, nw) -
+        k.bottomLeftCorner(nw, nu) * kuu_inv * k.topRightCorner(nu, nw);
     const Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(nu + nw, -1.0, 2.0) * 1e4;
     const Eigen::VectorXd expect_g =
         r.tail(nw) - k.bottomLeftCorner(nw, nu) * kuu_inv * r.head(nu);
