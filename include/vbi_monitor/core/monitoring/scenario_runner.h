@@ -78,7 +78,6 @@ class ScenarioRunner {
   ScenarioRunner(Scenario scenario, double dt_override, double duration_override, bool timed);
 
   Scenario scenario_;
-  std::shared_ptr<StructuralModel> model_;
   std::unique_ptr<VbiSimulation> sim_;
   std::vector<SensorPoint> sensors_;
   double duration_ = 0.0;
