@@ -87,6 +87,7 @@ add_library(vbi_monitor_core
   src/core/signal/free_decay_detector.cpp
   src/core/signal/sample_buffer.cpp
   src/core/monitoring/passage_manager.cpp
+  src/core/monitoring/free_decay_monitor.cpp
   src/core/io/train_library.cpp
   src/core/monitoring/restart_checkpoint.cpp
   src/core/monitoring/sequence_gap_counter.cpp

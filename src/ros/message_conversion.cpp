@@ -1,5 +1,6 @@
 #include "vbi_monitor/ros/message_conversion.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace vbi_ros {
@@ -107,6 +108,82 @@ const char* eventName(uint8_t e) {
   static const char* names[] = {"scheduled", "entered", "left", "free decay ended", "refused",
                                 "interrupted"};
   return e < 6 ? names[e] : "unknown";
+}
+
+std::optional<vbi::PassageEventType> passageEventType(uint8_t e) {
+  using E = vbi_monitor::PassageEvent;
+  switch (e) {
+    case E::SCHEDULED: return vbi::PassageEventType::kScheduled;
+    case E::ENTERED: return vbi::PassageEventType::kEntered;
+    case E::LEFT: return vbi::PassageEventType::kLeft;
+    case E::FREE_DECAY_ENDED: return vbi::PassageEventType::kFreeDecayEnded;
+    case E::REFUSED: return vbi::PassageEventType::kRefused;
+    case E::INTERRUPTED: return vbi::PassageEventType::kInterrupted;
+  }
+  return std::nullopt;
+}
+
+std::vector<double> sensorAmplitudes(const vbi_monitor::ModalFrequencies& m,
+                                     const std::string& sensor) {
+  // sensor_amplitudes is mode-major: mode i, sensor k at i * n_sensors + k.
+  std::vector<double> a;
+  const size_t ns = m.sensor_names.size();
+  for (size_t k = 0; k < ns; ++k) {
+    if (m.sensor_names[k] != sensor) continue;
+    if (m.sensor_amplitudes.size() != ns * m.frequencies.size()) break;
+    for (size_t i = 0; i < m.frequencies.size(); ++i) a.push_back(m.sensor_amplitudes[i * ns + k]);
+  }
+  return a;
+}
+
+vbi_monitor::ModalComparison comparisonMessage(const vbi::FreeDecayWindowResult& r,
+                                               const vbi::FreeDecayMonitorOptions& o) {
+  vbi_monitor::ModalComparison c;
+  c.header.stamp = ros::Time(r.end);
+  c.sensor = o.sensor;
+  c.passage_id = r.passage_id;
+  c.window_start = ros::Time(r.start);
+  c.window_end = ros::Time(r.end);
+  c.tolerance = o.tolerance;
+  for (const auto& m : r.matches) {
+    c.identified_frequencies.push_back(m.identified.frequency_hz);
+    // No NaN leaves the node: documented sentinels instead.
+    c.damping_ratios.push_back(std::isfinite(m.identified.damping_ratio) ? m.identified.damping_ratio
+                                                                         : -1.0);
+    c.model_indices.push_back(m.model_index);
+    c.model_frequencies.push_back(m.model_index >= 0 ? m.model_frequency_hz : 0.0);
+    c.relative_errors.push_back(m.model_index >= 0 ? m.relative_error : 0.0);
+  }
+  c.within_tolerance = r.within_tolerance;
+  c.discarded = r.discarded;
+  c.verdict = r.verdict;
+  return c;
+}
+
+vbi_monitor::SignalWindow signalWindowMessage(const vbi::FreeDecayWindowResult& r,
+                                              const vbi::FilteredWindow& w,
+                                              const vbi::FreeDecayMonitorOptions& o) {
+  vbi_monitor::SignalWindow m;
+  m.header.stamp = ros::Time(r.start);
+  m.sensor = o.sensor;
+  m.quantity = w.description;
+  m.passage_id = r.passage_id;
+  m.sample_rate = r.sample_rate_hz;
+  m.samples.assign(w.samples.data(), w.samples.data() + w.samples.size());
+  return m;
+}
+
+vbi_monitor::Spectrum spectrumMessage(const vbi::FreeDecayWindowResult& r,
+                                      const vbi::FreeDecayMonitorOptions& o) {
+  vbi_monitor::Spectrum m;
+  m.header.stamp = ros::Time(r.start);
+  m.sensor = o.sensor;
+  m.passage_id = r.passage_id;
+  m.window_start = ros::Time(r.start);
+  m.window_end = ros::Time(r.end);
+  m.frequencies = r.spectrum.frequency_hz;
+  m.amplitudes = r.spectrum.amplitude;
+  return m;
 }
 
 }  // namespace vbi_ros

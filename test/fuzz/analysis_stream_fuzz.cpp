@@ -1,53 +1,73 @@
-// libFuzzer target: the analysis of a stream of samples. The input is read as (stamp, value)
-// pairs of doubles (NaN, Inf, backwards stamps, gaps, huge values all included); the buffer,
-// the free-decay detector, window extraction, filters, FFT and damping estimate must never
-// crash, hang or produce a non-finite identified frequency.
+// libFuzzer target: the analysis of a stream of samples, through vbi::FreeDecayMonitor (what the
+// analysis node runs). The input is read as (stamp, value) pairs of doubles (NaN, Inf, backwards
+// stamps, gaps, huge values all included); the bytes after the last whole pair, if any, are
+// passage events interleaved with the samples, one byte each: bits 0-2 the event type (mod 6),
+// bits 3-7 where in the stream it comes (in 32ths), stamped with the last sample's time. Without
+// them the signal-only detector finds the windows. The buffer, the detector, window scheduling
+// and extraction, filters, FFT, damping estimate and verdict must never crash, hang or produce a
+// non-finite identified frequency.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <exception>
 #include <string>
+#include <vector>
 
-#include "vbi_monitor/core/signal/butterworth.h"
-#include "vbi_monitor/core/signal/free_decay_detector.h"
-#include "vbi_monitor/core/signal/modal_identification.h"
-#include "vbi_monitor/core/signal/sample_buffer.h"
+#include "vbi_monitor/core/monitoring/free_decay_monitor.h"
+
+namespace {
+
+vbi::FreeDecayMonitorOptions fuzzOptions() {
+  vbi::FreeDecayMonitorOptions o;
+  o.window = 1.0;  // short windows: a few hundred samples of input reach an analysis
+  o.decay_delay = 0.1;
+  o.buffer = 60.0;
+  o.max_window_samples = 1 << 16;  // the memory a fuzz run may use
+  return o;
+}
+
+void check(const std::vector<vbi::FreeDecayWindowResult>& results) {
+  for (const auto& r : results) {
+    if (r.discarded) continue;
+    if (!(r.sample_rate_hz > 0.0) || !std::isfinite(r.sample_rate_hz)) std::abort();
+    for (const auto& m : r.matches) {
+      if (!std::isfinite(m.identified.frequency_hz)) std::abort();
+    }
+  }
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  vbi::SampleBuffer buffer(60.0);
-  vbi::FreeDecayDetector detector;
+  vbi::FreeDecayMonitor monitor(fuzzOptions());
   const std::size_t n = std::min<std::size_t>(size / 16, 20000);
+  const std::uint8_t* events = data + 16 * (size / 16);
+  const std::size_t n_events = size % 16;
+  if (n_events > 0 && (events[0] & 0x80) == 0) {
+    monitor.setModel({2.0, 5.0, 11.0}, {"first", "second"}, {});  // fewer descriptions on purpose
+  }
+  std::vector<vbi::FreeDecayWindowResult> results;
+  std::uint32_t passage = 0;
+  double last_t = 0.0;
+  std::size_t next_event = 0;
+  auto eventsDueBy = [&](std::size_t i) {
+    while (next_event < n_events && (events[next_event] >> 3) * n / 32 <= i) {
+      const auto type = static_cast<vbi::PassageEventType>((events[next_event] & 7) % 6);
+      if (type == vbi::PassageEventType::kEntered) ++passage;
+      monitor.onPassageEvent(type, passage, last_t, "fuzz", results);
+      ++next_event;
+    }
+  };
   for (std::size_t i = 0; i < n; ++i) {
+    eventsDueBy(i);
     double t = 0.0, v = 0.0;
     std::memcpy(&t, data + 16 * i, 8);
     std::memcpy(&v, data + 16 * i + 8, 8);
-    if (buffer.push(t, v) == vbi::SampleBuffer::PushResult::kAccepted) detector.push(t, v);
+    if (monitor.push(t, v, results) == vbi::SampleBuffer::PushResult::kAccepted) last_t = t;
+    check(results);
+    results.clear();
   }
-  if (buffer.empty()) return 0;
-  const double interval = buffer.medianInterval();
-  if (!(interval > 1e-4) || !(interval < 1.0)) return 0;  // the node refuses such streams
-  const double fs = 1.0 / interval;
-  const double t1 = buffer.latest(), t0 = std::max(buffer.earliest(), t1 - 20.0);
-  if (!(t1 - t0 > 1.0)) return 0;
-  Eigen::VectorXd x;
-  std::string why;
-  if (!buffer.extract(t0, t1, fs, 0.05, x, why)) return 0;
-  try {
-    const double hp = 0.5, lp = std::min(20.0, 0.4 * fs);
-    if (!(lp > hp)) return 0;
-    const auto h = vbi::designButterworth(4, hp, fs, vbi::FilterType::kHighPass);
-    const auto l = vbi::designButterworth(4, lp, fs, vbi::FilterType::kLowPass);
-    const Eigen::VectorXd band = vbi::zeroPhaseFilter(l, vbi::zeroPhaseFilter(h, x));
-    if (!band.allFinite()) return 0;  // overflow of huge inputs: the node discards such windows
-    vbi::ModalIdentificationOptions o;
-    o.peaks.min_hz = hp;
-    o.peaks.max_hz = lp;
-    for (const auto& m : vbi::identifyModes(band, fs, o)) {
-      if (!std::isfinite(m.frequency_hz)) std::abort();
-    }
-  } catch (const std::invalid_argument&) {
-    // documented refusals (too few samples for the filter padding, bad cut-offs)
-  }
+  eventsDueBy(n);
+  check(results);
   return 0;
 }

@@ -3,12 +3,18 @@
 
 #include <ros/time.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "vbi_monitor/ModalComparison.h"
+#include "vbi_monitor/ModalFrequencies.h"
 #include "vbi_monitor/PassageEvent.h"
+#include "vbi_monitor/SignalWindow.h"
+#include "vbi_monitor/Spectrum.h"
 #include "vbi_monitor/TrainPassage.h"
 #include "vbi_monitor/VehicleDescription.h"
+#include "vbi_monitor/core/monitoring/free_decay_monitor.h"
 #include "vbi_monitor/core/monitoring/passage_manager.h"
 #include "vbi_monitor/core/io/scenario.h"
 
@@ -23,5 +29,22 @@ vbi::PassageRequest fromMessage(const vbi_monitor::TrainPassage& m, const ros::T
 
 uint8_t toMessage(vbi::PassageEventType t);
 const char* eventName(uint8_t event);
+/// The core event of a PassageEvent code; nothing for an unknown code.
+std::optional<vbi::PassageEventType> passageEventType(uint8_t event);
+
+/// Each model mode's shape at `sensor` (one per frequency), empty if the message has none for it.
+std::vector<double> sensorAmplitudes(const vbi_monitor::ModalFrequencies& m,
+                                     const std::string& sensor);
+
+/// The comparison of one window (analysed or discarded); stamped at the window's end.
+vbi_monitor::ModalComparison comparisonMessage(const vbi::FreeDecayWindowResult& r,
+                                               const vbi::FreeDecayMonitorOptions& o);
+/// One filtered signal of an analysed window; stamped at the window's start.
+vbi_monitor::SignalWindow signalWindowMessage(const vbi::FreeDecayWindowResult& r,
+                                              const vbi::FilteredWindow& w,
+                                              const vbi::FreeDecayMonitorOptions& o);
+/// The (cut) spectrum of an analysed window; stamped at the window's start.
+vbi_monitor::Spectrum spectrumMessage(const vbi::FreeDecayWindowResult& r,
+                                      const vbi::FreeDecayMonitorOptions& o);
 
 }  // namespace vbi_ros

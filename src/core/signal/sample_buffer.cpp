@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 namespace vbi {
@@ -46,16 +47,14 @@ double SampleBuffer::medianInterval() const {
   return d[d.size() / 2];
 }
 
-bool SampleBuffer::extract(double t0, double t1, double fs, double max_gap, Eigen::VectorXd& out,
-                           std::string& reason) {
+Eigen::VectorXd SampleBuffer::extract(double t0, double t1, double fs, double max_gap) {
   std::ostringstream why;
   const double period = 1.0 / fs;
   if (t_.empty() || t_.front() > t0 + 0.5 * period || t_.back() < t1 - 0.5 * period) {
     why << "window [" << t0 << ", " << t1 << "] s is not covered by the buffer";
     if (!t_.empty()) why << " [" << t_.front() << ", " << t_.back() << "] s";
-    reason = why.str();
     ++stats_.windows_refused;
-    return false;
+    throw std::invalid_argument(why.str());
   }
   auto first = std::lower_bound(t_.begin(), t_.end(), t0 - period);
   const size_t i0 = static_cast<size_t>(std::max<long>(0, (first - t_.begin())));
@@ -66,15 +65,14 @@ bool SampleBuffer::extract(double t0, double t1, double fs, double max_gap, Eige
       if (gap > max_gap) {
         why << "gap of " << gap << " s at t = " << t_[i - 1] << " s exceeds max_gap " << max_gap
             << " s";
-        reason = why.str();
         ++stats_.windows_refused;
-        return false;
+        throw std::invalid_argument(why.str());
       }
       ++bridged;
     }
   }
   const long n = static_cast<long>(std::floor((t1 - t0) * fs + 1e-9)) + 1;
-  out.resize(n);
+  Eigen::VectorXd out(n);
   size_t j = i0;
   for (long k = 0; k < n; ++k) {
     const double t = t0 + k * period;
@@ -87,7 +85,7 @@ bool SampleBuffer::extract(double t0, double t1, double fs, double max_gap, Eige
     }
   }
   stats_.gaps_bridged += bridged;
-  return true;
+  return out;
 }
 
 void SampleBuffer::clear() {

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "vbi_monitor/core/signal/free_decay_detector.h"
 #include "vbi_monitor/core/signal/sample_buffer.h"
@@ -39,16 +41,23 @@ TEST(SampleBuffer, ShortGapsAreBridgedLongOnesRefuseTheWindow) {
     b.push(i * 0.01, std::sin(0.01 * i));
   }
   Eigen::VectorXd w;
-  std::string why;
-  ASSERT_TRUE(b.extract(1.0, 9.0, 100.0, 0.05, w, why)) << why;
+  ASSERT_NO_THROW(w = b.extract(1.0, 9.0, 100.0, 0.05));
   EXPECT_EQ(w.size(), 801);
   EXPECT_EQ(b.stats().gaps_bridged, 1);
   // Linear interpolation over h = 40 ms of sin(t): error <= h^2/8 max|f''| = 2e-4.
   EXPECT_NEAR(w[401], std::sin(0.01 * 501), 2.1e-4);
-  EXPECT_FALSE(b.extract(1.0, 9.0, 100.0, 0.02, w, why));
-  EXPECT_NE(why.find("exceeds max_gap"), std::string::npos) << why;
-  EXPECT_FALSE(b.extract(5.0, 12.0, 100.0, 0.05, w, why));
-  EXPECT_NE(why.find("not covered"), std::string::npos);
+  auto refusal = [&](double t0, double t1, double max_gap) -> std::string {
+    try {
+      b.extract(t0, t1, 100.0, max_gap);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "(no refusal)";
+  };
+  const std::string gap = refusal(1.0, 9.0, 0.02);
+  EXPECT_NE(gap.find("exceeds max_gap"), std::string::npos) << gap;
+  const std::string cover = refusal(5.0, 12.0, 0.05);
+  EXPECT_NE(cover.find("not covered"), std::string::npos) << cover;
   EXPECT_EQ(b.stats().windows_refused, 2);
 }
 

@@ -32,9 +32,8 @@ class SampleBuffer {
 
   /// Samples of [t0, t1] resampled at fs (linear interpolation). Gaps longer than 1.5 nominal
   /// periods and up to max_gap are bridged (counted); a longer gap or a window not covered by
-  /// the buffer refuses the window with `reason`.
-  bool extract(double t0, double t1, double fs, double max_gap, Eigen::VectorXd& out,
-               std::string& reason);
+  /// the buffer refuses the window: std::invalid_argument with the reason (counted).
+  Eigen::VectorXd extract(double t0, double t1, double fs, double max_gap);
 
   bool empty() const { return t_.empty(); }
   double earliest() const { return t_.front(); }

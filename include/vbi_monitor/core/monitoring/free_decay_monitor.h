@@ -1,0 +1,125 @@
+// The free-decay analysis of one sensor stream: windows scheduled after each passage (or found
+// from the signal alone), discarded when a train enters or a passage is interrupted, and each
+// analysed window filtered, transformed and its dominant mode compared with the model.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <deque>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "vbi_monitor/core/monitoring/passage_manager.h"
+#include "vbi_monitor/core/signal/free_decay_detector.h"
+#include "vbi_monitor/core/signal/modal_identification.h"
+#include "vbi_monitor/core/signal/sample_buffer.h"
+#include "vbi_monitor/core/signal/spectrum.h"
+
+namespace vbi {
+
+/// The analysis settings (validated by FreeDecayMonitor's constructor).
+struct FreeDecayMonitorOptions {
+  std::string sensor = "midspan";     ///< for texts only
+  std::string quantity = "velocity";  ///< velocity | acceleration, for texts only
+  double window = 10.0;               ///< s, free-decay window length (the paper: 10 s), [0.5, 3600]
+  double decay_delay = 0.5;           ///< s after the last axle has left, >= 0
+  double highpass_hz = 0.5;           ///< > 0
+  double lowpass_hz = 20.0;           ///< > highpass_hz
+  int filter_order = 4;               ///< Butterworth order, [1, 16]
+  double tolerance = 0.01;            ///< relative, for the verdict, (0, 1]
+  int max_peaks = 3;                  ///< [1, 50]
+  double min_frequency = 0.3;         ///< Hz, peak search band, >= 0
+  double max_frequency = 0.0;         ///< Hz, 0: the low-pass cut-off
+  double max_gap = 0.05;              ///< s, longer gaps refuse a window, > 0
+  double buffer = 120.0;              ///< s of history kept, (window + decay_delay, 1e6]
+  bool detect_free_decay = true;      ///< without passage events, find windows from the signal
+  double detector_trigger = 1e-6;     ///< RMS (signal units) that counts as vibration, > 0
+  double max_abs_value = 1000.0;      ///< m/s or m/s^2: larger samples are a sensor fault, > 0
+  /// Windows that would need more resampled points are discarded: a stream with a tiny median
+  /// interval must not make one window take gigabytes. [16, 2^31].
+  long max_window_samples = 1L << 23;
+};
+
+/// A filtered window and what was done to it.
+struct FilteredWindow {
+  std::string description;  ///< quantity and filter, e.g. "velocity, high-pass 0.5 Hz (...)"
+  Eigen::VectorXd samples;  ///< at the result's sample rate, from its start
+};
+
+/// The outcome of one free-decay window: discarded (with the reason) or analysed.
+struct FreeDecayWindowResult {
+  std::uint32_t passage_id = 0;  ///< 0 if the window was found from the signal alone
+  double start = 0.0, end = 0.0;  ///< s (stream time)
+  bool discarded = false;
+  std::string discard_reason;
+  // Analysed windows only:
+  double sample_rate_hz = 0.0;
+  FilteredWindow highpass, lowpass, bandpass;
+  /// Amplitude spectrum of the band-passed window, up to 1.5 x the peak band's upper limit.
+  AmplitudeSpectrum spectrum;
+  std::vector<ModeMatch> matches;  ///< dominant first
+  bool within_tolerance = false;   ///< verdict on the dominant mode
+  /// PASS / FAIL / no peak / no model text, or "DISCARDED: " + discard_reason.
+  std::string verdict;
+};
+
+struct FreeDecayMonitorStats {
+  SampleStats samples;
+  long windows_analysed = 0;
+  long windows_discarded = 0;
+  int windows_pending = 0;
+  long verdicts_failed = 0;  ///< analysed windows not within tolerance
+  long passages_interrupted = 0;
+  long free_decays_detected = 0;  ///< windows opened by the signal-only detector
+  double last_free_decay_start = 0.0;  ///< s, where the detector last found one
+  int model_frequencies = 0;
+  std::string last_verdict, last_discard_reason;
+};
+
+class FreeDecayMonitor {
+ public:
+  /// Throws std::invalid_argument naming the option, its value and the accepted range.
+  explicit FreeDecayMonitor(const FreeDecayMonitorOptions& o = {});
+
+  /// One sample (t in s). Rejected samples (see SampleBuffer) change nothing else. Windows whose
+  /// end has been reached are analysed or discarded and appended to `results`, oldest first.
+  SampleBuffer::PushResult push(double t, double value, std::vector<FreeDecayWindowResult>& results);
+
+  /// A passage event at t (s). LEFT opens a window decay_delay after t; ENTERED discards every
+  /// pending window that has not ended by t; INTERRUPTED discards that passage's windows, or
+  /// gives it a discard result of its own if it has none and had no result yet. Any event turns
+  /// the signal-only detector off for good.
+  void onPassageEvent(PassageEventType type, std::uint32_t passage_id, double t,
+                      const std::string& detail, std::vector<FreeDecayWindowResult>& results);
+
+  /// The model to compare with: eigenfrequencies (Hz), their descriptions, and optionally each
+  /// mode's shape at this sensor (empty if unknown; see matchModes).
+  void setModel(std::vector<double> frequencies_hz, std::vector<std::string> descriptions,
+                std::vector<double> sensor_amplitudes);
+
+  FreeDecayMonitorStats stats() const;
+  const FreeDecayMonitorOptions& options() const { return o_; }
+
+ private:
+  struct Window {
+    std::uint32_t passage_id;
+    double start, end;  // s
+  };
+  FreeDecayWindowResult discard(const Window& w, const std::string& reason);
+  FreeDecayWindowResult analyse(const Window& w);
+  void resolved(std::uint32_t passage_id);
+
+  FreeDecayMonitorOptions o_;
+  SampleBuffer buffer_;
+  FreeDecayDetector detector_;
+  std::deque<Window> pending_;
+  std::vector<double> model_frequencies_;
+  std::vector<std::string> model_descriptions_;
+  std::vector<double> model_amplitudes_;
+  bool events_seen_ = false;
+  std::set<std::uint32_t> resolved_;  ///< recent passages with a result (analysed or discarded)
+  FreeDecayMonitorStats stats_;
+};
+
+}  // namespace vbi

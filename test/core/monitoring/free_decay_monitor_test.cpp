@@ -1,0 +1,229 @@
+#include "vbi_monitor/core/monitoring/free_decay_monitor.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace vbi {
+namespace {
+
+constexpr double kFs = 200.0;     // Hz, sample rate of the synthetic streams
+constexpr double kF = 3.0;        // Hz, natural frequency of the synthetic mode
+constexpr double kZeta = 0.02;    // its damping ratio
+constexpr double kLeft = 1.0;     // s, when the synthetic train leaves
+
+/// Zero until `left`, then the free decay of a mode of kF, kZeta with unit initial velocity.
+double freeDecay(double t, double left = kLeft) {
+  if (t < left) return 0.0;
+  const double wn = 2 * M_PI * kF, wd = wn * std::sqrt(1 - kZeta * kZeta);
+  return 1e-3 * std::exp(-kZeta * wn * (t - left)) * std::sin(wd * (t - left));
+}
+
+using Results = std::vector<FreeDecayWindowResult>;
+
+/// Pushes samples k / kFs for k in [k0, k1), collecting results; `skip` drops some.
+template <class Skip>
+void pushSamples(FreeDecayMonitor& m, int k0, int k1, Results& out, Skip skip) {
+  for (int k = k0; k < k1; ++k) {
+    const double t = k / kFs;
+    if (skip(t)) continue;
+    ASSERT_EQ(m.push(t, freeDecay(t), out), SampleBuffer::PushResult::kAccepted) << t;
+  }
+}
+void pushSamples(FreeDecayMonitor& m, int k0, int k1, Results& out) {
+  pushSamples(m, k0, k1, out, [](double) { return false; });
+}
+
+/// Samples to 0.99 s, LEFT of passage 1 at 1 s, then samples up to (excluding) t1.
+Results passageThenDecay(FreeDecayMonitor& m, double t1) {
+  Results r;
+  pushSamples(m, 0, static_cast<int>(kLeft * kFs), r);
+  m.onPassageEvent(PassageEventType::kLeft, 1, kLeft, "", r);
+  pushSamples(m, static_cast<int>(kLeft * kFs), static_cast<int>(t1 * kFs), r);
+  return r;
+}
+
+TEST(FreeDecayMonitor, DampedSinusoidAfterLeftPassesAgainstItsFrequency) {
+  FreeDecayMonitor m;  // 10 s windows 0.5 s after LEFT, 1 % tolerance
+  m.setModel({1.2, kF, 7.5}, {"a", "b", "c"}, {});
+  const Results r = passageThenDecay(m, 12.0);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_FALSE(r[0].discarded) << r[0].discard_reason;
+  EXPECT_EQ(r[0].passage_id, 1u);
+  EXPECT_DOUBLE_EQ(r[0].start, 1.5);
+  EXPECT_DOUBLE_EQ(r[0].end, 11.5);
+  EXPECT_NEAR(r[0].sample_rate_hz, kFs, 1e-6);
+  ASSERT_FALSE(r[0].matches.empty());
+  const auto& first = r[0].matches[0];
+  // The damped frequency f sqrt(1 - zeta^2) = 2.9994 Hz, to a fraction of the 0.025 Hz bin.
+  EXPECT_NEAR(first.identified.frequency_hz, kF * std::sqrt(1 - kZeta * kZeta), 0.005);
+  EXPECT_NEAR(first.identified.damping_ratio, kZeta, 0.002);
+  EXPECT_EQ(first.model_index, 1);
+  EXPECT_TRUE(r[0].within_tolerance);
+  EXPECT_EQ(r[0].verdict.rfind("PASS: identified ", 0), 0u) << r[0].verdict;
+  EXPECT_NE(r[0].verdict.find(" Hz vs model mode 2 3 Hz (b), error "), std::string::npos)
+      << r[0].verdict;
+  // 2001 samples of [1.5, 11.5] s, filtered; the spectrum ends at 1.5 x the 20 Hz low-pass.
+  EXPECT_EQ(r[0].highpass.samples.size(), 2001);
+  EXPECT_EQ(r[0].lowpass.samples.size(), 2001);
+  EXPECT_EQ(r[0].bandpass.samples.size(), 2001);
+  ASSERT_FALSE(r[0].spectrum.frequency_hz.empty());
+  EXPECT_LE(r[0].spectrum.frequency_hz.back(), 30.0);
+  EXPECT_GT(r[0].spectrum.frequency_hz.back() + r[0].spectrum.bin_hz, 30.0);
+  EXPECT_EQ(m.stats().windows_analysed, 1);
+  EXPECT_EQ(m.stats().verdicts_failed, 0);
+  EXPECT_EQ(m.stats().last_verdict, r[0].verdict);
+}
+
+TEST(FreeDecayMonitor, DampedSinusoidFailsAgainstAShiftedModel) {
+  FreeDecayMonitor m;
+  m.setModel({1.2, 1.05 * kF, 7.5}, {}, {});  // 5 % off, tolerance 1 %
+  const Results r = passageThenDecay(m, 12.0);
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_FALSE(r[0].discarded) << r[0].discard_reason;
+  EXPECT_FALSE(r[0].within_tolerance);
+  EXPECT_EQ(r[0].verdict.rfind("FAIL: identified ", 0), 0u) << r[0].verdict;
+  EXPECT_NE(r[0].verdict.find("vs model mode 2 3.15 Hz, error -4.7"), std::string::npos)
+      << r[0].verdict;
+  EXPECT_EQ(m.stats().verdicts_failed, 1);
+}
+
+TEST(FreeDecayMonitor, WithoutModelFrequenciesTheVerdictSaysSo) {
+  FreeDecayMonitor m;
+  const Results r = passageThenDecay(m, 12.0);
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_FALSE(r[0].discarded) << r[0].discard_reason;
+  EXPECT_FALSE(r[0].within_tolerance);
+  EXPECT_EQ(r[0].verdict.rfind("identified 2.99", 0), 0u) << r[0].verdict;
+  const std::string tail = " Hz; no model frequencies received (modal_frequencies)";
+  ASSERT_GT(r[0].verdict.size(), tail.size());
+  EXPECT_EQ(r[0].verdict.substr(r[0].verdict.size() - tail.size()), tail) << r[0].verdict;
+  EXPECT_EQ(m.stats().verdicts_failed, 1);
+}
+
+TEST(FreeDecayMonitor, DiscardsWindowWhenTrainEnters) {
+  FreeDecayMonitor m;
+  m.setModel({kF}, {}, {});
+  Results r = passageThenDecay(m, 5.0);
+  EXPECT_TRUE(r.empty());
+  EXPECT_EQ(m.stats().windows_pending, 1);
+  m.onPassageEvent(PassageEventType::kEntered, 2, 5.0, "", r);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_TRUE(r[0].discarded);
+  EXPECT_EQ(r[0].passage_id, 1u);
+  EXPECT_EQ(r[0].discard_reason, "passage 2 entered at 5.000000 s, inside the window");
+  EXPECT_EQ(r[0].verdict, "DISCARDED: " + r[0].discard_reason);
+  EXPECT_FALSE(r[0].within_tolerance);
+  r.clear();
+  pushSamples(m, 1000, 2400, r);  // past the window's end: nothing left to analyse
+  EXPECT_TRUE(r.empty());
+  const auto s = m.stats();
+  EXPECT_EQ(s.windows_pending, 0);
+  EXPECT_EQ(s.windows_discarded, 1);
+  EXPECT_EQ(s.windows_analysed, 0);
+  EXPECT_EQ(s.last_discard_reason, "passage 2 entered at 5.000000 s, inside the window");
+}
+
+TEST(FreeDecayMonitor, InterruptedPassageIsDiscardedAlone) {
+  FreeDecayMonitor m;
+  m.setModel({kF}, {}, {});
+  Results r;
+  pushSamples(m, 0, 200, r);
+  m.onPassageEvent(PassageEventType::kLeft, 1, 1.0, "", r);
+  m.onPassageEvent(PassageEventType::kLeft, 2, 1.0, "", r);
+  pushSamples(m, 200, 600, r);
+  m.onPassageEvent(PassageEventType::kInterrupted, 1, 3.0, "simulator restarted", r);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_TRUE(r[0].discarded);
+  EXPECT_EQ(r[0].passage_id, 1u);
+  EXPECT_EQ(r[0].discard_reason, "passage interrupted: simulator restarted");
+  EXPECT_DOUBLE_EQ(r[0].start, 1.5);
+  // Interrupted again (e.g. a second restart): it has its result already.
+  m.onPassageEvent(PassageEventType::kInterrupted, 1, 3.5, "simulator restarted", r);
+  EXPECT_EQ(r.size(), 1u);
+  // A passage interrupted before its window began still gets one result, at the event.
+  m.onPassageEvent(PassageEventType::kInterrupted, 7, 4.0, "scheduler restarted", r);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_TRUE(r[1].discarded);
+  EXPECT_EQ(r[1].passage_id, 7u);
+  EXPECT_EQ(r[1].discard_reason, "passage interrupted before its free-decay window: scheduler restarted");
+  EXPECT_DOUBLE_EQ(r[1].start, 4.0);
+  EXPECT_DOUBLE_EQ(r[1].end, 4.0);
+  r.clear();
+  pushSamples(m, 600, 2400, r);
+  ASSERT_EQ(r.size(), 1u);  // passage 2's window is analysed as usual
+  EXPECT_EQ(r[0].passage_id, 2u);
+  EXPECT_FALSE(r[0].discarded) << r[0].discard_reason;
+  EXPECT_TRUE(r[0].within_tolerance) << r[0].verdict;
+  EXPECT_EQ(m.stats().passages_interrupted, 3);
+  EXPECT_EQ(m.stats().windows_discarded, 2);
+}
+
+TEST(FreeDecayMonitor, SignalOnlyPathOpensWindowAfterForcedVibrationStops) {
+  FreeDecayMonitor m;
+  m.setModel({kF}, {}, {});
+  Results r;
+  const double w = 2 * M_PI * kF;
+  long found_at = -1;
+  for (int k = 0; k < 4000; ++k) {  // quiet to 2 s, forced 2..6 s, free decay after
+    const double t = k / kFs;
+    double v = 1e-9 * std::sin(7.0 * t);
+    if (t >= 2.0 && t < 6.0) v = 0.01 * std::sin(w * t);
+    if (t >= 6.0) v = 0.01 * std::exp(-kZeta * w * (t - 6.0)) * std::sin(w * t);
+    m.push(t, v, r);
+    if (found_at < 0 && m.stats().free_decays_detected == 1) found_at = k;
+  }
+  ASSERT_GE(found_at, 0);
+  // The envelope halves ln 2 / (zeta w) = 1.84 s into the decay; seen within two 0.5 s blocks.
+  const double start = m.stats().last_free_decay_start;
+  EXPECT_GE(start, 6.0 + 1.84);
+  EXPECT_LE(start, 6.0 + 1.84 + 1.0);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].passage_id, 0u);
+  EXPECT_DOUBLE_EQ(r[0].start, start + 0.5);
+  EXPECT_DOUBLE_EQ(r[0].end, start + 10.5);
+  ASSERT_FALSE(r[0].discarded) << r[0].discard_reason;
+  ASSERT_FALSE(r[0].matches.empty());
+  EXPECT_NEAR(r[0].matches[0].identified.frequency_hz, kF, 0.005);
+  EXPECT_TRUE(r[0].within_tolerance) << r[0].verdict;
+}
+
+TEST(FreeDecayMonitor, GapLongerThanMaxGapDiscardsTheWindow) {
+  FreeDecayMonitor m;  // max_gap 0.05 s
+  m.setModel({kF}, {}, {});
+  Results r;
+  pushSamples(m, 0, 200, r);
+  m.onPassageEvent(PassageEventType::kLeft, 1, 1.0, "", r);
+  pushSamples(m, 200, 2400, r, [](double t) { return t > 5.0 && t < 5.2; });  // 0.2 s hole
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_TRUE(r[0].discarded);
+  EXPECT_NE(r[0].discard_reason.find("gap of 0.2"), std::string::npos) << r[0].discard_reason;
+  EXPECT_NE(r[0].discard_reason.find("exceeds max_gap 0.05 s"), std::string::npos)
+      << r[0].discard_reason;
+  EXPECT_EQ(m.stats().samples.windows_refused, 1);
+}
+
+TEST(FreeDecayMonitor, RefusesOptionsOutOfRangeNamingThem) {
+  FreeDecayMonitorOptions o;
+  o.window = 0.1;
+  try {
+    FreeDecayMonitor m(o);
+    FAIL() << "window 0.1 s accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("window = 0.1"), std::string::npos) << what;
+    EXPECT_NE(what.find("[0.5, 3600]"), std::string::npos) << what;
+  }
+  o = {};
+  o.lowpass_hz = 0.2;  // below the high-pass cut-off
+  EXPECT_THROW(FreeDecayMonitor{o}, std::invalid_argument);
+  o = {};
+  o.quantity = "displacement";
+  EXPECT_THROW(FreeDecayMonitor{o}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vbi
