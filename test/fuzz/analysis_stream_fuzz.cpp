@@ -1,15 +1,18 @@
 // libFuzzer target: the analysis of a stream of samples, through vbi::FreeDecayMonitor (what the
 // analysis node runs). The input is read as (stamp, value) pairs of doubles (NaN, Inf, backwards
-// stamps, gaps, huge values all included); the bytes after the last whole pair, if any, are
+// stamps, gaps, huge values all included). The bytes after the last whole pair, if any, are
 // passage events interleaved with the samples, one byte each: bits 0-2 the event type (mod 6),
-// bits 3-7 where in the stream it comes (in 32ths), stamped with the last sample's time. Without
-// them the signal-only detector finds the windows. The buffer, the detector, window scheduling
-// and extraction, filters, FFT, damping estimate and verdict must never crash, hang or produce a
-// non-finite identified frequency.
+// bits 3-7 where in the stream it comes (in 32ths), stamped with the last accepted sample's time;
+// until the first of them the signal-only detector looks for windows. Without such bytes (the
+// seed corpus and the regression inputs) one LEFT comes before the first finite sample and the
+// window spans the stream (up to 20 s), so every input of plain pairs reaches filters and FFT.
+// The buffer, the detector, window scheduling and extraction, filters, FFT, damping estimate and
+// verdict must never crash, hang or produce a non-finite identified frequency.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,13 +20,21 @@
 
 namespace {
 
-vbi::FreeDecayMonitorOptions fuzzOptions() {
+/// Windows of `window` s; samples of any size are analysed (the overflow paths are fuzzed too).
+vbi::FreeDecayMonitorOptions fuzzOptions(double window) {
   vbi::FreeDecayMonitorOptions o;
-  o.window = 1.0;  // short windows: a few hundred samples of input reach an analysis
+  o.window = window;
   o.decay_delay = 0.1;
   o.buffer = 60.0;
+  o.max_abs_value = std::numeric_limits<double>::max();
   o.max_window_samples = 1 << 16;  // the memory a fuzz run may use
   return o;
+}
+
+double stampAt(const std::uint8_t* data, std::size_t i) {
+  double t = 0.0;
+  std::memcpy(&t, data + 16 * i, 8);
+  return t;
 }
 
 void check(const std::vector<vbi::FreeDecayWindowResult>& results) {
@@ -39,11 +50,22 @@ void check(const std::vector<vbi::FreeDecayWindowResult>& results) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  vbi::FreeDecayMonitor monitor(fuzzOptions());
   const std::size_t n = std::min<std::size_t>(size / 16, 20000);
   const std::uint8_t* events = data + 16 * (size / 16);
   const std::size_t n_events = size % 16;
-  if (n_events > 0 && (events[0] & 0x80) == 0) {
+  // Window: from the first finite sample's stamp to the last one's, in [0.5, 20] s.
+  double first = NAN, last = NAN;
+  for (std::size_t i = 0; i < n; ++i) {
+    double v = 0.0;
+    std::memcpy(&v, data + 16 * i + 8, 8);
+    if (!std::isfinite(stampAt(data, i)) || !std::isfinite(v)) continue;
+    if (std::isnan(first)) first = stampAt(data, i);
+    last = stampAt(data, i);
+  }
+  const double span = last - first - 0.1 - 1e-6;
+  const double window = std::isfinite(span) ? std::min(20.0, std::max(0.5, span)) : 1.0;
+  vbi::FreeDecayMonitor monitor(fuzzOptions(window));
+  if (n_events == 0 || (events[0] & 0x80) == 0) {
     monitor.setModel({2.0, 5.0, 11.0}, {"first", "second"}, {});  // fewer descriptions on purpose
   }
   std::vector<vbi::FreeDecayWindowResult> results;
@@ -58,6 +80,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       ++next_event;
     }
   };
+  if (n_events == 0 && std::isfinite(first)) {
+    monitor.onPassageEvent(vbi::PassageEventType::kLeft, 1, first, "", results);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     eventsDueBy(i);
     double t = 0.0, v = 0.0;
