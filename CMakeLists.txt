@@ -67,6 +67,7 @@ add_library(vbi_monitor_core
   src/core/fem/structural_model.cpp
   src/core/vbi/vehicle_model.cpp
   src/core/vbi/vehicle_library.cpp
+  src/core/vbi/vehicle_spec.cpp
   src/core/fem/time_integrator.cpp
   src/core/fem/sparse_cholesky.cpp
   src/core/vbi/vehicle_condensation.cpp
@@ -77,6 +78,8 @@ add_library(vbi_monitor_core
   src/core/vbi/sensor.cpp
   src/core/io/scenario.cpp
   src/core/io/scenario_loader.cpp
+  src/core/io/vehicle_spec_reader.cpp
+  src/core/io/config_error.cpp
   src/core/monitoring/scenario_runner.cpp
   src/core/io/csv_writer.cpp
   src/core/io/yaml_reader.cpp
@@ -92,10 +95,14 @@ add_library(vbi_monitor_core
   src/core/monitoring/sequence_gap_counter.cpp
 )
 target_include_directories(vbi_monitor_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(vbi_monitor_core PUBLIC Eigen3::Eigen Spectra::Spectra yaml-cpp
-  ${CHOLMOD_LIBRARY})
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# Only Eigen appears in the core's public headers. Spectra and CHOLMOD are used inside .cpp files
+# (sparse_cholesky.h hides CHOLMOD behind a pimpl), and yaml-cpp only by core/io's readers, whose
+# headers (yaml_reader.h, vehicle_spec_reader.h) sit next to them in src/core/io and are not
+# installed: ConfigError and Range, which callers need, are in the yaml-free config_error.h.
+target_include_directories(vbi_monitor_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(vbi_monitor_core PUBLIC Eigen3::Eigen)
+target_link_libraries(vbi_monitor_core PRIVATE Spectra::Spectra yaml-cpp ${CHOLMOD_LIBRARY})
 target_compile_options(vbi_monitor_core PRIVATE -Wall -Wextra)
 set_target_properties(vbi_monitor_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

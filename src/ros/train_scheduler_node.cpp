@@ -1,7 +1,7 @@
 #include "vbi_monitor/ros/train_scheduler_node.h"
 
 #include "vbi_monitor/TrainPassage.h"
-#include "vbi_monitor/core/io/yaml_reader.h"
+#include "vbi_monitor/core/io/config_error.h"
 #include "vbi_monitor/ros/checkpoint_param.h"
 #include "vbi_monitor/ros/message_conversion.h"
 #include "vbi_monitor/ros/parameters.h"

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "vbi_monitor/core/io/train_library.h"
-#include "vbi_monitor/core/io/yaml_reader.h"
+#include "vbi_monitor/core/io/config_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const vbi::TrainLibrary library =

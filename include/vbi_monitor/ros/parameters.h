@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "vbi_monitor/core/io/yaml_reader.h"
+#include "vbi_monitor/core/io/config_error.h"
 
 namespace vbi_ros {
 

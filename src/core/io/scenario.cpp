@@ -3,39 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
-#include "vbi_monitor/core/io/yaml_reader.h"
+#include "vbi_monitor/core/io/config_error.h"
 
 namespace vbi {
 
-const char* vehicleTypeName(VehicleType t) {
+const char* integratorTypeName(IntegratorType t) {
   switch (t) {
-    case VehicleType::kMovingForce: return "moving_force";
-    case VehicleType::kMovingMass: return "moving_mass";
-    case VehicleType::kSprungMass: return "sprung_mass";
-    case VehicleType::kRigidBar: return "rigid_bar";
-    case VehicleType::kSuspendedCar: return "suspended_car";
-    case VehicleType::kRailwayCar: return "railway_car";
+    case IntegratorType::kNewmark: return "newmark";
+    case IntegratorType::kHhtAlpha: return "hht_alpha";
   }
   return "unknown";
-}
-
-VehicleModel buildVehicle(const VehicleSpec& s) {
-  switch (s.type) {
-    case VehicleType::kMovingForce: return makeMovingForce(s.load);
-    case VehicleType::kMovingMass: return makeMovingMass(s.mass);
-    case VehicleType::kSprungMass:
-      return makeSprungMass(s.body_mass, s.wheel_mass, s.suspension_stiffness,
-                            s.suspension_damping);
-    case VehicleType::kRigidBar:
-      return makeSuspendedRigidBar(s.body_mass, s.body_pitch_inertia, s.wheel_mass,
-                                   s.axle_spacing, s.suspension_stiffness, s.suspension_damping);
-    case VehicleType::kSuspendedCar:
-      return makeSuspendedCar(s.body_mass, s.body_pitch_inertia, s.wheel_mass, s.axle_offsets,
-                              s.suspension_stiffness, s.suspension_damping);
-    case VehicleType::kRailwayCar: return makeRailwayCar(s.car);
-  }
-  throw std::invalid_argument("unknown vehicle type");
 }
 
 std::vector<double> TrainSpec::vehicleOffsets() const {
@@ -58,8 +37,11 @@ double TrainSpec::length() const {
 }
 
 TimeIntegrator Scenario::makeIntegrator() const {
-  if (integrator == "newmark") return TimeIntegrator::newmark(dt, newmark_beta, newmark_gamma);
-  return TimeIntegrator::hhtAlpha(dt, hht_alpha);
+  switch (integrator) {
+    case IntegratorType::kNewmark: return TimeIntegrator::newmark(dt, newmark_beta, newmark_gamma);
+    case IntegratorType::kHhtAlpha: return TimeIntegrator::hhtAlpha(dt, hht_alpha);
+  }
+  throw std::invalid_argument("unknown integrator type");
 }
 
 std::shared_ptr<StructuralModel> Scenario::buildModel() const {

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "vbi_monitor/core/io/scenario_loader.h"
-#include "vbi_monitor/core/io/yaml_reader.h"
+#include "vehicle_spec_reader.h"
+#include "yaml_reader.h"
 
 namespace vbi {
 

@@ -1,4 +1,4 @@
-#include "vbi_monitor/core/io/yaml_reader.h"
+#include "yaml_reader.h"
 
 #include <cmath>
 #include <fstream>
@@ -14,30 +14,6 @@ std::string fmt(double v) {
   return os.str();
 }
 }  // namespace
-
-std::string Range::describe() const {
-  std::ostringstream os;
-  const bool lo = std::isfinite(min), hi = std::isfinite(max);
-  if (lo && hi) {
-    os << (min_inclusive ? "[" : "(") << fmt(min) << ", " << fmt(max)
-       << (max_inclusive ? "]" : ")");
-  } else if (lo) {
-    os << (min_inclusive ? ">= " : "> ") << fmt(min);
-  } else if (hi) {
-    os << (max_inclusive ? "<= " : "< ") << fmt(max);
-  } else {
-    os << "any finite number";
-  }
-  return os.str();
-}
-
-bool Range::contains(double v) const {
-  if (std::isnan(v)) return false;
-  if (std::isinf(v) && !allow_infinite) return false;
-  if (min_inclusive ? v < min : v <= min) return false;
-  if (max_inclusive ? v > max : v >= max) return false;
-  return true;
-}
 
 YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)
     : node_(node), file_(std::move(file)), path_(std::move(path)) {

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "vbi_monitor/core/io/yaml_reader.h"
+#include "vbi_monitor/core/io/config_error.h"
 
 namespace vbi {
 
@@ -27,7 +27,8 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
                                        t.speed));
       } catch (const std::invalid_argument& e) {
         throw ConfigError(scenario_.source + ": train.vehicles[" + std::to_string(i) +
-                          "] with integrator '" + scenario_.integrator + "': " + e.what());
+                          "] with integrator '" + integratorTypeName(scenario_.integrator) +
+                          "': " + e.what());
       }
     }
     if (t.static_start) sim_->placeInStaticEquilibrium(ids);

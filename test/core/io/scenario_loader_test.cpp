@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "vbi_monitor/core/io/scenario_loader.h"
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
@@ -126,6 +127,70 @@ TEST(ScenarioLoader, UndampedNewmarkWithAWheelCarryingMassIsRejected) {
         << msg;
     EXPECT_NE(msg.find("use HHT-alpha"), std::string::npos) << msg;
   }
+}
+
+TEST(ScenarioLoader, IntegratorWordRoundTripsThroughItsEnum) {
+  EXPECT_EQ(parseScenario(kValid, "ok.yaml").integrator, IntegratorType::kHhtAlpha);  // default
+  for (const auto& [word, type] : {std::pair<std::string, IntegratorType>{
+                                       "newmark", IntegratorType::kNewmark},
+                                   {"hht_alpha", IntegratorType::kHhtAlpha}}) {
+    const Scenario s = parseScenario(replaced("time: {dt: 0.001, duration: auto}",
+                                              "time: {dt: 0.001, duration: auto}
+"
+                                              "integrator: {type: " + word + "}"),
+                                     "ok.yaml");
+    EXPECT_EQ(s.integrator, type) << word;
+    EXPECT_EQ(integratorTypeName(s.integrator), word);
+  }
+}
+
+TEST(ScenarioLoader, UnknownIntegratorWordIsRefusedWithItsChoices) {
+  expectError(replaced("time: {dt: 0.001, duration: auto}",
+                       "time: {dt: 0.001, duration: auto}
+integrator: {type: euler}"),
+              {"integrator.type", "'euler'", "one of newmark, hht_alpha"});
+  expectError(replaced("time: {dt: 0.001, duration: auto}",
+                       "time: {dt: 0.001, duration: auto}
+integrator: {type: newmark, alpha: 0}"),
+              {"integrator.alpha", "unknown key", "beta, gamma"});
+}
+
+// One refused value per section of the file: the message names the key path of that section.
+TEST(ScenarioLoader, EachSectionsErrorNamesItsKey) {
+  expectError(replaced("name: t", "name: t\nsolver: lu"),
+              {"solver", "'lu'", "factor_once, refactor_every_step"});
+  expectError(replaced("name: t", "name: t\neigen_analysis: {modes: 0}"),
+              {"eigen_analysis.modes", "[1, 500]"});
+  expectError(replaced("time: {dt: 0.001, duration: auto}",
+                       "time: {dt: 0.001, duration: auto, free_decay: -1}"),
+              {"time.free_decay", ">= 0"});
+  expectError(replaced("  supports:\n", "  springs:\n    - {line: beam, x: 5, stiffness: 0}\n"
+                                        "  supports:\n"),
+              {"structure.springs[0].stiffness", "> 0"});
+  expectError(replaced("  supports:\n", "  springs:\n    - {line: beam, x: 5, stiffness: 1e6, "
+                                        "to_line: beam, to_offset: 30}\n  supports:\n"),
+              {"structure.springs[0].to_offset", "off line 'beam'"});
+  expectError(replaced("  supports:\n", "  point_masses:\n    - {line: beam, x: 5, mass: -1}\n"
+                                        "  supports:\n"),
+              {"structure.point_masses[0].mass", "> 0"});
+  expectError(replaced("  supports:\n", "  rayleigh_damping: {zeta: 0.02, f1: 3, f2: 3}\n"
+                                        "  supports:\n"),
+              {"structure.rayleigh_damping.f2", "must differ from f1"});
+  expectError(replaced("track: {rail_line: beam}", "track: {rail_line: beam, bridge_end: 0}"),
+              {"track.bridge_end", "must exceed bridge_start"});
+  expectError(replaced("track: {rail_line: beam}",
+                       "track: {rail_line: beam, irregularity: {type: rough}}"),
+              {"track.irregularity.type", "'rough'", "german_high"});
+  expectError(replaced("track: {rail_line: beam}",
+                       "track: {rail_line: beam, irregularity: {type: fra, fra_class: 7}}"),
+              {"track.irregularity.fra_class", "[1, 6]"});
+  expectError(replaced("speed: 27.78", "speed: 300"), {"train.speed", "(0, 200]"});
+  expectError(replaced("speed: 27.78", "speed: 27.78\n  static_start: maybe"),
+              {"train.static_start", "'maybe'", "true, false"});
+  expectError(replaced("{name: midspan, line: beam, x: 12.5}",
+                       "{name: midspan, line: beam, x: 12.5}\n"
+                       "  - {name: midspan, line: beam, x: 6}"),
+              {"sensors[1].name", "used twice"});
 }
 
 TEST(ScenarioLoader, MissingVehiclesFileIsNamedWithItsKey) {

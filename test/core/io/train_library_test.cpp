@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "vbi_monitor/core/io/train_library.h"
-#include "vbi_monitor/core/io/yaml_reader.h"
+#include "vbi_monitor/core/io/config_error.h"
 
 namespace vbi {
 namespace {

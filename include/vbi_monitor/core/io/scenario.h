@@ -11,7 +11,7 @@
 #include "vbi_monitor/core/vbi/rail_irregularity.h"
 #include "vbi_monitor/core/fem/structural_model.h"
 #include "vbi_monitor/core/fem/time_integrator.h"
-#include "vbi_monitor/core/vbi/vehicle_library.h"
+#include "vbi_monitor/core/vbi/vehicle_spec.h"
 
 namespace vbi {
 
@@ -54,28 +54,10 @@ struct RayleighSpec {
   double f2_hz = 10.0;
 };
 
-enum class VehicleType { kMovingForce, kMovingMass, kSprungMass, kRigidBar, kSuspendedCar,
-                         kRailwayCar };
-const char* vehicleTypeName(VehicleType t);
-
-/// Everything needed to build one vehicle; the fields used depend on `type`.
-struct VehicleSpec {
-  VehicleType type = VehicleType::kMovingForce;
-  std::string name;
-  double load = 0.0;                  ///< N, moving_force
-  double mass = 0.0;                  ///< kg, moving_mass
-  double body_mass = 0.0;             ///< kg
-  double body_pitch_inertia = 0.0;    ///< kg m^2
-  double wheel_mass = 0.0;            ///< kg
-  double suspension_stiffness = 0.0;  ///< N/m, VehicleModel::kRigid for "rigid"
-  double suspension_damping = 0.0;    ///< N s/m
-  double axle_spacing = 0.0;          ///< m, rigid_bar
-  std::vector<double> axle_offsets;   ///< m behind the leading axle, suspended_car
-  RailwayCarParameters car;           ///< railway_car
-  double gap = 0.0;  ///< m from the previous vehicle's last axle to this one's leading axle
-};
-
-VehicleModel buildVehicle(const VehicleSpec& spec);
+/// The time-stepping scheme (YAML integrator.type: newmark | hht_alpha).
+enum class IntegratorType { kNewmark, kHhtAlpha };
+/// The YAML word for `t`: "newmark" or "hht_alpha".
+const char* integratorTypeName(IntegratorType t);
 
 struct TrainSpec {
   std::vector<VehicleSpec> vehicles;
@@ -108,7 +90,7 @@ struct Scenario {
   double dt = 1e-3;               ///< s
   std::optional<double> duration; ///< s; empty = until the last wheel has left the rail line
   double free_decay = 0.0;        ///< s added after the last wheel has left (auto duration)
-  std::string integrator = "hht_alpha";  ///< newmark | hht_alpha
+  IntegratorType integrator = IntegratorType::kHhtAlpha;
   double hht_alpha = -0.05;
   double newmark_beta = 0.25;
   double newmark_gamma = 0.5;

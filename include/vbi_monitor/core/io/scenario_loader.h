@@ -3,8 +3,8 @@
 
 #include <string>
 
+#include "vbi_monitor/core/io/config_error.h"
 #include "vbi_monitor/core/io/scenario.h"
-#include "vbi_monitor/core/io/yaml_reader.h"
 
 namespace vbi {
 
@@ -12,9 +12,5 @@ namespace vbi {
 Scenario loadScenario(const std::string& path);
 /// The same from YAML text; `source` names it in messages.
 Scenario parseScenario(const std::string& yaml_text, const std::string& source);
-/// One vehicle entry (also used by train libraries and timetables).
-VehicleSpec parseVehicleSpec(const YamlMap& m);
-/// A list of vehicle entries under `key`, each repeated as its `repeat` key says.
-std::vector<VehicleSpec> parseVehicleList(const YamlMap& m, const std::string& key);
 
 }  // namespace vbi

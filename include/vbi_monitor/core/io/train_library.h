@@ -7,7 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "vbi_monitor/core/io/scenario.h"
+#include "vbi_monitor/core/io/config_error.h"
+#include "vbi_monitor/core/vbi/vehicle_spec.h"
 
 namespace vbi {
 

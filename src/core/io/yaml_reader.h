@@ -1,38 +1,18 @@
 // Strict, path-aware reading of YAML configuration: every error names the file, the key path,
 // the value and what is accepted; unknown keys are errors, not silently ignored.
+// A private header of core/io (next to its sources, not installed): it is the only one that
+// includes yaml-cpp, which the core therefore links PRIVATE.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
-#include <limits>
 #include <set>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "vbi_monitor/core/io/config_error.h"
+
 namespace vbi {
-
-/// A configuration error: what() is "FILE:LINE: KEY.PATH: message".
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// Accepted range of a number.
-struct Range {
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
-  bool min_inclusive = true;
-  bool max_inclusive = true;
-  bool allow_infinite = false;
-
-  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
-  static Range nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), true, true}; }
-  static Range any() { return {}; }
-  static Range closed(double lo, double hi) { return {lo, hi, true, true}; }
-  std::string describe() const;
-  bool contains(double v) const;
-};
 
 /// A view of one YAML map, tracking which keys were read.
 class YamlMap {
