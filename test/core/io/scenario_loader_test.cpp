@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <string>
-#include <utility>
+#include <tuple>
+#include <vector>
 
 #include "vbi_monitor/core/io/scenario_loader.h"
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
@@ -131,27 +132,28 @@ TEST(ScenarioLoader, UndampedNewmarkWithAWheelCarryingMassIsRejected) {
 
 TEST(ScenarioLoader, IntegratorWordRoundTripsThroughItsEnum) {
   EXPECT_EQ(parseScenario(kValid, "ok.yaml").integrator, IntegratorType::kHhtAlpha);  // default
-  for (const auto& [word, type] : {std::pair<std::string, IntegratorType>{
-                                       "newmark", IntegratorType::kNewmark},
-                                   {"hht_alpha", IntegratorType::kHhtAlpha}}) {
+  const std::vector<std::tuple<std::string, IntegratorType, std::string>> cases{
+      {"newmark", IntegratorType::kNewmark, "Newmark (beta 0.25, gamma 0.5)"},
+      {"hht_alpha", IntegratorType::kHhtAlpha, "HHT-alpha (alpha -0.05)"}};
+  for (const auto& [word, type, described] : cases) {
     const Scenario s = parseScenario(replaced("time: {dt: 0.001, duration: auto}",
-                                              "time: {dt: 0.001, duration: auto}
-"
+                                              "time: {dt: 0.001, duration: auto}\n"
                                               "integrator: {type: " + word + "}"),
                                      "ok.yaml");
     EXPECT_EQ(s.integrator, type) << word;
     EXPECT_EQ(integratorTypeName(s.integrator), word);
+    EXPECT_EQ(s.makeIntegrator().describe().rfind(described, 0), 0u)
+        << s.makeIntegrator().describe();
   }
 }
 
 TEST(ScenarioLoader, UnknownIntegratorWordIsRefusedWithItsChoices) {
   expectError(replaced("time: {dt: 0.001, duration: auto}",
-                       "time: {dt: 0.001, duration: auto}
-integrator: {type: euler}"),
+                       "time: {dt: 0.001, duration: auto}\nintegrator: {type: euler}"),
               {"integrator.type", "'euler'", "one of newmark, hht_alpha"});
   expectError(replaced("time: {dt: 0.001, duration: auto}",
-                       "time: {dt: 0.001, duration: auto}
-integrator: {type: newmark, alpha: 0}"),
+                       "time: {dt: 0.001, duration: auto}\n"
+                       "integrator: {type: newmark, alpha: 0}"),
               {"integrator.alpha", "unknown key", "beta, gamma"});
 }
 
