@@ -90,7 +90,7 @@ struct Scenario {
   double dt = 1e-3;               ///< s
   std::optional<double> duration; ///< s; empty = until the last wheel has left the rail line
   double free_decay = 0.0;        ///< s added after the last wheel has left (auto duration)
-  IntegratorType integrator = IntegratorType::kHhtAlpha;
+  IntegratorType integrator = IntegratorType::kHhtAlpha;  ///< integrator.type
   double hht_alpha = -0.05;
   double newmark_beta = 0.25;
   double newmark_gamma = 0.5;
