@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "vbi_monitor/core/io/yaml_reader.h"
+#include "vbi_monitor/core/io/config_error.h"
 #include "vbi_monitor/core/signal/butterworth.h"
 
 namespace vbi {

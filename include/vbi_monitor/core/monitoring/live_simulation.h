@@ -11,7 +11,7 @@
 
 #include "vbi_monitor/core/fem/eigen_analysis.h"
 #include "vbi_monitor/core/io/scenario.h"
-#include "vbi_monitor/core/io/yaml_reader.h"
+#include "vbi_monitor/core/io/config_error.h"
 #include "vbi_monitor/core/monitoring/passage_manager.h"
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
 
