@@ -71,18 +71,6 @@ std::optional<T> parseStruct(const ros::NodeHandle& pnh, const std::string& key,
   }
 }
 
-// The same, a malformed one reported in `problem` and ignored.
-template <class T, class Parse>
-std::optional<T> loadStruct(const ros::NodeHandle& pnh, const std::string& key,
-                            std::string& problem, Parse parse) {
-  problem.clear();
-  try {
-    return parseStruct<T>(pnh, key, parse);
-  } catch (const MalformedCheckpoint& e) {
-    problem = e.what();
-    return std::nullopt;
-  }
-}
 }  // namespace
 
 std::optional<vbi::SimulatorCheckpoint> loadCheckpoint(const ros::NodeHandle& pnh,
@@ -115,8 +103,8 @@ std::optional<vbi::SimulatorCheckpoint> loadCheckpoint(const ros::NodeHandle& pn
 }
 
 std::optional<vbi::SchedulerProgress> loadProgress(const ros::NodeHandle& pnh,
-                                                   const std::string& key, std::string& problem) {
-  return loadStruct<vbi::SchedulerProgress>(pnh, key, problem, [](XmlRpcValue& s) {
+                                                   const std::string& key) {
+  return parseStruct<vbi::SchedulerProgress>(pnh, key, [](XmlRpcValue& s) {
     vbi::SchedulerProgress p;
     const double id = number(s, "next_passage_id");
     const double n = number(s, "entries_published");

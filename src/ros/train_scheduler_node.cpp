@@ -184,10 +184,12 @@ void TrainSchedulerNode::run() {
              pub_.getTopic().c_str());
   }
   start_ = ros::Time::now() + ros::Duration(start_delay_);
-  std::string problem;
   std::optional<vbi::SchedulerProgress> lost;
-  if (resume_) lost = loadProgress(pnh_, kProgressKey, problem);
-  if (!problem.empty()) ROS_WARN("vbi_train_scheduler: ignoring a malformed checkpoint: %s", problem.c_str());
+  try {
+    if (resume_) lost = loadProgress(pnh_, kProgressKey);
+  } catch (const MalformedCheckpoint& e) {
+    ROS_WARN("vbi_train_scheduler: ignoring a malformed checkpoint: %s", e.what());
+  }
   if (random_) next_random_ = random_->next();
   if (lost) {
     // A run of this node was lost: continue its schedule (same origin, same ids onwards) after

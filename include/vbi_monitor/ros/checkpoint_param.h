@@ -28,7 +28,8 @@ class MalformedCheckpoint : public std::runtime_error {
 /// (the node then ignores it and starts afresh rather than not at all).
 std::optional<vbi::SimulatorCheckpoint> loadCheckpoint(const ros::NodeHandle& pnh,
                                                        const std::string& key);
+/// The scheduler's progress under `key`, if any; throws MalformedCheckpoint like loadCheckpoint.
 std::optional<vbi::SchedulerProgress> loadProgress(const ros::NodeHandle& pnh,
-                                                   const std::string& key, std::string& problem);
+                                                   const std::string& key);
 
 }  // namespace vbi_ros
