@@ -144,10 +144,11 @@ TEST(LiveSimulation, GravityIsAddedToTheAccelerationOnly) {
   EXPECT_EQ(s[0].velocity, 0.0);
 }
 
-TEST(LiveSimulation, ResetAfterANonFiniteStateBringsTheBridgeToRest) {
+// A force near the largest double used to overflow the state within a few steps; now it is not a
+// vehicle and is refused with the bound, so the state stays finite.
+TEST(LiveSimulation, AnImplausibleLoadIsRefusedAtTheDoor) {
   LiveSimulationOptions o;
   LiveSimulation live(sprungMassScenario(), o);
-  // A force near the largest double: the bridge's state overflows within a few steps.
   PassageRequest r;
   r.id = 9;
   r.train_id = "overload";
@@ -157,15 +158,35 @@ TEST(LiveSimulation, ResetAfterANonFiniteStateBringsTheBridgeToRest) {
   v.type = VehicleType::kMovingForce;
   v.load = std::numeric_limits<double>::max();
   r.vehicles = {v};
+  const auto e = live.submit(r);
+  EXPECT_EQ(e.type, PassageEventType::kRefused);
+  EXPECT_NE(e.detail.find("load = 1.797693135e+308 N is out of range: accepted (0, 10000000] N"),
+            std::string::npos) << e.detail;
+}
+
+// What the node does after a non-finite state: the bridge back at rest, the passages on it
+// interrupted, those still to come kept.
+TEST(LiveSimulation, ResetBringsTheBridgeToRestAndKeepsPassagesStillToCome) {
+  LiveSimulationOptions o;
+  LiveSimulation live(sprungMassScenario(), o);
+  PassageRequest r;
+  r.id = 9;
+  r.train_id = "heavy";
+  r.speed = 20.0;
+  r.entry_time = 0.1;
+  VehicleSpec v;
+  v.type = VehicleType::kMovingForce;
+  v.load = VehicleBounds::kMaxLoad;
+  r.vehicles = {v};
   ASSERT_EQ(live.submit(r).type, PassageEventType::kScheduled);
-  PassageRequest later = r;  // still to come when the state breaks: it must stay scheduled
+  PassageRequest later = r;
   later.id = 10;
   later.entry_time = 30.0;
-  later.vehicles[0].load = 1e5;
   ASSERT_EQ(live.submit(later).type, PassageEventType::kScheduled);
   std::vector<PassageEventRecord> events;
-  while (live.stateFinite() && live.time() < 1.0) live.advance(events);
-  ASSERT_FALSE(live.stateFinite()) << "the overload did not overflow the state";
+  while (live.time() < 0.5) live.advance(events);
+  ASSERT_TRUE(live.stateFinite());
+  ASSERT_NE(live.readSensors()[0].displacement, 0.0);
 
   events.clear();
   live.resetToRest(events);

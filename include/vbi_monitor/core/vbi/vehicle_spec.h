@@ -31,8 +31,26 @@ struct VehicleSpec {
   double gap = 0.0;  ///< m from the previous vehicle's last axle to this one's leading axle
 };
 
-/// Builds the vehicle; throws std::invalid_argument (from the vehicle library) on inconsistent
-/// parameters.
+/// Physically plausible ranges of a vehicle's parameters. Values beyond them are not vehicles (a
+/// body of 1e308 kg, a spring of 1e-300 N/m): they pass a sign check but drive the coupled state
+/// non-finite, so they are refused at the door, from a file or a message alike.
+struct VehicleBounds {
+  static constexpr double kMaxLoad = 1e7;           ///< N, a moving force (an axle: ~2e5)
+  static constexpr double kMaxMass = 1e7;           ///< kg, a body (the paper's bar: 5.4e5)
+  static constexpr double kMaxWheelMass = 1e6;      ///< kg, a wheel, wheelset or bogie
+  static constexpr double kMaxPitchInertia = 1e10;  ///< kg m^2 (the paper's bar: 1.38e7)
+  static constexpr double kMinStiffness = 1e3;      ///< N/m, softer is no suspension (or "rigid")
+  static constexpr double kMaxStiffness = 1e12;     ///< N/m, stiffer: give "rigid"
+  static constexpr double kMaxDamping = 1e9;        ///< N s/m
+  static constexpr double kMaxLength = 100.0;       ///< m, an axle spacing or offset in one vehicle
+};
+
+/// Throws std::invalid_argument naming the field, its value and the accepted range (with units)
+/// if a parameter that `spec.type` uses is outside VehicleBounds.
+void checkVehiclePlausible(const VehicleSpec& spec);
+
+/// Builds the vehicle after checkVehiclePlausible; throws std::invalid_argument (from that check
+/// or the vehicle library) on implausible or inconsistent parameters.
 VehicleModel buildVehicle(const VehicleSpec& spec);
 
 }  // namespace vbi
