@@ -35,6 +35,14 @@ AnalysisNode::AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   o_.detector_trigger = numberParam(pnh_, "detector_trigger", o_.detector_trigger, Range::positive());
   o_.max_abs_value = numberParam(pnh_, "max_abs_value", o_.max_abs_value, Range::positive(),
                                  "signal units");
+  o_.max_sample_rate = numberParam(pnh_, "max_sample_rate", o_.max_sample_rate,
+                                   Range{0, 1e6, false, true}, "Hz");
+  o_.max_stamp_jump = numberParam(pnh_, "max_stamp_jump", o_.max_stamp_jump, Range::positive(), "s");
+  o_.max_event_skew = numberParam(pnh_, "max_event_skew", o_.max_event_skew, Range::positive(), "s");
+  o_.unknown_passage_grace = numberParam(pnh_, "unknown_passage_grace", o_.unknown_passage_grace,
+                                         Range::nonNegative(), "s");
+  // Empty: the first frame seen is the sensor's, and samples in any other frame are refused.
+  frame_id_ = stringParam(pnh_, "frame_id", "");
   monitor_ = vbi::FreeDecayMonitor(o_);
 
   const std::string base = "sensors/" + o_.sensor + "/";
@@ -43,7 +51,8 @@ AnalysisNode::AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   } else {
     sample_sub_ = nh_.subscribe(base + "imu", 10000, &AnalysisNode::onImu, this);
   }
-  event_sub_ = nh_.subscribe("passage_events", 100, &AnalysisNode::onEvent, this);
+  // Deep enough for every passage the simulator's bounds admit to be reported at once.
+  event_sub_ = nh_.subscribe("passage_events", 5000, &AnalysisNode::onEvent, this);
   modal_sub_ = nh_.subscribe("modal_frequencies", 1, &AnalysisNode::onModal, this);
   comparison_pub_ = nh_.advertise<vbi_monitor::ModalComparison>("analysis/modal_comparison", 10);
   highpass_pub_ = nh_.advertise<vbi_monitor::SignalWindow>("analysis/highpass", 10);
@@ -57,19 +66,38 @@ AnalysisNode::AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
            o_.quantity.c_str(), o_.sensor.c_str(), o_.window, o_.decay_delay);
 }
 
-void AnalysisNode::onVelocity(const geometry_msgs::Vector3Stamped::ConstPtr& m) {
-  onSample(m->header, m->vector.z);
+void AnalysisNode::onVelocity(const ros::MessageEvent<geometry_msgs::Vector3Stamped const>& e) {
+  onSample(e.getPublisherName(), e.getConstMessage()->header, e.getConstMessage()->vector.z);
 }
 
-void AnalysisNode::onImu(const sensor_msgs::Imu::ConstPtr& m) {
-  onSample(m->header, m->linear_acceleration.z);
+void AnalysisNode::onImu(const ros::MessageEvent<sensor_msgs::Imu const>& e) {
+  onSample(e.getPublisherName(), e.getConstMessage()->header,
+           e.getConstMessage()->linear_acceleration.z);
 }
 
-void AnalysisNode::onSample(const std_msgs::Header& header, double value) {
+void AnalysisNode::onSample(const std::string& publisher, const std_msgs::Header& header,
+                            double value) {
   const double t = header.stamp.toSec();
-  if (const auto lost = sequence_.push(header.seq)) {
-    ROS_WARN_THROTTLE(5.0, "vbi_analysis: %lu sample(s) missing before seq %u (%.6f s); "
-                      "counted on diagnostics", static_cast<unsigned long>(lost), header.seq, t);
+  // Another sensor's samples (another frame) would mix into the window: refused and counted.
+  if (frame_id_.empty()) frame_id_ = header.frame_id;
+  if (header.frame_id != frame_id_) {
+    ++foreign_frame_;
+    ROS_WARN_THROTTLE(5.0, "vbi_analysis: refused a sample in frame '%s' from %s (expected '%s'); "
+                      "counted on diagnostics", header.frame_id.c_str(), publisher.c_str(),
+                      frame_id_.c_str());
+    return;
+  }
+  // Sequence numbers count per publisher: a second publisher is not a gap of millions.
+  if (const auto lost = sequences_[publisher].push(header.seq)) {
+    missing_ += lost;
+    ROS_WARN_THROTTLE(5.0, "vbi_analysis: %lu sample(s) missing before seq %u (%.6f s) from %s; "
+                      "counted on diagnostics", static_cast<unsigned long>(lost), header.seq, t,
+                      publisher.c_str());
+  }
+  if (sequences_.size() > 1 && !multiple_publishers_warned_) {
+    multiple_publishers_warned_ = true;
+    ROS_WARN("vbi_analysis: %zu publishers on the sensor topic in frame '%s'", sequences_.size(),
+             frame_id_.c_str());
   }
   const long detected = monitor_.stats().free_decays_detected;
   results_.clear();
@@ -78,6 +106,7 @@ void AnalysisNode::onSample(const std_msgs::Header& header, double value) {
     const char* what = r == vbi::SampleBuffer::PushResult::kNonFinite ? "non-finite value"
                        : r == vbi::SampleBuffer::PushResult::kOutOfRange ? "value beyond ~max_abs_value"
                        : r == vbi::SampleBuffer::PushResult::kBackwards ? "stamp going backwards"
+                       : r == vbi::SampleBuffer::PushResult::kJump ? "stamp far ahead of the stream"
                                                                        : "duplicate stamp";
     ROS_WARN_THROTTLE(5.0, "vbi_analysis: rejected sample at %.6f s (%s); counted on diagnostics",
                       t, what);
@@ -95,7 +124,12 @@ void AnalysisNode::onEvent(const vbi_monitor::PassageEvent::ConstPtr& m) {
   // all the same: it turns the signal-only detector off, as every event does.
   const auto type = passageEventType(m->event).value_or(vbi::PassageEventType::kScheduled);
   results_.clear();
+  const long ignored = monitor_.stats().events_ignored;
   monitor_.onPassageEvent(type, m->passage_id, m->header.stamp.toSec(), m->detail, results_);
+  if (monitor_.stats().events_ignored != ignored) {
+    ROS_WARN("vbi_analysis: event not believed: %s (counted on diagnostics)",
+             monitor_.stats().last_ignored_event.c_str());
+  }
   publish(results_);
 }
 
@@ -131,8 +165,13 @@ void AnalysisNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   const auto m = monitor_.stats();
   const auto& s = m.samples;
   const long rejected = s.rejected_non_finite + s.rejected_backwards + s.rejected_duplicate +
-                        s.rejected_out_of_range;
-  if (rejected > 0 || m.windows_discarded > 0 || sequence_.missing() > 0) {
+                        s.rejected_out_of_range + s.rejected_jump + foreign_frame_;
+  std::uint64_t gaps = 0, restarts = 0;
+  for (const auto& [publisher, q] : sequences_) {
+    gaps += q.gaps();
+    restarts += q.restarts();
+  }
+  if (rejected > 0 || m.windows_discarded > 0 || missing_ > 0 || m.events_ignored > 0) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
                  "samples rejected or missing, or windows discarded" +
                      (m.last_discard_reason.empty() ? "" : ": " + m.last_discard_reason));
@@ -148,9 +187,16 @@ void AnalysisNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("samples rejected: duplicate stamp", s.rejected_duplicate);
   stat.add("samples dropped: older than the buffer", s.dropped_old);
   stat.add("gaps bridged", s.gaps_bridged);
-  stat.add("samples missing (sequence gaps)", sequence_.missing());
-  stat.add("sequence gaps", sequence_.gaps());
-  stat.add("sequence restarts", sequence_.restarts());
+  stat.add("samples rejected: stamp far ahead (outlier)", s.rejected_jump);
+  stat.add("samples rejected: foreign frame_id", foreign_frame_);
+  stat.add("stream resets (confirmed stamp jumps)", s.stream_resets);
+  stat.add("samples missing (sequence gaps)", missing_);
+  stat.add("sequence gaps", gaps);
+  stat.add("sequence restarts", restarts);
+  stat.add("sample publishers", static_cast<int>(sequences_.size()));
+  stat.add("events ignored (unknown passage or implausible stamp)", m.events_ignored);
+  stat.add("last ignored event", m.last_ignored_event);
+  stat.add("passages on the bridge", m.passages_on_bridge);
   stat.add("passages interrupted", m.passages_interrupted);
   stat.add("windows analysed", m.windows_analysed);
   stat.add("windows discarded", m.windows_discarded);

@@ -6,6 +6,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,9 +24,9 @@ class AnalysisNode {
   AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh);
 
  private:
-  void onVelocity(const geometry_msgs::Vector3Stamped::ConstPtr& m);
-  void onImu(const sensor_msgs::Imu::ConstPtr& m);
-  void onSample(const std_msgs::Header& header, double value);
+  void onVelocity(const ros::MessageEvent<geometry_msgs::Vector3Stamped const>& e);
+  void onImu(const ros::MessageEvent<sensor_msgs::Imu const>& e);
+  void onSample(const std::string& publisher, const std_msgs::Header& header, double value);
   void onEvent(const vbi_monitor::PassageEvent::ConstPtr& m);
   void onModal(const vbi_monitor::ModalFrequencies::ConstPtr& m);
   /// Publishes and logs the results, in order; shuts down after ~exit_after analysed windows.
@@ -42,7 +43,11 @@ class AnalysisNode {
   ros::Publisher comparison_pub_, highpass_pub_, lowpass_pub_, spectrum_pub_;
   diagnostic_updater::Updater updater_;
   ros::WallTimer diagnostics_timer_;  // diagnostics go on when the stream stops
-  vbi::SequenceGapCounter sequence_;
+  std::map<std::string, vbi::SequenceGapCounter> sequences_;  ///< per publisher
+  std::uint64_t missing_ = 0;
+  std::string frame_id_;        ///< ~frame_id, or the first frame seen
+  long foreign_frame_ = 0;
+  bool multiple_publishers_warned_ = false;
 };
 
 }  // namespace vbi_ros

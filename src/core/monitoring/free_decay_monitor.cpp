@@ -43,7 +43,12 @@ FreeDecayMonitor::FreeDecayMonitor(const FreeDecayMonitorOptions& o) : o_(o) {
   check("max_abs_value", o_.max_abs_value, Range::positive(), "signal units");
   check("max_window_samples", static_cast<double>(o_.max_window_samples),
         Range::closed(16, 2147483648.0));
-  buffer_ = SampleBuffer(o_.buffer, o_.max_abs_value);
+  check("max_sample_rate", o_.max_sample_rate, Range{0, 1e6, false, true}, "Hz");
+  check("max_stamp_jump", o_.max_stamp_jump, Range::positive(), "s");
+  check("max_event_skew", o_.max_event_skew, Range::positive(), "s");
+  check("unknown_passage_grace", o_.unknown_passage_grace, Range::nonNegative(), "s");
+  check("max_occupancy", o_.max_occupancy, Range::positive(), "s");
+  buffer_ = SampleBuffer(o_.buffer, o_.max_abs_value, o_.max_stamp_jump);
   FreeDecayDetectorOptions d;
   d.trigger_rms = o_.detector_trigger;
   detector_ = FreeDecayDetector(d);
@@ -53,6 +58,10 @@ SampleBuffer::PushResult FreeDecayMonitor::push(double t, double value,
                                                 std::vector<FreeDecayWindowResult>& results) {
   const auto r = buffer_.push(t, value);
   if (r != SampleBuffer::PushResult::kAccepted) return r;
+  if (!std::isfinite(first_sample_) || buffer_.stats().stream_resets > resets_seen_) {
+    first_sample_ = buffer_.earliest();
+    resets_seen_ = buffer_.stats().stream_resets;
+  }
   if (o_.detect_free_decay && !events_seen_) {
     if (auto start = detector_.push(t, value)) {
       pending_.push_back({0, *start + o_.decay_delay, *start + o_.decay_delay + o_.window});
@@ -68,6 +77,10 @@ SampleBuffer::PushResult FreeDecayMonitor::push(double t, double value,
       results.push_back(discard(w, "a new forced vibration began inside the window"));
       continue;
     }
+    if (const std::string busy = occupiedDuring(w); !busy.empty()) {
+      results.push_back(discard(w, busy));
+      continue;
+    }
     results.push_back(analyse(w));
   }
   return r;
@@ -77,6 +90,25 @@ void FreeDecayMonitor::onPassageEvent(PassageEventType type, std::uint32_t passa
                                       const std::string& detail,
                                       std::vector<FreeDecayWindowResult>& results) {
   events_seen_ = true;
+  if (const std::string why = implausible(type, passage_id, t); !why.empty()) {
+    ++stats_.events_ignored;
+    stats_.last_ignored_event = why;
+    return;
+  }
+  // Bounded memory: ids increase, so the oldest are the ones to forget.
+  auto remember = [](auto& c) { while (c.size() > 10000) c.erase(c.begin()); };
+  if (type == PassageEventType::kScheduled || type == PassageEventType::kEntered) {
+    known_.insert(passage_id);
+    remember(known_);
+  }
+  if (type == PassageEventType::kEntered) {
+    occupancy_[passage_id] = {t, INFINITY};
+    remember(occupancy_);
+  } else if (type == PassageEventType::kLeft || type == PassageEventType::kInterrupted) {
+    if (auto it = occupancy_.find(passage_id); it != occupancy_.end()) {
+      it->second.left = type == PassageEventType::kLeft ? t : std::min(it->second.left, t);
+    }
+  }
   if (type == PassageEventType::kLeft) {
     pending_.push_back({passage_id, t + o_.decay_delay, t + o_.decay_delay + o_.window});
   } else if (type == PassageEventType::kInterrupted) {
@@ -119,8 +151,44 @@ void FreeDecayMonitor::setModel(std::vector<double> frequencies_hz,
   model_amplitudes_ = std::move(sensor_amplitudes);
 }
 
+std::string FreeDecayMonitor::implausible(PassageEventType type, std::uint32_t id, double t) const {
+  if (type != PassageEventType::kEntered && type != PassageEventType::kLeft) return "";
+  std::ostringstream why;
+  const char* what = type == PassageEventType::kEntered ? "ENTERED" : "LEFT";
+  if (!std::isfinite(t)) {
+    why << what << " of passage " << id << " with a non-finite stamp";
+  } else if (!buffer_.empty() && std::abs(t - buffer_.latest()) > o_.max_event_skew) {
+    why << what << " of passage " << id << " stamped " << t << " s, more than " << o_.max_event_skew
+        << " s from the stream (latest sample " << buffer_.latest() << " s)";
+  } else if (type == PassageEventType::kLeft && !known_.count(id) && std::isfinite(first_sample_) &&
+             t - first_sample_ > o_.unknown_passage_grace) {
+    why << "LEFT of passage " << id << ", which was never scheduled or entered here";
+  }
+  return why.str();
+}
+
+std::string FreeDecayMonitor::occupiedDuring(const Window& w) const {
+  for (const auto& [id, o] : occupancy_) {
+    if (id == w.passage_id) continue;
+    const double left = std::min(o.left, o.entered + o_.max_occupancy);
+    if (o.entered < w.end && left > w.start) {
+      std::ostringstream why;
+      why << "passage " << id << " was on the bridge during the window (entered " << o.entered
+          << " s, " << (std::isfinite(o.left) ? "left " + std::to_string(o.left) + " s" : "not left")
+          << ")";
+      return why.str();
+    }
+  }
+  return "";
+}
+
 FreeDecayMonitorStats FreeDecayMonitor::stats() const {
   FreeDecayMonitorStats s = stats_;
+  s.passages_on_bridge = 0;
+  const double now = buffer_.empty() ? 0.0 : buffer_.latest();
+  for (const auto& [id, o] : occupancy_) {
+    s.passages_on_bridge += !std::isfinite(o.left) && now - o.entered < o_.max_occupancy;
+  }
   s.samples = buffer_.stats();
   s.windows_pending = static_cast<int>(pending_.size());
   s.model_frequencies = static_cast<int>(model_frequencies_.size());
@@ -152,6 +220,12 @@ FreeDecayWindowResult FreeDecayMonitor::analyse(const Window& w) {
   const double interval = buffer_.medianInterval();
   if (!(interval > 0.0)) return discard(w, "no sample interval");
   const double fs = 1.0 / interval;
+  if (!(fs <= o_.max_sample_rate)) {
+    std::ostringstream why;
+    why << "median sample interval " << interval << " s means " << fs
+        << " Hz, above max_sample_rate " << o_.max_sample_rate << " Hz (implausible stamps)";
+    return discard(w, why.str());
+  }
   // The count SampleBuffer::extract would resample to, in double: no overflow before the check.
   const double points = std::floor((w.end - w.start) * fs + 1e-9) + 1.0;
   if (!(points <= static_cast<double>(o_.max_window_samples))) {

@@ -225,5 +225,93 @@ TEST(FreeDecayMonitor, RefusesOptionsOutOfRangeNamingThem) {
   EXPECT_THROW(FreeDecayMonitor{o}, std::invalid_argument);
 }
 
+// Hostile and careless input (each of these once blinded, crashed or misled the analysis).
+
+TEST(FreeDecayMonitor, OneFutureStampIsAnOutlierNotTheNewTruth) {
+  FreeDecayMonitor m;
+  m.setModel({kF}, {"b"}, {});
+  Results r;
+  pushSamples(m, 0, static_cast<int>(kLeft * kFs), r);
+  m.onPassageEvent(PassageEventType::kLeft, 1, kLeft, "", r);
+  pushSamples(m, static_cast<int>(kLeft * kFs), 400, r);
+  EXPECT_EQ(m.push(400 / kFs + 3600.0, 0.0, r), SampleBuffer::PushResult::kJump);
+  pushSamples(m, 400, static_cast<int>(12.0 * kFs), r);  // every true sample still accepted
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_FALSE(r[0].discarded) << r[0].discard_reason;
+  EXPECT_TRUE(r[0].within_tolerance) << r[0].verdict;
+  EXPECT_EQ(m.stats().samples.rejected_jump, 1);
+  EXPECT_EQ(m.stats().samples.stream_resets, 0);
+}
+
+TEST(FreeDecayMonitor, AJumpThatTheNextSamplesConfirmIsAStreamReset) {
+  SampleBuffer b(120.0, INFINITY, 10.0, 5);
+  for (int k = 0; k < 100; ++k) ASSERT_EQ(b.push(k * 0.01, 0.0), SampleBuffer::PushResult::kAccepted);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(b.push(500.0 + k * 0.01, 0.0), SampleBuffer::PushResult::kJump);
+  EXPECT_EQ(b.push(500.04, 0.0), SampleBuffer::PushResult::kAccepted);  // the fifth confirms
+  EXPECT_DOUBLE_EQ(b.earliest(), 500.0);
+  EXPECT_EQ(b.stats().stream_resets, 1);
+  EXPECT_EQ(b.stats().rejected_jump, 0);  // the four were not outliers after all
+  EXPECT_EQ(b.stats().accepted, 105);
+}
+
+TEST(FreeDecayMonitor, NanosecondStampsAreRefusedNotAllocatedFor) {
+  FreeDecayMonitorOptions o;
+  o.window = 0.5;
+  o.decay_delay = 0.0;
+  o.buffer = 1.0;
+  FreeDecayMonitor m(o);
+  Results r;
+  m.onPassageEvent(PassageEventType::kScheduled, 1, 0.0, "", r);
+  m.onPassageEvent(PassageEventType::kLeft, 1, 0.0, "", r);
+  for (int k = 0; k < 2000; ++k) m.push(k * 1e-9, 0.0, r);  // a "1 GHz" stream
+  m.push(0.6, 0.0, r);  // past the window's end (a jump well within max_stamp_jump)
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_TRUE(r[0].discarded);
+  EXPECT_NE(r[0].discard_reason.find("above max_sample_rate 10000 Hz"), std::string::npos)
+      << r[0].discard_reason;
+}
+
+TEST(FreeDecayMonitor, AWindowWhileAnotherTrainIsOnTheBridgeIsNoFreeDecay) {
+  FreeDecayMonitor m;
+  m.setModel({kF}, {"b"}, {});
+  Results r;
+  m.onPassageEvent(PassageEventType::kScheduled, 7, 0.0, "", r);
+  m.onPassageEvent(PassageEventType::kEntered, 7, 0.0, "", r);  // slow, still on the bridge
+  pushSamples(m, 0, static_cast<int>(kLeft * kFs), r);
+  m.onPassageEvent(PassageEventType::kScheduled, 8, 0.5, "", r);
+  m.onPassageEvent(PassageEventType::kLeft, 8, kLeft, "", r);  // the fast one left
+  pushSamples(m, static_cast<int>(kLeft * kFs), static_cast<int>(12.0 * kFs), r);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_TRUE(r[0].discarded);
+  EXPECT_EQ(r[0].passage_id, 8u);
+  EXPECT_NE(r[0].discard_reason.find("passage 7 was on the bridge during the window"), std::string::npos)
+      << r[0].discard_reason;
+  EXPECT_EQ(m.stats().passages_on_bridge, 1);
+}
+
+TEST(FreeDecayMonitor, ForgedEventsAreNotBelieved) {
+  FreeDecayMonitorOptions o;
+  o.unknown_passage_grace = 0.5;  // the stream began long before these events
+  FreeDecayMonitor m(o);
+  m.setModel({kF}, {"b"}, {});
+  Results r;
+  pushSamples(m, 0, static_cast<int>(kLeft * kFs), r);
+  m.onPassageEvent(PassageEventType::kScheduled, 1, 0.2, "", r);
+  m.onPassageEvent(PassageEventType::kLeft, 1, kLeft, "", r);  // the real one
+  // A LEFT an hour ahead, an ENTERED stamped 0 h... far behind, and a LEFT of a phantom.
+  m.onPassageEvent(PassageEventType::kLeft, 99, kLeft + 3600.0, "", r);
+  pushSamples(m, static_cast<int>(kLeft * kFs), 300, r);
+  m.onPassageEvent(PassageEventType::kEntered, 98, -1000.0, "", r);
+  m.onPassageEvent(PassageEventType::kLeft, 97, 300 / kFs, "", r);
+  pushSamples(m, 300, static_cast<int>(20.0 * kFs), r);
+  ASSERT_EQ(r.size(), 1u) << "a phantom passage got a result";
+  EXPECT_EQ(r[0].passage_id, 1u);
+  EXPECT_FALSE(r[0].discarded) << r[0].discard_reason;
+  EXPECT_TRUE(r[0].within_tolerance) << r[0].verdict;
+  EXPECT_EQ(m.stats().events_ignored, 3);
+  EXPECT_NE(m.stats().last_ignored_event.find("LEFT of passage 97, which was never scheduled"),
+            std::string::npos) << m.stats().last_ignored_event;
+}
+
 }  // namespace
 }  // namespace vbi

@@ -5,7 +5,9 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <cmath>
 #include <deque>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -39,6 +41,22 @@ struct FreeDecayMonitorOptions {
   /// Windows that would need more resampled points are discarded: a stream with a tiny median
   /// interval must not make one window take gigabytes. [16, 2^31].
   long max_window_samples = 1L << 23;
+  /// Hz: a window whose median sample interval implies a higher rate is discarded (1 ns stamps
+  /// must not make a 1 GHz window). (0, 1e6].
+  double max_sample_rate = 10000.0;
+  /// s: a stamp this far ahead of the stream is an outlier unless 5 samples confirm it (see
+  /// SampleBuffer). > 0.
+  double max_stamp_jump = 10.0;
+  /// s: ENTERED and LEFT events stamped further than this from the stream's latest sample are
+  /// not believed (ignored and counted). > 0.
+  double max_event_skew = 60.0;
+  /// s: a LEFT for a passage this monitor has never seen (no SCHEDULED, no ENTERED) is believed
+  /// only this soon after the stream began (the passage may predate a restart); later it is a
+  /// forged or foreign event. >= 0.
+  double unknown_passage_grace = 600.0;
+  /// s: a passage that entered and never left (nor was interrupted) stops counting as on the
+  /// bridge after this long. > 0.
+  double max_occupancy = 3600.0;
 };
 
 /// A filtered window and what was done to it.
@@ -71,6 +89,9 @@ struct FreeDecayMonitorStats {
   int windows_pending = 0;
   long verdicts_failed = 0;  ///< analysed windows not within tolerance
   long passages_interrupted = 0;
+  long events_ignored = 0;        ///< ENTERED / LEFT not believed (unknown passage, implausible time)
+  std::string last_ignored_event;  ///< why the last one was not believed
+  int passages_on_bridge = 0;     ///< entered and not yet left, as the events tell
   long free_decays_detected = 0;  ///< windows opened by the signal-only detector
   double last_free_decay_start = 0.0;  ///< s, where the detector last found one
   int model_frequencies = 0;
@@ -86,10 +107,14 @@ class FreeDecayMonitor {
   /// end has been reached are analysed or discarded and appended to `results`, oldest first.
   SampleBuffer::PushResult push(double t, double value, std::vector<FreeDecayWindowResult>& results);
 
-  /// A passage event at t (s). LEFT opens a window decay_delay after t; ENTERED discards every
-  /// pending window that has not ended by t; INTERRUPTED discards that passage's windows, or
-  /// gives it a discard result of its own if it has none and had no result yet. Any event turns
-  /// the signal-only detector off for good.
+  /// A passage event at t (s). SCHEDULED makes the passage known. LEFT opens a window
+  /// decay_delay after t; ENTERED discards every pending window that has not ended by t, and the
+  /// passage counts as on the bridge until its LEFT: a window during which any passage is on the
+  /// bridge is discarded (it is no free decay). INTERRUPTED discards that passage's windows, or
+  /// gives it a discard result of its own if it has none and had no result yet. ENTERED and LEFT
+  /// stamped implausibly far from the stream, and LEFT of a passage never seen (after
+  /// unknown_passage_grace), are ignored and counted. Any event turns the signal-only detector
+  /// off for good.
   void onPassageEvent(PassageEventType type, std::uint32_t passage_id, double t,
                       const std::string& detail, std::vector<FreeDecayWindowResult>& results);
 
@@ -107,6 +132,13 @@ class FreeDecayMonitor {
     double start, end;  // s
   };
   FreeDecayWindowResult discard(const Window& w, const std::string& reason);
+  /// Why `type` at t is not believed, or empty.
+  std::string implausible(PassageEventType type, std::uint32_t passage_id, double t) const;
+  /// A passage other than the window's own on the bridge during it, described; or empty.
+  std::string occupiedDuring(const Window& w) const;
+  struct Occupancy {
+    double entered, left;  // s; left = +inf while on the bridge
+  };
   FreeDecayWindowResult analyse(const Window& w);
   void resolved(std::uint32_t passage_id);
 
@@ -119,6 +151,10 @@ class FreeDecayMonitor {
   std::vector<double> model_amplitudes_;
   bool events_seen_ = false;
   std::set<std::uint32_t> resolved_;  ///< recent passages with a result (analysed or discarded)
+  std::set<std::uint32_t> known_;     ///< recent passages seen SCHEDULED or ENTERED
+  std::map<std::uint32_t, Occupancy> occupancy_;  ///< recent passages' time on the bridge
+  double first_sample_ = NAN;         ///< s, the stream's first accepted sample (since a reset)
+  long resets_seen_ = 0;
   FreeDecayMonitorStats stats_;
 };
 

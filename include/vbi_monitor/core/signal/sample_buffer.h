@@ -18,15 +18,22 @@ struct SampleStats {
   long dropped_old = 0;          ///< fell out of the buffer's time span
   long gaps_bridged = 0;         ///< gaps interpolated over in extracted windows
   long windows_refused = 0;      ///< windows not covered or with a gap too long
+  long rejected_jump = 0;        ///< stamp too far ahead of the last accepted one (an outlier)
+  long stream_resets = 0;        ///< jumps confirmed by the samples after them: history dropped
 };
 
 class SampleBuffer {
  public:
-  enum class PushResult { kAccepted, kNonFinite, kBackwards, kDuplicate, kOutOfRange };
+  enum class PushResult { kAccepted, kNonFinite, kBackwards, kDuplicate, kOutOfRange, kJump };
 
   /// keep_seconds: how much history is kept; max_abs_value: larger |values| are not physical
   /// for the quantity (a sensor fault) and are rejected, so one cannot swamp a window.
-  explicit SampleBuffer(double keep_seconds = 120.0, double max_abs_value = INFINITY);
+  /// max_jump (s): a stamp further than this ahead of the last accepted one is an outlier
+  /// (rejected, counted), so one wrong stamp cannot make every true sample after it look like
+  /// it goes backwards; unless `jump_confirm` samples in a row continue from it, which is a
+  /// restarted or resumed stream: the history is dropped and they are accepted.
+  explicit SampleBuffer(double keep_seconds = 120.0, double max_abs_value = INFINITY,
+                        double max_jump = INFINITY, int jump_confirm = 5);
 
   PushResult push(double t, double value);
 
@@ -46,6 +53,9 @@ class SampleBuffer {
  private:
   double keep_;
   double max_abs_;
+  double max_jump_;
+  int jump_confirm_;
+  std::deque<double> jump_t_, jump_v_;  ///< samples after a jump, not yet confirmed
   std::deque<double> t_, v_;
   SampleStats stats_;
 };
