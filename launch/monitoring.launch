@@ -86,6 +86,8 @@
       <param name="lowpass_hz" value="$(arg lowpass_hz)"/>
       <param name="tolerance" value="$(arg tolerance)"/>
       <param name="exit_after" value="$(arg exit_after)"/>
+      <!-- the simulator's frame for this sensor: samples in any other frame are refused -->
+      <param name="frame_id" value="$(arg ns)/$(arg sensor)"/>
     </node>
   </group>
 
