@@ -43,6 +43,7 @@ AnalysisNode::AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
                                          Range::nonNegative(), "s");
   // Empty: the first frame seen is the sensor's, and samples in any other frame are refused.
   frame_id_ = stringParam(pnh_, "frame_id", "");
+  frame_known_ = !frame_id_.empty();
   monitor_ = vbi::FreeDecayMonitor(o_);
 
   const std::string base = "sensors/" + o_.sensor + "/";
@@ -79,7 +80,10 @@ void AnalysisNode::onSample(const std::string& publisher, const std_msgs::Header
                             double value) {
   const double t = header.stamp.toSec();
   // Another sensor's samples (another frame) would mix into the window: refused and counted.
-  if (frame_id_.empty()) frame_id_ = header.frame_id;
+  if (!frame_known_) {
+    frame_id_ = header.frame_id;  // no ~frame_id: the first sample's frame is the sensor's
+    frame_known_ = true;
+  }
   if (header.frame_id != frame_id_) {
     ++foreign_frame_;
     ROS_WARN_THROTTLE(5.0, "vbi_analysis: refused a sample in frame '%s' from %s (expected '%s'); "

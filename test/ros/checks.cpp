@@ -452,7 +452,7 @@ TEST(BadInput, NanSamplesAreCountedAndTheNextWindowIsStillAnalysed) {
   modal.publish(mf);
   ros::WallDuration(0.3).sleep();
   const double fs = 100.0, f = 3.0, zeta = 0.01;
-  int nan_sent = 0, backwards_sent = 0, duplicates_sent = 0;
+  int nan_sent = 0, backwards_sent = 0, duplicates_sent = 0, foreign_sent = 0;
   // Passage 1: NaN and Inf samples, stamps going back and repeated (rejected and counted);
   // passage 2: clean; passage 3: one huge value (1e300) in its window.
   for (int passage = 1; passage <= 3; ++passage) {
@@ -475,6 +475,14 @@ TEST(BadInput, NanSamplesAreCountedAndTheNextWindowIsStillAnalysed) {
       }
       if (passage == 3 && i == 300) m.vector.z = 1e300;
       vel.publish(m);
+      if (passage == 2 && i % 100 == 50) {
+        geometry_msgs::Vector3Stamped other = m;  // another sensor's sample on this topic
+        other.header.frame_id = "bridge_b/midspan";
+        other.header.stamp = ros::Time(t + 0.5 / fs);
+        other.vector.z = 5.0;  // would wreck the window if it were mixed in
+        vel.publish(other);
+        ++foreign_sent;
+      }
       if (passage == 1 && i % 151 == 7) {
         geometry_msgs::Vector3Stamped back = m;  // an older stamp after a newer one
         back.header.stamp = ros::Time(t - 0.5);
@@ -508,7 +516,7 @@ TEST(BadInput, NanSamplesAreCountedAndTheNextWindowIsStillAnalysed) {
   ASSERT_FALSE(huge.identified_frequencies.empty()) << huge.verdict;
   EXPECT_NEAR(huge.identified_frequencies[0], 3.0, 0.01) << huge.verdict;
   EXPECT_TRUE(huge.within_tolerance) << huge.verdict;
-  long backwards_reported = -1, duplicates_reported = -1, huge_reported = -1;
+  long backwards_reported = -1, duplicates_reported = -1, huge_reported = -1, foreign_reported = -1;
   ros::Subscriber diag2 = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
       "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& a) {
         for (const auto& s : a->status) {
@@ -517,6 +525,7 @@ TEST(BadInput, NanSamplesAreCountedAndTheNextWindowIsStillAnalysed) {
             if (kv.key == "samples rejected: stamp backwards") backwards_reported = std::stol(kv.value);
             if (kv.key == "samples rejected: duplicate stamp") duplicates_reported = std::stol(kv.value);
             if (kv.key == "samples rejected: beyond max_abs_value") huge_reported = std::stol(kv.value);
+            if (kv.key == "samples rejected: foreign frame_id") foreign_reported = std::stol(kv.value);
           }
         }
       });
@@ -530,6 +539,7 @@ TEST(BadInput, NanSamplesAreCountedAndTheNextWindowIsStillAnalysed) {
   EXPECT_EQ(backwards_reported, backwards_sent);
   EXPECT_EQ(duplicates_reported, duplicates_sent);
   EXPECT_EQ(huge_reported, 1);
+  EXPECT_EQ(foreign_reported, foreign_sent);  // refused, and the second window still passed
 }
 
 }  // namespace

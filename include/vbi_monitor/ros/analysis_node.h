@@ -46,6 +46,7 @@ class AnalysisNode {
   std::map<std::string, vbi::SequenceGapCounter> sequences_;  ///< per publisher
   std::uint64_t missing_ = 0;
   std::string frame_id_;        ///< ~frame_id, or the first frame seen
+  bool frame_known_ = false;
   long foreign_frame_ = 0;
   bool multiple_publishers_warned_ = false;
 };
