@@ -209,4 +209,37 @@ vbi_monitor::Spectrum spectrumMessage(const vbi::FreeDecayWindowResult& r,
   return m;
 }
 
+vbi_monitor::PassageEvent toMessage(const vbi::PassageEventRecord& e, const ros::Time& time_origin) {
+  vbi_monitor::PassageEvent m;
+  m.header.stamp = time_origin + ros::Duration(e.time);
+  m.passage_id = e.id;
+  m.train_id = e.train_id;
+  m.event = toMessage(e.type);
+  m.detail = e.detail;
+  return m;
+}
+
+vbi_monitor::ModalFrequencies toMessage(const vbi::SensorModes& modes, const ros::Time& stamp) {
+  vbi_monitor::ModalFrequencies m;
+  m.header.stamp = stamp;
+  m.sensor_names = modes.sensor_names;
+  m.frequencies = modes.frequencies_hz;
+  m.descriptions = modes.descriptions;
+  m.sensor_amplitudes = modes.sensor_amplitudes;
+  return m;
+}
+
+vbi_monitor::TrainPassage toMessage(const vbi::TimetableEntry& e, const vbi::TrainDefinition& train,
+                                    std::uint32_t passage_id, const ros::Time& entry_time,
+                                    const ros::Time& stamp) {
+  vbi_monitor::TrainPassage m;
+  m.header.stamp = stamp;
+  m.passage_id = passage_id;
+  m.train_id = e.train;
+  m.speed = e.speed;
+  m.entry_time = entry_time;
+  for (const auto& v : train.vehicles) m.vehicles.push_back(toMessage(v));
+  return m;
+}
+
 }  // namespace vbi_ros

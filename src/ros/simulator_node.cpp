@@ -40,7 +40,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   p_.play_scenario_train = boolParam(pnh_, "play_scenario_train", false);
   p_.min_subscribers = intParam(pnh_, "min_subscribers", 0, 0, 1000);
   p_.wait_for_passages = intParam(pnh_, "wait_for_passages", 0, 0, 1000000);
-  p_.wait_timeout = numberParam(pnh_, "wait_timeout", 30.0, Range::nonNegative(), "s");
+  p_.wait_timeout = numberParam(pnh_, "wait_timeout", 30.0, Range{0, 86400, true, true}, "s");
   p_.max_duration = numberParam(pnh_, "max_duration", 0.0, Range::nonNegative(), "s");
   p_.frame_prefix = stringParam(pnh_, "frame_prefix", "");
   p_.resume = boolParam(pnh_, "resume", true);
@@ -138,13 +138,7 @@ void SimulatorNode::writeCheckpoint() {
 }
 
 void SimulatorNode::publishModalFrequencies() {
-  vbi_monitor::ModalFrequencies m;
-  m.header.stamp = stamp(live_->time());
-  const vbi::SensorModes modes = live_->sensorModes();
-  m.sensor_names = modes.sensor_names;
-  m.frequencies = modes.frequencies_hz;
-  m.descriptions = modes.descriptions;
-  m.sensor_amplitudes = modes.sensor_amplitudes;
+  const vbi_monitor::ModalFrequencies m = toMessage(live_->sensorModes(), stamp(live_->time()));
   modal_pub_.publish(m);
   std::ostringstream os;
   for (double f : m.frequencies) os << " " << f;
@@ -188,12 +182,7 @@ void SimulatorNode::onPassage(const ros::MessageEvent<vbi_monitor::TrainPassage 
 
 void SimulatorNode::publishEvents(const std::vector<vbi::PassageEventRecord>& events) {
   for (const auto& e : events) {
-    vbi_monitor::PassageEvent m;
-    m.header.stamp = stamp(e.time);
-    m.passage_id = e.id;
-    m.train_id = e.train_id;
-    m.event = toMessage(e.type);
-    m.detail = e.detail;
+    const vbi_monitor::PassageEvent m = toMessage(e, origin_);
     event_pub_.publish(m);
     if (e.type != vbi::PassageEventType::kScheduled && e.type != vbi::PassageEventType::kRefused) {
       ROS_INFO("vbi_simulator: passage %u %s at %.3f s", e.id, eventName(m.event),

@@ -83,15 +83,9 @@ TrainSchedulerNode::TrainSchedulerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
 
 void TrainSchedulerNode::publish(const vbi::TimetableEntry& e, const ros::Time& entry) {
   const vbi::TrainDefinition* t = library_.find(e.train);
-  vbi_monitor::TrainPassage m;
-  m.header.stamp = ros::Time::now();
-  m.passage_id = next_id_++;
+  const vbi_monitor::TrainPassage m = toMessage(e, *t, next_id_++, entry, ros::Time::now());
   // Write ahead: a crash after this line loses the passage rather than publishing it twice.
   storeProgress(pnh_, kProgressKey, {next_id_, handled_ + 1, start_.toSec()});
-  m.train_id = e.train;
-  m.speed = e.speed;
-  m.entry_time = entry;
-  for (const auto& v : t->vehicles) m.vehicles.push_back(toMessage(v));
   pub_.publish(m);
   unanswered_[m.passage_id] = ros::WallTime::now();
   ++published_;

@@ -20,6 +20,7 @@
 #include "vbi_monitor/core/monitoring/free_decay_monitor.h"
 #include "vbi_monitor/core/monitoring/passage_manager.h"
 #include "vbi_monitor/core/io/scenario.h"
+#include "vbi_monitor/core/io/train_library.h"
 
 namespace vbi_ros {
 
@@ -39,6 +40,14 @@ sensor_msgs::Imu toImu(const vbi::SensorSample& s, const ros::Time& stamp,
 geometry_msgs::Vector3Stamped toVelocity(const vbi::SensorSample& s, const std_msgs::Header& header);
 
 uint8_t toMessage(vbi::PassageEventType t);
+/// A passage event, stamped at its simulated time + `time_origin`.
+vbi_monitor::PassageEvent toMessage(const vbi::PassageEventRecord& e, const ros::Time& time_origin);
+/// The model's modes and their shapes at the sensors (latched by the simulator).
+vbi_monitor::ModalFrequencies toMessage(const vbi::SensorModes& modes, const ros::Time& stamp);
+/// A timetable entry of a library train as a self-contained passage message.
+vbi_monitor::TrainPassage toMessage(const vbi::TimetableEntry& e, const vbi::TrainDefinition& train,
+                                    std::uint32_t passage_id, const ros::Time& entry_time,
+                                    const ros::Time& stamp);
 const char* eventName(uint8_t event);
 /// The core event of a PassageEvent code; nothing for an unknown code.
 std::optional<vbi::PassageEventType> passageEventType(uint8_t event);

@@ -1,5 +1,7 @@
 #include "yaml_reader.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -213,11 +215,23 @@ YAML::Node parseYamlText(const std::string& text, const std::string& source) {
 }
 
 std::string readTextFile(const std::string& path, const std::string& what) {
+  // Only a regular file of bounded size: /dev/zero would be read until memory runs out, and a
+  // FIFO would block the reader for ever.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw ConfigError(path + ": cannot open " + what);
+  if (!S_ISREG(st.st_mode)) {
+    throw ConfigError(path + ": cannot read " + what + ": not a regular file");
+  }
+  if (st.st_size > kMaxConfigFileBytes) {
+    throw ConfigError(path + ": " + what + " of " + std::to_string(st.st_size) +
+                      " bytes: accepted at most " + std::to_string(kMaxConfigFileBytes));
+  }
   std::ifstream f(path);
   if (!f) throw ConfigError(path + ": cannot open " + what);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  std::string text(static_cast<size_t>(st.st_size), '\0');
+  f.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(f.gcount()));
+  return text;
 }
 
 YAML::Node loadYamlFile(const std::string& path) {

@@ -60,7 +60,10 @@ class YamlMap {
 YAML::Node loadYamlFile(const std::string& path);
 /// Parses YAML text; a syntax error becomes ConfigError naming `source` and the line.
 YAML::Node parseYamlText(const std::string& text, const std::string& source);
-/// Reads a whole text file (ConfigError "PATH: cannot open <what>" if it cannot).
+/// Configuration files larger than this are refused (bytes): no scenario comes near it.
+constexpr long kMaxConfigFileBytes = 16L << 20;
+/// Reads a whole regular text file of at most kMaxConfigFileBytes (ConfigError "PATH: cannot
+/// open <what>", "not a regular file" or the size otherwise).
 std::string readTextFile(const std::string& path, const std::string& what);
 
 }  // namespace vbi

@@ -1,5 +1,6 @@
 // The command-line simulator as a user runs it: exit codes, CSV layout, determinism.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <cstdio>
@@ -155,6 +156,17 @@ TEST(VbiSimulateCli, BadInputExitsWithUsageErrorAndAMessage) {
   r = run("/nonexistent.yaml");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("/nonexistent.yaml: cannot open"), std::string::npos) << r.out;
+  // A device or a FIFO is refused at once, never read until memory runs out or blocked on.
+  r = run("/dev/zero");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("/dev/zero: cannot read scenario file: not a regular file"), std::string::npos) << r.out;
+  const std::string fifo = ::testing::TempDir() + "vbi_scenario_fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  r = run(fifo);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("not a regular file"), std::string::npos) << r.out;
+  std::remove(fifo.c_str());
   r = run(kScenario + " -q -o /nonexistent/dir/out.csv");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.out.find("/nonexistent/dir/out.csv: cannot open for writing"), std::string::npos);
