@@ -13,7 +13,7 @@ seconds="${VBI_FUZZ_SECONDS:-30}"
 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DVBI_CORE_ONLY=ON -DVBI_BUILD_FUZZERS=ON -DVBI_BUILD_TESTS=OFF -DVBI_BUILD_BENCHMARKS=OFF \
   >/dev/null
-targets=(scenario_loader timetable analysis_stream)
+targets=(scenario_loader timetable analysis_stream passage_request)
 cmake --build build/fuzz -j"${VBI_JOBS:-2}" --target "${targets[@]/%/_fuzz}"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

@@ -5,14 +5,15 @@
 
 namespace vbi {
 
-namespace {
-// As in yaml_reader.cpp's messages: 12 significant digits.
-std::string fmt(double v) {
+std::string formatNumber(double v) {
   std::ostringstream os;
   os.precision(12);
   os << v;
   return os.str();
 }
+
+namespace {
+std::string fmt(double v) { return formatNumber(v); }
 }  // namespace
 
 std::string Range::describe() const {

@@ -9,12 +9,7 @@
 namespace vbi {
 
 namespace {
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return formatNumber(v); }
 }  // namespace
 
 YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)

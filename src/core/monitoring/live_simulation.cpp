@@ -53,7 +53,7 @@ LiveSimulation::LiveSimulation(Scenario scenario, const LiveSimulationOptions& o
   bridge_end_ = o_.bridge_end.value_or(scenario_end);
   check("bridge_end", bridge_end_, Range{bridge_start_, INFINITY, false, true}, "m");
   passages_ = std::make_unique<PassageManager>(
-      sim, PassageManagerOptions{bridge_start_, bridge_end_, o_.approach_distance, o_.free_decay});
+      sim, PassageManagerOptions{bridge_start_, bridge_end_, o_.approach_distance, o_.free_decay, {}});
   if (o_.play_scenario_train && train) {
     // The runner put it on the rail: track it so its ENTERED / LEFT are reported.
     PassageRequest r;

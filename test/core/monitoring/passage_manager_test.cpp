@@ -37,7 +37,7 @@ PassageRequest sprungMass(std::uint32_t id, double entry) {
 
 TEST(PassageManager, TrainEntersAndLeavesAtTheScheduledTimes) {
   Bridge b;
-  PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.5});
+  PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.5, {}});
   EXPECT_EQ(pm.submit(sprungMass(1, 0.2)).type, PassageEventType::kScheduled);
   std::vector<PassageEventRecord> ev;
   while (b.sim->time() < 2.0) {
@@ -58,7 +58,7 @@ TEST(PassageManager, TrainEntersAndLeavesAtTheScheduledTimes) {
 
 TEST(PassageManager, OpenPassagesListWaitingAndRunningTrainsUntilTheirFreeDecayEnds) {
   Bridge b;
-  PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.5});
+  PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.5, {}});
   pm.submit(sprungMass(7, 0.2));
   pm.submit(sprungMass(8, 5.0));
   std::vector<PassageEventRecord> ev;
@@ -84,7 +84,7 @@ TEST(PassageManager, OpenPassagesListWaitingAndRunningTrainsUntilTheirFreeDecayE
 
 TEST(PassageManager, TwoTrainsCanBeOnTheBridgeAtOnce) {
   Bridge b;
-  PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.1});
+  PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.1, {}});
   pm.submit(sprungMass(1, 0.1));
   pm.submit(sprungMass(2, 0.5));
   std::vector<PassageEventRecord> ev;
@@ -101,7 +101,7 @@ TEST(PassageManager, TwoTrainsCanBeOnTheBridgeAtOnce) {
 
 TEST(PassageManager, BadOrLateRequestsAreRefusedWithAReason) {
   Bridge b;
-  PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.1});
+  PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.1, {}});
   PassageRequest r = sprungMass(1, 1.0);
   r.speed = std::nan("");
   auto e = pm.submit(r);
@@ -128,7 +128,7 @@ TEST(PassageManager, BadOrLateRequestsAreRefusedWithAReason) {
 // Every bound of PassageLimits refuses at the door, with the value and the bound in the reason.
 TEST(PassageManager, RequestsBeyondTheStatedBoundsAreRefusedWithTheBound) {
   Bridge b;
-  PassageManagerOptions o{0.0, 25.0, 1.0, 0.1};
+  PassageManagerOptions o{0.0, 25.0, 1.0, 0.1, {}};
   o.limits.max_pending = 3;
   PassageManager pm(*b.sim, o);
   auto refusal = [&](const PassageRequest& r) {
@@ -171,7 +171,7 @@ TEST(PassageManager, RequestsBeyondTheStatedBoundsAreRefusedWithTheBound) {
 
 TEST(PassageManager, TrainsDueTogetherBeyondTheWheelBoundAreInterruptedWithTheReason) {
   Bridge b;
-  PassageManagerOptions o{0.0, 25.0, 1.0, 0.1};
+  PassageManagerOptions o{0.0, 25.0, 1.0, 0.1, {}};
   o.limits.max_wheels_on_model = 1;
   PassageManager pm(*b.sim, o);
   ASSERT_EQ(pm.submit(sprungMass(1, 0.1)).type, PassageEventType::kScheduled);
@@ -195,7 +195,7 @@ TEST(PassageManager, TrainsDueTogetherBeyondTheWheelBoundAreInterruptedWithTheRe
 
 TEST(PassageManager, APassagePastItsDeadlineIsReportedAndTakenOff) {
   Bridge b;
-  PassageManagerOptions o{0.0, 25.0, 1.0, 5.0};
+  PassageManagerOptions o{0.0, 25.0, 1.0, 5.0, {}};
   o.limits.deadline_margin = -4.0;  // the deadline falls inside its free decay
   PassageManager pm(*b.sim, o);
   ASSERT_EQ(pm.submit(sprungMass(1, 0.1)).type, PassageEventType::kScheduled);
@@ -216,7 +216,7 @@ TEST(PassageManager, APassagePastItsDeadlineIsReportedAndTakenOff) {
 
 TEST(PassageManager, InterruptingTheActivePassagesKeepsThoseStillToCome) {
   Bridge b;
-  PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.1});
+  PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.1, {}});
   pm.submit(sprungMass(1, 0.1));
   pm.submit(sprungMass(2, 30.0));
   std::vector<PassageEventRecord> ev;

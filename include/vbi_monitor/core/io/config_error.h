@@ -33,4 +33,7 @@ struct Range {
   bool contains(double v) const;
 };
 
+/// A number as configuration messages quote it: 12 significant digits (200.0001, 1e+300).
+std::string formatNumber(double v);
+
 }  // namespace vbi
