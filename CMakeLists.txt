@@ -177,6 +177,10 @@ if(VBI_BUILD_TESTS)
     add_custom_target(tests)
   endif()
   add_dependencies(tests vbi_core_tests)
+  # Every argument a launch file declares has a doc= (roslaunch --ros-args lists them).
+  add_test(NAME launch_args_documented
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/launch_args_test.py
+            ${CMAKE_CURRENT_SOURCE_DIR})
   # The core's folders include only downwards and no ROS header (README "Layout").
   add_test(NAME core_layers
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/check_layers_test.sh)

@@ -11,12 +11,12 @@
   <arg name="machine_a" default="localhost" doc="host of bridge A's nodes"/>
   <arg name="machine_b" default="localhost" doc="host of bridge B's nodes"/>
   <arg name="user" default="$(optenv USER root)" doc="ssh user on the remote hosts"/>
-  <arg name="env_loader" default="$(find vbi_monitor)/scripts/env_loader.sh"/>
-  <arg name="scenario_a" default="$(find vbi_monitor)/config/scenarios/paper_sprung_mass.yaml"/>
-  <arg name="scenario_b" default="$(find vbi_monitor)/config/scenarios/paper_rigid_bar.yaml"/>
-  <arg name="timetable_a" default="$(find vbi_monitor)/config/timetables/paper_sprung_mass.yaml"/>
-  <arg name="timetable_b" default="$(find vbi_monitor)/config/timetables/paper_rigid_bar.yaml"/>
-  <arg name="record" default="false"/>
+  <arg name="env_loader" default="$(find vbi_monitor)/scripts/env_loader.sh" doc="script that sets up the ROS environment on each machine (the env-loader of each roslaunch machine)"/>
+  <arg name="scenario_a" default="$(find vbi_monitor)/config/scenarios/paper_sprung_mass.yaml" doc="scenario of bridge A"/>
+  <arg name="scenario_b" default="$(find vbi_monitor)/config/scenarios/paper_rigid_bar.yaml" doc="scenario of bridge B"/>
+  <arg name="timetable_a" default="$(find vbi_monitor)/config/timetables/paper_sprung_mass.yaml" doc="timetable of bridge A"/>
+  <arg name="timetable_b" default="$(find vbi_monitor)/config/timetables/paper_rigid_bar.yaml" doc="timetable of bridge B"/>
+  <arg name="record" default="false" doc="record a bag with vbi_recorder (every lost message counted)"/>
   <arg name="overwrite" default="false" doc="replace an existing bag at the path"/>
 
   <param name="/use_sim_time" value="false"/>

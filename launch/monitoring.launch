@@ -2,16 +2,16 @@
      roslaunch vbi_monitor monitoring.launch [scenario:=...] [timetable:=...] [record:=true bag:=...] -->
 <launch>
   <arg name="ns" default="bridge" doc="namespace of the bridge: all topics are relative to it"/>
-  <arg name="scenario" default="$(find vbi_monitor)/config/scenarios/paper_sprung_mass.yaml"/>
-  <arg name="timetable" default="$(find vbi_monitor)/config/timetables/paper_sprung_mass.yaml"/>
-  <arg name="train_library" default="$(find vbi_monitor)/config/trains"/>
+  <arg name="scenario" default="$(find vbi_monitor)/config/scenarios/paper_sprung_mass.yaml" doc="scenario YAML (docs/scenario_format.md)"/>
+  <arg name="timetable" default="$(find vbi_monitor)/config/timetables/paper_sprung_mass.yaml" doc="timetable YAML: passages with train, speed and time"/>
+  <arg name="train_library" default="$(find vbi_monitor)/config/trains" doc="folder of train definitions (one NAME.yaml per train)"/>
   <arg name="random" default="false" doc="random traffic (Poisson arrivals) instead of the timetable"/>
   <arg name="random_trains" default="paper_sprung_mass" doc="comma-separated train names for random traffic"/>
   <arg name="random_rate_per_hour" default="12" doc="1/h, mean arrival rate of random traffic"/>
   <arg name="random_min_headway" default="30" doc="s between entries of random traffic"/>
   <arg name="random_speed_min" default="20" doc="m/s"/>
   <arg name="random_speed_max" default="30" doc="m/s"/>
-  <arg name="random_seed" default="1"/>
+  <arg name="random_seed" default="1" doc="seed of the random traffic"/>
   <arg name="use_sim_time" default="true" doc="the simulator publishes /clock and may run faster"/>
   <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0 = as fast as possible (sim time only)"/>
   <arg name="sensor_rate" default="100" doc="Hz; must divide 1/dt of the scenario"/>
@@ -20,15 +20,15 @@
   <arg name="free_decay" default="12" doc="s of free decay the simulator reports after each passage"/>
   <arg name="window" default="10" doc="s, analysed free-decay window (the paper: 10 s)"/>
   <arg name="decay_delay" default="0.5" doc="s after the last axle leaves before the window"/>
-  <arg name="highpass_hz" default="0.5"/>
-  <arg name="lowpass_hz" default="20"/>
+  <arg name="highpass_hz" default="0.5" doc="Hz, high-pass cut-off of the analysis"/>
+  <arg name="lowpass_hz" default="20" doc="Hz, low-pass cut-off of the analysis"/>
   <arg name="tolerance" default="0.01" doc="relative tolerance of the frequency verdict"/>
   <arg name="wait_for_passages" default="0" doc="simulator holds its clock until this many passages"/>
   <arg name="approach_distance" default="1.0" doc="m before the bridge where trains are put on the track"/>
   <arg name="lead_time" default="5" doc="s: the scheduler publishes each passage this early"/>
   <arg name="exit_after" default="0" doc="analysis exits (and ends the launch) after N windows; 0 never"/>
   <arg name="max_duration" default="0" doc="s of simulated time, then the simulator exits (and ends the launch unless respawn); 0 never"/>
-  <arg name="record" default="false"/>
+  <arg name="record" default="false" doc="record a bag with vbi_recorder (every lost message counted)"/>
   <arg name="bag" default="vbi_monitor.bag" doc="bag path (relative: in ROS_HOME)"/>
   <arg name="overwrite" default="false" doc="replace an existing bag file at the path (otherwise the recorder refuses it)"/>
   <arg name="machine" default="" doc="roslaunch machine to run the three nodes on (fleet.launch); empty: this one"/>

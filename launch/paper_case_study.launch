@@ -3,11 +3,11 @@
      the free decay at A2 analysed against the eigen-analysis. Ends by itself.
      roslaunch vbi_monitor paper_case_study.launch [record:=true bag:=PATH] [real_time_factor:=1] -->
 <launch>
-  <arg name="record" default="false"/>
+  <arg name="record" default="false" doc="record a bag with vbi_recorder (every lost message counted)"/>
   <arg name="overwrite" default="false" doc="replace an existing bag at the path"/>
-  <arg name="bag" default="paper_case_study.bag"/>
+  <arg name="bag" default="paper_case_study.bag" doc="bag path (relative: in ROS_HOME)"/>
   <arg name="real_time_factor" default="0" doc="0: as fast as possible (about 3x real time here)"/>
-  <arg name="ns" default="bridge"/>
+  <arg name="ns" default="bridge" doc="namespace of this bridge (topics, node names, frame ids)"/>
   <include file="$(find vbi_monitor)/launch/monitoring.launch">
     <arg name="ns" value="$(arg ns)"/>
     <arg name="scenario" value="$(find vbi_monitor)/config/scenarios/paper_case_study.yaml"/>

@@ -2,11 +2,11 @@
      then the analysis compares the identified frequency with the eigen-analysis and the launch
      ends by itself. roslaunch vbi_monitor paper_sprung_mass.launch [record:=true bag:=PATH] -->
 <launch>
-  <arg name="record" default="false"/>
+  <arg name="record" default="false" doc="record a bag with vbi_recorder (every lost message counted)"/>
   <arg name="overwrite" default="false" doc="replace an existing bag at the path"/>
-  <arg name="bag" default="paper_sprung_mass.bag"/>
-  <arg name="real_time_factor" default="10"/>
-  <arg name="ns" default="bridge"/>
+  <arg name="bag" default="paper_sprung_mass.bag" doc="bag path (relative: in ROS_HOME)"/>
+  <arg name="real_time_factor" default="10" doc="simulated s per wall s (sim time; 0: as fast as possible)"/>
+  <arg name="ns" default="bridge" doc="namespace of this bridge (topics, node names, frame ids)"/>
   <include file="$(find vbi_monitor)/launch/monitoring.launch">
     <arg name="ns" value="$(arg ns)"/>
     <arg name="scenario" value="$(find vbi_monitor)/config/scenarios/paper_sprung_mass.yaml"/>
