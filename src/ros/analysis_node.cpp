@@ -103,7 +103,7 @@ void AnalysisNode::onSample(const std::string& publisher, const std_msgs::Header
     ROS_WARN("vbi_analysis: %zu publishers on the sensor topic in frame '%s'", sequences_.size(),
              frame_id_.c_str());
   }
-  const long detected = monitor_.stats().free_decays_detected;
+  const long detected = monitor_.freeDecaysDetected();
   results_.clear();
   const auto r = monitor_.push(t, value, results_);
   if (r != vbi::SampleBuffer::PushResult::kAccepted) {
@@ -116,9 +116,8 @@ void AnalysisNode::onSample(const std::string& publisher, const std_msgs::Header
                       t, what);
     return;
   }
-  const auto s = monitor_.stats();
-  if (s.free_decays_detected != detected) {
-    ROS_INFO("vbi_analysis: free decay found from the signal at %.3f s", s.last_free_decay_start);
+  if (monitor_.freeDecaysDetected() != detected) {
+    ROS_INFO("vbi_analysis: free decay found from the signal at %.3f s", monitor_.lastFreeDecayStart());
   }
   publish(results_);
 }
@@ -128,11 +127,11 @@ void AnalysisNode::onEvent(const vbi_monitor::PassageEvent::ConstPtr& m) {
   // all the same: it turns the signal-only detector off, as every event does.
   const auto type = passageEventType(m->event).value_or(vbi::PassageEventType::kScheduled);
   results_.clear();
-  const long ignored = monitor_.stats().events_ignored;
+  const long ignored = monitor_.eventsIgnored();
   monitor_.onPassageEvent(type, m->passage_id, m->header.stamp.toSec(), m->detail, results_);
-  if (monitor_.stats().events_ignored != ignored) {
+  if (monitor_.eventsIgnored() != ignored) {
     ROS_WARN("vbi_analysis: event not believed: %s (counted on diagnostics)",
-             monitor_.stats().last_ignored_event.c_str());
+             monitor_.lastIgnoredEvent().c_str());
   }
   publish(results_);
 }

@@ -227,8 +227,7 @@ void TrainSchedulerNode::run() {
     const bool done = next_entry_ >= timetable_.size() && !next_random_;
     // Exit once every passage has its answer (or was counted lost): nothing goes unaccounted.
     if (done && exit_when_done_ && unanswered_.empty()) break;
-    ros::spinOnce();
-    rate.sleep();
+    rate.sleep();  // (answers are taken at the top of the loop)
   }
   updater_.force_update();
   pnh_.deleteParam(kProgressKey);  // a clean stop: nothing to resume

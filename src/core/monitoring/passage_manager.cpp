@@ -19,14 +19,6 @@ PassageManager::PassageManager(VbiSimulation& sim, const PassageManagerOptions& 
   }
 }
 
-namespace {
-int wheelCount(const std::vector<VehicleSpec>& vehicles) {
-  int n = 0;
-  for (const auto& v : vehicles) n += buildVehicle(v).numWheels();
-  return n;
-}
-}  // namespace
-
 void PassageManager::checkLimits(const PassageRequest& r) const {
   const PassageLimits& l = o_.limits;
   std::ostringstream why;
@@ -61,9 +53,10 @@ void PassageManager::checkLimits(const PassageRequest& r) const {
     }
   }
   if (!why.str().empty()) throw std::invalid_argument(why.str());
+  int wheels = 0;
   for (size_t i = 0; i < r.vehicles.size(); ++i) {
     try {
-      buildVehicle(r.vehicles[i]);
+      wheels += buildVehicle(r.vehicles[i]).numWheels();
     } catch (const std::exception& e) {
       why << "vehicle " << i << " (" << vehicleTypeName(r.vehicles[i].type) << "): " << e.what();
       throw std::invalid_argument(why.str());
@@ -74,8 +67,8 @@ void PassageManager::checkLimits(const PassageRequest& r) const {
   const double length = spec.length();
   if (!(length <= l.max_train_length)) {
     why << "train length " << length << " m: accepted at most " << l.max_train_length << " m";
-  } else if (const int w = wheelCount(r.vehicles); w > l.max_wheels_on_model) {
-    why << w << " wheels: accepted at most " << l.max_wheels_on_model << " on the model at once";
+  } else if (wheels > l.max_wheels_on_model) {
+    why << wheels << " wheels: accepted at most " << l.max_wheels_on_model << " on the model at once";
   }
   if (!why.str().empty()) throw std::invalid_argument(why.str());
 }
@@ -195,7 +188,12 @@ void PassageManager::beforeStep(std::vector<PassageEventRecord>& events) {
     spec.speed = a.request.speed;
     a.offsets = spec.vehicleOffsets();
     a.length = spec.length();
-    a.wheels = wheelCount(spec.vehicles);
+    // Built once: their wheels are counted against the bound, then they go on the model.
+    std::vector<VehicleModel> models;
+    for (const auto& v : spec.vehicles) {
+      models.push_back(buildVehicle(v));
+      a.wheels += models.back().numWheels();
+    }
     if (wheelsOnModel() + a.wheels > o_.limits.max_wheels_on_model) {
       // Trains due together beyond the bound: this one is not put on, and says why.
       ++refused_for_wheels_;
@@ -213,7 +211,7 @@ void PassageManager::beforeStep(std::vector<PassageEventRecord>& events) {
     const double x0 = frontPosition(a, t);
     for (size_t i = 0; i < spec.vehicles.size(); ++i) {
       a.vehicle_ids.push_back(
-          sim_.addVehicle(buildVehicle(spec.vehicles[i]), x0 - a.offsets[i], spec.speed));
+          sim_.addVehicle(std::move(models[i]), x0 - a.offsets[i], spec.speed));
     }
     // On a flexible approach track, start from static equilibrium (superposed on the motion).
     sim_.placeInStaticEquilibrium(a.vehicle_ids);

@@ -123,7 +123,14 @@ class FreeDecayMonitor {
   void setModel(std::vector<double> frequencies_hz, std::vector<std::string> descriptions,
                 std::vector<double> sensor_amplitudes);
 
+  /// Everything diagnostics report (builds a copy and counts the passages on the bridge: for a
+  /// diagnostics timer, not for every sample).
   FreeDecayMonitorStats stats() const;
+  /// The counters a caller checks after each sample or event, without building stats().
+  long freeDecaysDetected() const { return stats_.free_decays_detected; }
+  double lastFreeDecayStart() const { return stats_.last_free_decay_start; }
+  long eventsIgnored() const { return stats_.events_ignored; }
+  const std::string& lastIgnoredEvent() const { return stats_.last_ignored_event; }
   const FreeDecayMonitorOptions& options() const { return o_; }
 
  private:
