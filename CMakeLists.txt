@@ -118,6 +118,8 @@ add_library(vbi_monitor_ros
   src/ros/message_conversion.cpp
   src/ros/parameters.cpp
   src/ros/checkpoint_param.cpp
+  src/ros/async_param_writer.cpp
+  src/ros/master_watch.cpp
   src/ros/simulator_node.cpp
   src/ros/train_scheduler_node.cpp
   src/ros/analysis_node.cpp
@@ -227,6 +229,10 @@ if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
     VBI_SOAK_OUT=${CMAKE_BINARY_DIR}/soak_smoke bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/soak.sh
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(soak_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+  # The master killed and restarted under a running simulator and analysis node.
+  add_test(NAME master_loss COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/master_loss_test.sh
+    ${CATKIN_DEVEL_PREFIX}/setup.bash ${CMAKE_CURRENT_SOURCE_DIR} 11441)
+  set_tests_properties(master_loss PROPERTIES TIMEOUT 120)
   # The simulator is reachable with rosrun from the devel space.
   add_test(NAME vbi_simulate_rosrun COMMAND bash -c
     "source '${CATKIN_DEVEL_PREFIX}/setup.bash' && rosrun vbi_monitor vbi_simulate --help < /dev/null | grep -q '^usage: vbi_simulate'")

@@ -1,6 +1,7 @@
 // vbi_analysis: modal identification from free-decay windows (see README, "vbi_analysis").
 #include <ros/ros.h>
 
+#include "vbi_monitor/ros/master_watch.h"
 #include "vbi_monitor/ros/analysis_node.h"
 
 int main(int argc, char** argv) {
@@ -8,7 +9,9 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");  // kept alive: the error below must still reach /rosout
   try {
     vbi_ros::AnalysisNode node(nh, pnh);
+    vbi_ros::MasterWatch watch("vbi_analysis");  // a restarted master: exit for respawn
     ros::spin();
+    if (watch.masterRestarted()) return vbi_ros::kExitMasterRestarted;
   } catch (const std::exception& e) {
     ROS_FATAL("vbi_analysis: %s", e.what());
     return 2;

@@ -6,6 +6,7 @@
 #include <atomic>
 
 #include "vbi_monitor/ros/bag_recorder_node.h"
+#include "vbi_monitor/ros/master_watch.h"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -21,10 +22,16 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");  // kept alive: the error below must still reach /rosout
   try {
     vbi_ros::BagRecorderNode node(nh, pnh);
+    // A restarted master: close the bag (everything received is in it) and exit for respawn.
+    vbi_ros::MasterWatch watch("vbi_recorder");
     auto* queue = ros::getGlobalCallbackQueue();
     while (!g_stop && ros::ok()) queue->callAvailable(ros::WallDuration(0.1));
     node.drain(*queue);
     node.close();
+    if (watch.masterRestarted()) {
+      ros::shutdown();
+      return vbi_ros::kExitMasterRestarted;
+    }
   } catch (const std::exception& e) {
     ROS_FATAL("vbi_recorder: %s", e.what());
     ros::shutdown();

@@ -1,6 +1,7 @@
 // vbi_simulator: the VBI bridge model as a ROS node (see README, "vbi_simulator").
 #include <ros/ros.h>
 
+#include "vbi_monitor/ros/master_watch.h"
 #include "vbi_monitor/ros/simulator_node.h"
 
 int main(int argc, char** argv) {
@@ -8,7 +9,9 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");  // kept alive: the error below must still reach /rosout
   try {
     vbi_ros::SimulatorNode node(nh, pnh);
+    vbi_ros::MasterWatch watch("vbi_simulator");  // a restarted master: exit for respawn
     node.run();
+    if (watch.masterRestarted()) return vbi_ros::kExitMasterRestarted;
   } catch (const std::exception& e) {
     ROS_FATAL("vbi_simulator: %s", e.what());
     return 2;

@@ -27,8 +27,7 @@ XmlRpcValue& list(XmlRpcValue& s, const std::string& field) {
 XmlRpcValue toValue(double x) { return XmlRpcValue(x); }
 }  // namespace
 
-void storeCheckpoint(const ros::NodeHandle& pnh, const std::string& key,
-                     const vbi::SimulatorCheckpoint& c) {
+XmlRpcValue toXmlRpc(const vbi::SimulatorCheckpoint& c) {
   XmlRpcValue s;
   s["origin"] = c.origin;
   s["last_stamp"] = c.last_stamp;
@@ -45,16 +44,15 @@ void storeCheckpoint(const ros::NodeHandle& pnh, const std::string& key,
   }
   s["open_passage_ids"] = ids;
   s["open_passage_trains"] = trains;
-  pnh.setParam(key, s);
+  return s;
 }
 
-void storeProgress(const ros::NodeHandle& pnh, const std::string& key,
-                   const vbi::SchedulerProgress& p) {
+XmlRpcValue toXmlRpc(const vbi::SchedulerProgress& p) {
   XmlRpcValue s;
   s["next_passage_id"] = toValue(p.next_passage_id);
   s["entries_published"] = toValue(static_cast<double>(p.entries_published));
   s["start"] = p.start;
-  pnh.setParam(key, s);
+  return s;
 }
 
 namespace {

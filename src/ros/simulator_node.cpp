@@ -97,6 +97,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   // Up to 1000 queued passages: a scheduler publishing a whole timetable at once loses none.
   passage_sub_ = nh_.subscribe("passages", 1000, &SimulatorNode::onPassage, this);
 
+  checkpoint_writer_ = std::make_unique<AsyncParamWriter>(pnh_, kCheckpointKey);
   updater_.setHardwareID("vbi_simulator: " + sc.name);
   updater_.add("simulation", this, &SimulatorNode::diagnose);
   ROS_INFO("vbi_simulator: scenario '%s' (%s), %d DOFs, %d sensor(s) at %.6g Hz, dt %.6g s, %s",
@@ -132,7 +133,8 @@ void SimulatorNode::writeCheckpoint() {
   }
   c.open_passages = unreported_;  // a lost run's passages, until reported
   for (const auto& o : live_->openPassages()) c.open_passages.push_back(o);
-  storeCheckpoint(pnh_, kCheckpointKey, c);
+  // Off the real-time path: with the master away, the write waits in the writer's thread.
+  checkpoint_writer_->post(toXmlRpc(c));
   checkpoint_wall_ = now;
   checkpoint_dirty_ = false;
 }
@@ -217,6 +219,9 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
                  "resumed after a lost run: " + std::to_string(passages_lost_) +
                      " passage(s) interrupted");
+  } else if (checkpoint_writer_->failingFor() > 1.0) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                 "the ROS master is unreachable: checkpoints wait (the simulation goes on)");
   } else if (p_.real_time_factor > 0.0 && pacer_.lag() > 0.1) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "falling behind the wall clock");
   } else if (passages_refused_ > 0) {
@@ -246,6 +251,9 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
   stat.add("passages lost in transit (sequence gaps)", passages_lost_in_transit_);
   stat.add("passages pending", live_->pendingPassages());
   stat.add("passages active", live_->activePassages());
+  stat.add("checkpoints written", checkpoint_writer_->written());
+  stat.add("checkpoints superseded before written", checkpoint_writer_->superseded());
+  stat.add("checkpoint size (bytes)", checkpoint_writer_->lastSize());
   stat.add("DOFs", live_->numDofs());
   stat.add("vehicles on the model", live_->numVehicles());
 }
@@ -368,24 +376,27 @@ void SimulatorNode::run() {
                 live_->time());
       live_->resetToRest(events);
     }
+    // Pace before publishing: stamps are acquisition times, so nothing leaves before its stamp
+    // on the wall clock; falling behind delays publication, never drops.
+    const auto wait = pacer_.waitFor(live_->time());
+    if (wait > vbi::RealTimePacer::Clock::duration::zero()) {
+      ros::WallDuration(std::chrono::duration<double>(wait).count()).sleep();
+    }
     if (sim_time_) publishClock(stamp(live_->time()));
     publishEvents(events);
     publishSamples();
+    pacer_.record(live_->time());
     if (!events.empty()) checkpoint_dirty_ = true;
     if (checkpoint_dirty_ ||
         (ros::WallTime::now() - checkpoint_wall_).toSec() >= p_.checkpoint_period) {
       writeCheckpoint();
     }
-    // Pace: stamps are acquisition times; falling behind delays publication, never drops.
-    const auto wait = pacer_.waitFor(live_->time());
-    if (wait > vbi::RealTimePacer::Clock::duration::zero()) {
-      ros::WallDuration(std::chrono::duration<double>(wait).count()).sleep();
-    }
-    pacer_.record(live_->time());
     updater_.update();
   }
   updater_.force_update();
-  pnh_.deleteParam(kCheckpointKey);  // a clean stop: nothing to resume
+  // A clean stop: nothing to resume. (Not waited for if the master is away: deleteParam does
+  // not wait, and a write still pending would only be a checkpoint of this finished run.)
+  if (checkpoint_writer_->stop(1.0)) pnh_.deleteParam(kCheckpointKey);
   if (ros::ok() && p_.linger > 0.0) {
     // Stopped by ~max_duration: stay so the messages still in the publishers' queues reach
     // slow subscribers (what a process holds when it exits is lost, and unseen).

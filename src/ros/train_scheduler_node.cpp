@@ -85,7 +85,9 @@ void TrainSchedulerNode::publish(const vbi::TimetableEntry& e, const ros::Time& 
   const vbi::TrainDefinition* t = library_.find(e.train);
   const vbi_monitor::TrainPassage m = toMessage(e, *t, next_id_++, entry, ros::Time::now());
   // Write ahead: a crash after this line loses the passage rather than publishing it twice.
-  storeProgress(pnh_, kProgressKey, {next_id_, handled_ + 1, start_.toSec()});
+  // (Synchronous: with the master away the scheduler waits here rather than publish a passage
+  // it could not account for after a crash; the simulator and analysis go on meanwhile.)
+  pnh_.setParam(kProgressKey, toXmlRpc(vbi::SchedulerProgress{next_id_, handled_ + 1, start_.toSec()}));
   pub_.publish(m);
   unanswered_[m.passage_id] = ros::WallTime::now();
   ++published_;
@@ -108,7 +110,7 @@ void TrainSchedulerNode::publishOrSkip(const vbi::TimetableEntry& e, const ros::
   if (resumed_ && entry < now) {
     ++skipped_;
     ++handled_;
-    storeProgress(pnh_, kProgressKey, {next_id_, handled_, start_.toSec()});
+    pnh_.setParam(kProgressKey, toXmlRpc(vbi::SchedulerProgress{next_id_, handled_, start_.toSec()}));
     ROS_WARN("vbi_train_scheduler: skipped '%s' due at %.3f s: it fell due while the scheduler "
              "was down (now %.3f s)", e.train.c_str(), entry.toSec(), now.toSec());
     return;

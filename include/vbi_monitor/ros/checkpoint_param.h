@@ -12,10 +12,9 @@
 
 namespace vbi_ros {
 
-void storeCheckpoint(const ros::NodeHandle& pnh, const std::string& key,
-                     const vbi::SimulatorCheckpoint& c);
-void storeProgress(const ros::NodeHandle& pnh, const std::string& key,
-                   const vbi::SchedulerProgress& p);
+/// The checkpoint and the progress as parameter-server values (written by AsyncParamWriter).
+XmlRpc::XmlRpcValue toXmlRpc(const vbi::SimulatorCheckpoint& c);
+XmlRpc::XmlRpcValue toXmlRpc(const vbi::SchedulerProgress& p);
 
 /// A checkpoint on the parameter server that cannot be read; what() names the parameter and
 /// the field ("parameter /ns/node/checkpoint: missing field 'pace'").

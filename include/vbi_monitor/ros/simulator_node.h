@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "vbi_monitor/TrainPassage.h"
+#include "vbi_monitor/ros/async_param_writer.h"
 #include "vbi_monitor/core/monitoring/sequence_gap_counter.h"
 #include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/real_time_pacer.h"
@@ -85,6 +86,7 @@ class SimulatorNode {
   int event_listeners_ = 0, sample_listeners_ = 0;  ///< subscribers awaited before running
   std::vector<vbi::OpenPassage> unreported_;        ///< a lost run's passages not yet reported
   ros::WallTime checkpoint_wall_;
+  std::unique_ptr<AsyncParamWriter> checkpoint_writer_;
 };
 
 }  // namespace vbi_ros
