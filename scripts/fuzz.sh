@@ -10,10 +10,16 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 export PATH=/usr/bin:$PATH
 seconds="${VBI_FUZZ_SECONDS:-30}"
+# The message target needs the message headers of the catkin build (scripts/build.sh).
+msg_include="$here/.build/devel/include"
+if [ ! -f "$msg_include/vbi_monitor/TrainPassage.h" ]; then
+  echo "fuzz: no generated message headers in .build/devel/include: run scripts/build.sh first" >&2
+  exit 1
+fi
 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DVBI_CORE_ONLY=ON -DVBI_BUILD_FUZZERS=ON -DVBI_BUILD_TESTS=OFF -DVBI_BUILD_BENCHMARKS=OFF \
-  >/dev/null
-targets=(scenario_loader timetable analysis_stream passage_request)
+  -DVBI_MSG_INCLUDE_DIR="$msg_include" >/dev/null
+targets=(scenario_loader timetable analysis_stream passage_request train_passage_message)
 cmake --build build/fuzz -j"${VBI_JOBS:-2}" --target "${targets[@]/%/_fuzz}"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

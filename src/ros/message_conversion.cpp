@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace vbi_ros {
@@ -52,7 +53,9 @@ vbi::VehicleSpec fromMessage(const vbi_monitor::VehicleDescription& m) {
     }
   }
   if (!found) {
-    throw std::invalid_argument("vehicles[].type '" + m.type +
+    // Quoted shortened: a megabyte of type must not travel back in the refusal, or into the log.
+    const std::string shown = m.type.size() > 64 ? m.type.substr(0, 64) + "..." : m.type;
+    throw std::invalid_argument("vehicles[].type '" + shown +
                                 "' is not one of moving_force, moving_mass, sprung_mass, "
                                 "rigid_bar, suspended_car, railway_car");
   }
@@ -87,6 +90,15 @@ vbi::PassageRequest fromMessage(const vbi_monitor::TrainPassage& m, const ros::T
   r.id = m.passage_id;
   r.train_id = m.train_id;
   r.speed = m.speed;
+  // ros::Time - ros::Time throws beyond 32-bit seconds (68 years), with a message that names
+  // nothing: refuse such a time here, saying what it is. (The passage manager bounds the lead.)
+  const std::int64_t seconds_apart = static_cast<std::int64_t>(m.entry_time.sec) -
+                                     static_cast<std::int64_t>(origin.sec);
+  if (seconds_apart <= -2147483647LL || seconds_apart >= 2147483647LL) {
+    throw std::invalid_argument("entry_time " + std::to_string(m.entry_time.sec) +
+                                " s is more than 68 years from the simulator's clock origin " +
+                                std::to_string(origin.sec) + " s");
+  }
   r.entry_time = (m.entry_time - origin).toSec();
   for (const auto& v : m.vehicles) r.vehicles.push_back(fromMessage(v));
   return r;
