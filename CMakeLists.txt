@@ -205,12 +205,17 @@ if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
   target_include_directories(vbi_rostest_faults PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(vbi_rostest_faults ${catkin_LIBRARIES})
   add_dependencies(vbi_rostest_faults ${PROJECT_NAME}_generate_messages_cpp)
-  add_dependencies(tests vbi_rostest_checks vbi_rostest_faults vbi_simulator vbi_train_scheduler
+  catkin_add_executable_with_gtest(vbi_rostest_attack test/ros/attack_checks.cpp EXCLUDE_FROM_ALL)
+  target_include_directories(vbi_rostest_attack PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(vbi_rostest_attack ${catkin_LIBRARIES})
+  add_dependencies(vbi_rostest_attack ${PROJECT_NAME}_generate_messages_cpp)
+  add_dependencies(tests vbi_rostest_checks vbi_rostest_faults vbi_rostest_attack vbi_simulator vbi_train_scheduler
                    vbi_analysis vbi_recorder)
   foreach(t end_to_end bag_replay sensor_rate cli_equivalence bad_input case_study)
     add_rostest(test/ros/${t}.test DEPENDENCIES vbi_rostest_checks)
   endforeach()
   add_rostest(test/ros/faults.test DEPENDENCIES vbi_rostest_faults)
+  add_rostest(test/ros/attack.test DEPENDENCIES vbi_rostest_attack)
   # The replay needs the bag the end-to-end run records.
   # It records a bag whose completeness is checked: run it alone, so the recorder (whose queue
   # ROS fixes at 100 messages) is not starved of CPU by another test.

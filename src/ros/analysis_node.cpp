@@ -122,7 +122,15 @@ void AnalysisNode::onSample(const std::string& publisher, const std_msgs::Header
   publish(results_);
 }
 
-void AnalysisNode::onEvent(const vbi_monitor::PassageEvent::ConstPtr& m) {
+void AnalysisNode::onEvent(const ros::MessageEvent<vbi_monitor::PassageEvent const>& e) {
+  const vbi_monitor::PassageEvent::ConstPtr m = e.getConstMessage();
+  ++events_received_;
+  if (const auto lost = event_sequences_[e.getPublisherName()].push(m->header.seq)) {
+    events_lost_ += lost;
+    ROS_WARN("vbi_analysis: %lu passage event(s) from %s lost before seq %u (counted on "
+             "diagnostics)", static_cast<unsigned long>(lost), e.getPublisherName().c_str(),
+             m->header.seq);
+  }
   // An unknown code (a newer publisher) asks nothing of the analysis, but is an event stream
   // all the same: it turns the signal-only detector off, as every event does.
   const auto type = passageEventType(m->event).value_or(vbi::PassageEventType::kScheduled);
@@ -130,8 +138,8 @@ void AnalysisNode::onEvent(const vbi_monitor::PassageEvent::ConstPtr& m) {
   const long ignored = monitor_.eventsIgnored();
   monitor_.onPassageEvent(type, m->passage_id, m->header.stamp.toSec(), m->detail, results_);
   if (monitor_.eventsIgnored() != ignored) {
-    ROS_WARN("vbi_analysis: event not believed: %s (counted on diagnostics)",
-             monitor_.lastIgnoredEvent().c_str());
+    ROS_WARN_THROTTLE(1.0, "vbi_analysis: event not believed: %s (counted on diagnostics)",
+                      monitor_.lastIgnoredEvent().c_str());
   }
   publish(results_);
 }
@@ -174,7 +182,10 @@ void AnalysisNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
     gaps += q.gaps();
     restarts += q.restarts();
   }
-  if (rejected > 0 || m.windows_discarded > 0 || missing_ > 0 || m.events_ignored > 0) {
+  if (events_lost_ > 0) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                 std::to_string(events_lost_) + " passage event(s) lost in transit");
+  } else if (rejected > 0 || m.windows_discarded > 0 || missing_ > 0 || m.events_ignored > 0) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
                  "samples rejected or missing, or windows discarded" +
                      (m.last_discard_reason.empty() ? "" : ": " + m.last_discard_reason));
@@ -197,6 +208,8 @@ void AnalysisNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("sequence gaps", gaps);
   stat.add("sequence restarts", restarts);
   stat.add("sample publishers", static_cast<int>(sequences_.size()));
+  stat.add("passage events received", events_received_);
+  stat.add("passage events lost in transit (sequence gaps)", events_lost_);
   stat.add("events ignored (unknown passage or implausible stamp)", m.events_ignored);
   stat.add("last ignored event", m.last_ignored_event);
   stat.add("passages on the bridge", m.passages_on_bridge);

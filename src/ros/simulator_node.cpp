@@ -23,6 +23,8 @@ namespace {
 const ros::Time kSimTimeOrigin(1.0);
 // The restart checkpoint, under the node's private namespace.
 const char* const kCheckpointKey = "checkpoint";
+// Passage messages handled per step at most (at 1 kHz steps: 20,000 a second).
+constexpr int kPassagesPerStep = 20;
 }  // namespace
 
 SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
@@ -95,7 +97,13 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
         nh_.advertise<geometry_msgs::Vector3Stamped>("sensors/" + name + "/velocity", 1000));
   }
   // Up to 1000 queued passages: a scheduler publishing a whole timetable at once loses none.
-  passage_sub_ = nh_.subscribe("passages", 1000, &SimulatorNode::onPassage, this);
+  // On a queue of their own, taken at most kPassagesPerStep a step: a flood of passages costs
+  // the real-time loop a bounded time per step (the excess overflows the queue, and is counted).
+  ros::SubscribeOptions so = ros::SubscribeOptions::create<vbi_monitor::TrainPassage>(
+      "passages", 1000,
+      [this](const ros::MessageEvent<vbi_monitor::TrainPassage const>& e) { onPassage(e); },
+      ros::VoidPtr(), &passage_queue_);
+  passage_sub_ = nh_.subscribe(so);
 
   checkpoint_writer_ = std::make_unique<AsyncParamWriter>(pnh_, kCheckpointKey);
   updater_.setHardwareID("vbi_simulator: " + sc.name);
@@ -153,9 +161,9 @@ void SimulatorNode::onPassage(const ros::MessageEvent<vbi_monitor::TrainPassage 
   // counted, so no passage published goes unaccounted on either end.
   if (const auto lost = passage_sequences_[event.getPublisherName()].push(msg->header.seq)) {
     passages_lost_in_transit_ += lost;
-    ROS_WARN("vbi_simulator: %lu passage message(s) from %s lost before seq %u (counted on "
-             "diagnostics)", static_cast<unsigned long>(lost), event.getPublisherName().c_str(),
-             msg->header.seq);
+    ROS_WARN_THROTTLE(1.0, "vbi_simulator: %lu passage message(s) from %s lost before seq %u "
+                      "(counted on diagnostics)", static_cast<unsigned long>(lost),
+                      event.getPublisherName().c_str(), msg->header.seq);
   }
   vbi::PassageEventRecord ev;
   try {
@@ -172,8 +180,15 @@ void SimulatorNode::onPassage(const ros::MessageEvent<vbi_monitor::TrainPassage 
     }
     ++passages_refused_;
     last_refusal_ = "passage " + std::to_string(ev.id) + ": " + ev.detail;
-    ROS_WARN("vbi_simulator: refused passage %u (%s): %s", ev.id, ev.train_id.c_str(),
-             ev.detail.c_str());
+    // Every refusal is an event with its reason and counted; a flood of them is logged thinned
+    // (the first 20, then one a second) so the log does not become the bottleneck.
+    const ros::WallTime now = ros::WallTime::now();
+    if (passages_refused_ <= 20 || (now - last_refusal_log_).toSec() >= 1.0) {
+      last_refusal_log_ = now;
+      ROS_WARN("vbi_simulator: refused passage %u (%s): %s%s", ev.id, ev.train_id.c_str(),
+               ev.detail.c_str(),
+               passages_refused_ == 20 ? " (further refusals logged at most once a second)" : "");
+    }
   } else {
     ++passages_accepted_;
     ROS_INFO("vbi_simulator: passage %u (%s) scheduled: %s", ev.id, ev.train_id.c_str(),
@@ -350,6 +365,7 @@ void SimulatorNode::run() {
          ros::WallTime::now() < hold_until) {
     if (sim_time_) publishClock(stamp(live_->time()));
     ros::spinOnce();
+    passage_queue_.callAvailable();
     ros::WallDuration(0.02).sleep();
   }
   if (listeners_missing()) {
@@ -367,6 +383,9 @@ void SimulatorNode::run() {
   std::vector<vbi::PassageEventRecord> events;
   while (ros::ok()) {
     ros::spinOnce();
+    for (int k = 0; k < kPassagesPerStep; ++k) {
+      if (passage_queue_.callOne() != ros::CallbackQueue::Called) break;
+    }
     if (p_.max_duration > 0.0 && live_->time() >= p_.max_duration - 1e-9) break;
     events.clear();
     live_->advance(events);

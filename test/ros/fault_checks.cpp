@@ -28,30 +28,14 @@
 #include "vbi_monitor/ModalFrequencies.h"
 #include "vbi_monitor/PassageEvent.h"
 #include "vbi_monitor/TrainPassage.h"
+#include "node_process.h"
 
 namespace {
 
 using vbi_monitor::ModalComparison;
 using vbi_monitor::PassageEvent;
 
-// The process id of a node, from its own XML-RPC slave API (getPid).
-int nodePid(const std::string& node) {
-  XmlRpc::XmlRpcValue args, result, payload;
-  args[0] = ros::this_node::getName();
-  args[1] = node;
-  if (!ros::master::execute("lookupNode", args, result, payload, false)) return -1;
-  std::string host;
-  uint32_t port = 0;
-  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return -1;
-  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
-  XmlRpc::XmlRpcValue a, r;
-  a[0] = ros::this_node::getName();
-  if (!client.execute("getPid", a, r) || r.getType() != XmlRpc::XmlRpcValue::TypeArray ||
-      r.size() < 3 || static_cast<int>(r[0]) != 1) {
-    return -1;
-  }
-  return static_cast<int>(r[2]);
-}
+using vbi_test::nodePid;
 
 // Everything the graph says, as it says it.
 struct Observer {

@@ -27,7 +27,7 @@ class AnalysisNode {
   void onVelocity(const ros::MessageEvent<geometry_msgs::Vector3Stamped const>& e);
   void onImu(const ros::MessageEvent<sensor_msgs::Imu const>& e);
   void onSample(const std::string& publisher, const std_msgs::Header& header, double value);
-  void onEvent(const vbi_monitor::PassageEvent::ConstPtr& m);
+  void onEvent(const ros::MessageEvent<vbi_monitor::PassageEvent const>& e);
   void onModal(const vbi_monitor::ModalFrequencies::ConstPtr& m);
   /// Publishes and logs the results, in order; shuts down after ~exit_after analysed windows.
   void publish(const std::vector<vbi::FreeDecayWindowResult>& results);
@@ -45,6 +45,9 @@ class AnalysisNode {
   ros::WallTimer diagnostics_timer_;  // diagnostics go on when the stream stops
   std::map<std::string, vbi::SequenceGapCounter> sequences_;  ///< per publisher
   std::uint64_t missing_ = 0;
+  /// Passage events per publisher: a gap in its sequence is an event lost on the way (counted).
+  std::map<std::string, vbi::SequenceGapCounter> event_sequences_;
+  std::uint64_t events_received_ = 0, events_lost_ = 0;
   std::string frame_id_;        ///< ~frame_id, or the first frame seen
   bool frame_known_ = false;
   long foreign_frame_ = 0;

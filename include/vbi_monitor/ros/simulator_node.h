@@ -2,6 +2,7 @@
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include <map>
@@ -66,6 +67,7 @@ class SimulatorNode {
   std::unique_ptr<vbi::LiveSimulation> live_;
   vbi::RealTimePacer pacer_{0.0};
 
+  ros::CallbackQueue passage_queue_;  ///< passages, served a bounded number per step
   ros::Subscriber passage_sub_;
   ros::Publisher clock_pub_, event_pub_, modal_pub_;
   std::vector<ros::Publisher> imu_pubs_, velocity_pubs_;
@@ -86,6 +88,7 @@ class SimulatorNode {
   int event_listeners_ = 0, sample_listeners_ = 0;  ///< subscribers awaited before running
   std::vector<vbi::OpenPassage> unreported_;        ///< a lost run's passages not yet reported
   ros::WallTime checkpoint_wall_;
+  ros::WallTime last_refusal_log_;
   std::unique_ptr<AsyncParamWriter> checkpoint_writer_;
 };
 
