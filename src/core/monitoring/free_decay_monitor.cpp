@@ -24,34 +24,56 @@ void check(const std::string& key, double v, const Range& range, const std::stri
 }  // namespace
 
 FreeDecayMonitor::FreeDecayMonitor(const FreeDecayMonitorOptions& o) : o_(o) {
-  if (o_.quantity != "velocity" && o_.quantity != "acceleration") {
-    throw std::invalid_argument("FreeDecayMonitorOptions.quantity = '" + o_.quantity +
-                                "': accepted velocity or acceleration");
-  }
-  check("window", o_.window, Range{0.5, 3600, true, true}, "s");
-  check("decay_delay", o_.decay_delay, Range::nonNegative(), "s");
-  check("highpass_hz", o_.highpass_hz, Range::positive(), "Hz");
-  check("lowpass_hz", o_.lowpass_hz, Range{o_.highpass_hz, INFINITY, false, true}, "Hz");
-  check("filter_order", o_.filter_order, Range::closed(1, 16));
-  check("tolerance", o_.tolerance, Range{0, 1, false, true});
-  check("max_peaks", o_.max_peaks, Range::closed(1, 50));
-  check("min_frequency", o_.min_frequency, Range::nonNegative(), "Hz");
-  check("max_frequency", o_.max_frequency, Range::nonNegative(), "Hz");
-  check("max_gap", o_.max_gap, Range::positive(), "s");
-  check("buffer", o_.buffer, Range{o_.window + o_.decay_delay, 1e6, false, true}, "s");
-  check("detector_trigger", o_.detector_trigger, Range::positive());
-  check("max_abs_value", o_.max_abs_value, Range::positive(), "signal units");
-  check("max_window_samples", static_cast<double>(o_.max_window_samples),
-        Range::closed(16, 2147483648.0));
-  check("max_sample_rate", o_.max_sample_rate, Range{0, 1e6, false, true}, "Hz");
-  check("max_stamp_jump", o_.max_stamp_jump, Range::positive(), "s");
-  check("max_event_skew", o_.max_event_skew, Range::positive(), "s");
-  check("unknown_passage_grace", o_.unknown_passage_grace, Range::nonNegative(), "s");
-  check("max_occupancy", o_.max_occupancy, Range::positive(), "s");
+  validate(o_);
   buffer_ = SampleBuffer(o_.buffer, o_.max_abs_value, o_.max_stamp_jump);
   FreeDecayDetectorOptions d;
   d.trigger_rms = o_.detector_trigger;
   detector_ = FreeDecayDetector(d);
+}
+
+void FreeDecayMonitor::reconfigure(const FreeDecayMonitorOptions& o) {
+  validate(o);
+  // What the buffer and the detector were built with stays: changing it would mean a new stream.
+  auto fixed = [&](const char* name, bool same) {
+    if (!same) {
+      throw std::invalid_argument(std::string("FreeDecayMonitorOptions.") + name +
+                                  " cannot change while running (restart the analysis)");
+    }
+  };
+  fixed("sensor", o.sensor == o_.sensor);
+  fixed("quantity", o.quantity == o_.quantity);
+  fixed("buffer", o.buffer == o_.buffer);
+  fixed("max_abs_value", o.max_abs_value == o_.max_abs_value);
+  fixed("max_stamp_jump", o.max_stamp_jump == o_.max_stamp_jump);
+  fixed("detector_trigger", o.detector_trigger == o_.detector_trigger);
+  o_ = o;  // windows already opened keep their bounds; filters and verdicts use the new values
+}
+
+void FreeDecayMonitor::validate(const FreeDecayMonitorOptions& o) {
+  if (o.quantity != "velocity" && o.quantity != "acceleration") {
+    throw std::invalid_argument("FreeDecayMonitorOptions.quantity = '" + o.quantity +
+                                "': accepted velocity or acceleration");
+  }
+  check("window", o.window, Range{0.5, 3600, true, true}, "s");
+  check("decay_delay", o.decay_delay, Range::nonNegative(), "s");
+  check("highpass_hz", o.highpass_hz, Range::positive(), "Hz");
+  check("lowpass_hz", o.lowpass_hz, Range{o.highpass_hz, INFINITY, false, true}, "Hz");
+  check("filter_order", o.filter_order, Range::closed(1, 16));
+  check("tolerance", o.tolerance, Range{0, 1, false, true});
+  check("max_peaks", o.max_peaks, Range::closed(1, 50));
+  check("min_frequency", o.min_frequency, Range::nonNegative(), "Hz");
+  check("max_frequency", o.max_frequency, Range::nonNegative(), "Hz");
+  check("max_gap", o.max_gap, Range::positive(), "s");
+  check("buffer", o.buffer, Range{o.window + o.decay_delay, 1e6, false, true}, "s");
+  check("detector_trigger", o.detector_trigger, Range::positive());
+  check("max_abs_value", o.max_abs_value, Range::positive(), "signal units");
+  check("max_window_samples", static_cast<double>(o.max_window_samples),
+        Range::closed(16, 2147483648.0));
+  check("max_sample_rate", o.max_sample_rate, Range{0, 1e6, false, true}, "Hz");
+  check("max_stamp_jump", o.max_stamp_jump, Range::positive(), "s");
+  check("max_event_skew", o.max_event_skew, Range::positive(), "s");
+  check("unknown_passage_grace", o.unknown_passage_grace, Range::nonNegative(), "s");
+  check("max_occupancy", o.max_occupancy, Range::positive(), "s");
 }
 
 SampleBuffer::PushResult FreeDecayMonitor::push(double t, double value,

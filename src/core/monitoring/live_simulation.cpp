@@ -153,4 +153,12 @@ double LiveSimulation::stepTimeMean() const {
   return steps_timed_ ? step_time_sum_ / steps_timed_ : 0.0;
 }
 
+void LiveSimulation::setNoise(double acceleration_std, double velocity_std) {
+  LiveSimulationOptions o = o_;
+  o.noise.acceleration_std = acceleration_std;
+  o.noise.velocity_std = velocity_std;
+  checkOptions(o);
+  o_.noise = o.noise;
+}
+
 }  // namespace vbi

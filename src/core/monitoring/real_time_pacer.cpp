@@ -18,6 +18,12 @@ void RealTimePacer::start(double t_sim) {
   lag_ = max_lag_ = achieved_ = 0.0;
 }
 
+void RealTimePacer::setFactor(double factor, double t_sim) {
+  factor_ = factor;
+  wall0_ = mark_wall_ = now_();
+  sim0_ = mark_sim_ = t_sim;
+}
+
 RealTimePacer::Clock::duration RealTimePacer::waitFor(double t_sim) {
   if (!(factor_ > 0.0)) return Clock::duration::zero();
   const auto due = wall0_ + std::chrono::duration_cast<Clock::duration>(

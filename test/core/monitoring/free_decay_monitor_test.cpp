@@ -91,6 +91,47 @@ TEST(FreeDecayMonitor, DampedSinusoidFailsAgainstAShiftedModel) {
   EXPECT_EQ(m.stats().verdicts_failed, 1);
 }
 
+// Live settings (dynamic_reconfigure): a tighter tolerance turns the same window's PASS into a
+// FAIL, a refused setting names itself and changes nothing, and the buffer cannot change.
+TEST(FreeDecayMonitor, ReconfiguredToleranceAppliesToTheNextWindowAndARefusalChangesNothing) {
+  FreeDecayMonitor m;
+  m.setModel({1.2, 1.003 * kF, 7.5}, {}, {});  // 0.3 % above the identified 2.9994 Hz
+  Results r = passageThenDecay(m, 12.0);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_TRUE(r[0].within_tolerance) << r[0].verdict;  // tolerance 1 %
+
+  FreeDecayMonitorOptions bad = m.options();
+  bad.lowpass_hz = 0.1;  // below the high-pass cut-off
+  try {
+    m.reconfigure(bad);
+    ADD_FAILURE() << "a low-pass below the high-pass was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lowpass_hz"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(m.options().lowpass_hz, 20.0);
+  FreeDecayMonitorOptions other_buffer = m.options();
+  other_buffer.buffer = 200.0;
+  EXPECT_THROW(m.reconfigure(other_buffer), std::invalid_argument);
+
+  FreeDecayMonitorOptions tight = m.options();
+  tight.tolerance = 0.001;
+  m.reconfigure(tight);
+  EXPECT_EQ(m.options().tolerance, 0.001);
+  // The same decay again, 20 s later: now out of the 0.1 % tolerance.
+  Results r2;
+  pushSamples(m, static_cast<int>(12.0 * kFs), static_cast<int>(21.0 * kFs), r2,
+              [](double) { return false; });
+  m.onPassageEvent(PassageEventType::kLeft, 2, 21.0, "", r2);
+  for (int k = static_cast<int>(21.0 * kFs); k < static_cast<int>(33.0 * kFs); ++k) {
+    const double t = k / kFs;
+    ASSERT_EQ(m.push(t, freeDecay(t, 21.0), r2), SampleBuffer::PushResult::kAccepted);
+  }
+  ASSERT_EQ(r2.size(), 1u);
+  ASSERT_FALSE(r2[0].discarded) << r2[0].discard_reason;
+  EXPECT_FALSE(r2[0].within_tolerance) << r2[0].verdict;
+  EXPECT_NE(r2[0].verdict.find("tolerance 0.1 %"), std::string::npos) << r2[0].verdict;
+}
+
 TEST(FreeDecayMonitor, WithoutModelFrequenciesTheVerdictSaysSo) {
   FreeDecayMonitor m;
   const Results r = passageThenDecay(m, 12.0);

@@ -135,6 +135,22 @@ TEST(LiveSimulation, SameSeedGivesTheSameNoiseAndAnotherSeedOther) {
   EXPECT_NE(a[0], 0.0);
 }
 
+TEST(LiveSimulation, NoiseChangedWhileRunningAndANegativeOneRefused) {
+  LiveSimulationOptions o;
+  LiveSimulation live(sprungMassScenario(), o);
+  EXPECT_EQ(live.readSensors()[0].velocity, 0.0);  // at rest, no noise
+  try {
+    live.setNoise(-1.0, 0.0);
+    ADD_FAILURE() << "a negative standard deviation was accepted";
+  } catch (const LiveSimulationOptionError& e) {
+    EXPECT_EQ(e.option(), "noise.acceleration_std");
+  }
+  EXPECT_EQ(live.readSensors()[0].acceleration, 0.0);  // unchanged
+  live.setNoise(0.0, 1e-3);
+  EXPECT_NE(live.readSensors()[0].velocity, 0.0);
+  EXPECT_EQ(live.readSensors()[0].acceleration, 0.0);
+}
+
 TEST(LiveSimulation, GravityIsAddedToTheAccelerationOnly) {
   LiveSimulationOptions o;
   o.include_gravity = true;

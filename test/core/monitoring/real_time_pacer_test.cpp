@@ -42,6 +42,19 @@ TEST(RealTimePacer, BehindTheClockItDoesNotWaitAndRecordsTheLag) {
   EXPECT_NEAR(pacer.maxLag(), 0.5, 1e-9);  // the worst is kept
 }
 
+TEST(RealTimePacer, SetFactorRestartsThePaceAtTheGivenTime) {
+  FakeClock clock;
+  RealTimePacer pacer(1.0, clock.now());
+  pacer.start(0.0);
+  clock.t += 1s;
+  EXPECT_EQ(seconds(pacer.waitFor(1.0)), 0.0);  // on time
+  pacer.setFactor(4.0, 1.0);
+  EXPECT_NEAR(seconds(pacer.waitFor(2.0)), 0.25, 1e-9);  // 1 simulated s at 4x
+  pacer.setFactor(0.0, 2.0);
+  EXPECT_EQ(seconds(pacer.waitFor(100.0)), 0.0);  // as fast as possible
+  EXPECT_EQ(pacer.factor(), 0.0);
+}
+
 TEST(RealTimePacer, FactorZeroNeverWaits) {
   FakeClock clock;
   RealTimePacer pacer(0.0, clock.now());

@@ -132,6 +132,13 @@ class FreeDecayMonitor {
   long eventsIgnored() const { return stats_.events_ignored; }
   const std::string& lastIgnoredEvent() const { return stats_.last_ignored_event; }
   const FreeDecayMonitorOptions& options() const { return o_; }
+  /// New settings while running (e.g. dynamic_reconfigure): checked as the constructor checks
+  /// them; the buffer, detector and sensor settings must stay as they are. Windows already
+  /// opened keep their bounds; every analysis from now on uses the new filters, band and
+  /// tolerance. Throws std::invalid_argument naming the option; nothing changes then.
+  void reconfigure(const FreeDecayMonitorOptions& o);
+  /// Throws std::invalid_argument naming the first option out of range, its value and the range.
+  static void validate(const FreeDecayMonitorOptions& o);
 
  private:
   struct Window {

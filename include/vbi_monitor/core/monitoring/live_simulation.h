@@ -75,6 +75,9 @@ class LiveSimulation {
   LiveSimulation(const LiveSimulation&) = delete;
   LiveSimulation& operator=(const LiveSimulation&) = delete;
 
+  /// Changes the noise standard deviations while running (the generator and its seed go on).
+  /// Throws LiveSimulationOptionError as the constructor does; nothing changes then.
+  void setNoise(double acceleration_std, double velocity_std);
   /// Validates and queues a passage: SCHEDULED, or REFUSED with the reason in detail.
   PassageEventRecord submit(const PassageRequest& r);
   /// Advances one sample period (decimation() steps), appending the passage events.

@@ -24,6 +24,9 @@ class RealTimePacer {
   /// Call after the wait, once per sample: measures the achieved factor over ~1 s of wall time.
   void record(double t_sim);
 
+  /// A new factor from simulated time t_sim on (the pace restarts there; the lag statistics go
+  /// on). 0 = as fast as possible.
+  void setFactor(double factor, double t_sim);
   double factor() const { return factor_; }
   double lag() const { return lag_; }         ///< s behind the clock at the last waitFor
   double maxLag() const { return max_lag_; }  ///< s, largest lag since start
