@@ -143,6 +143,20 @@ void FreeDecayMonitor::onPassageEvent(PassageEventType type, std::uint32_t passa
   }
 }
 
+FreeDecayWindowResult FreeDecayMonitor::analyseNow(double window) {
+  const double length = window > 0.0 ? window : o_.window;
+  const double end = buffer_.empty() ? 0.0 : buffer_.latest();
+  const Window w{0, end - length, end};
+  if (!Range{0.5, 3600, true, true}.contains(length)) {
+    std::ostringstream why;
+    why << "window " << length << " s is out of range: accepted [0.5, 3600] s";
+    return discard(w, why.str());
+  }
+  if (buffer_.empty()) return discard(w, "no sample received yet");
+  if (const std::string busy = occupiedDuring(w); !busy.empty()) return discard(w, busy);
+  return analyse(w);
+}
+
 void FreeDecayMonitor::setModel(std::vector<double> frequencies_hz,
                                 std::vector<std::string> descriptions,
                                 std::vector<double> sensor_amplitudes) {

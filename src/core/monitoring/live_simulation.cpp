@@ -66,6 +66,8 @@ LiveSimulation::LiveSimulation(Scenario scenario, const LiveSimulationOptions& o
     for (const auto& v : sim.vehicles()) ids.push_back(v.id);
     passages_->track(r, ids);
   }
+  // Specific force: what an accelerometer at rest in this model's gravity reads (z up).
+  gravity_offset_ = o_.include_gravity ? runner_->scenario().gravity : 0.0;
   rng_.seed(o_.noise.seed);
   for (const auto& s : runner_->sensors()) samples_.push_back({s.name(), 0.0, 0.0, 0.0, true});
 }
@@ -89,9 +91,10 @@ const std::vector<SensorSample>& LiveSimulation::readSensors() {
   const auto& sensors = runner_->sensors();
   for (size_t i = 0; i < sensors.size(); ++i) {
     const SensorReading r = sensors[i].read(sim.displacement(), sim.velocity(), sim.acceleration());
-    // Exactly these operations, in this order: vbi_simulate's values bit for bit without noise
-    // and gravity (+ 0.0 turns a -0 into +0, as it always has).
-    double acc = r.acceleration + (o_.include_gravity ? kStandardGravity : 0.0);
+    // Exactly these operations, in this order: vbi_simulate's values bit for bit without noise,
+    // and vbi_simulate's value + g (one addition in double) with gravity (+ 0.0 turns a -0
+    // into +0, as it always has).
+    double acc = r.acceleration + gravity_offset_;
     double vel = r.velocity;
     if (o_.noise.acceleration_std > 0.0) acc += o_.noise.acceleration_std * normal_(rng_);
     if (o_.noise.velocity_std > 0.0) vel += o_.noise.velocity_std * normal_(rng_);
@@ -115,6 +118,15 @@ void LiveSimulation::resetToRest(std::vector<PassageEventRecord>& events) {
   passages_->interruptActive("simulation reset after a non-finite state", events);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sim.displacement().size());
   sim.setBridgeState(zero, zero, zero);
+}
+
+int LiveSimulation::reset(const std::string& reason, std::vector<PassageEventRecord>& events) {
+  VbiSimulation& sim = runner_->simulation();
+  const size_t before = events.size();
+  passages_->interruptAll(reason, events);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sim.displacement().size());
+  sim.setBridgeState(zero, zero, zero);
+  return static_cast<int>(events.size() - before);
 }
 
 void LiveSimulation::resumeClock(double t) { runner_->simulation().resetClock(t); }

@@ -147,6 +147,7 @@ void PassageManager::interruptActive(const std::string& reason,
   const double t = sim_.time();
   for (auto& a : active_) {
     removeFromModel(a);
+    if (a.decay_ended) continue;  // its passage is complete: nothing was lost
     events.push_back({a.request.id, a.request.train_id, PassageEventType::kInterrupted, t, reason});
   }
   active_.clear();
@@ -160,15 +161,22 @@ void PassageManager::interruptAll(const std::string& reason,
   }
   for (auto& a : active_) {
     removeFromModel(a);
+    if (a.decay_ended) continue;
     events.push_back({a.request.id, a.request.train_id, PassageEventType::kInterrupted, t, reason});
   }
   pending_.clear();
   active_.clear();
 }
 
+void PassageManager::markReceived(const std::vector<std::uint32_t>& ids) {
+  seen_ids_.insert(ids.begin(), ids.end());
+}
+
 std::vector<OpenPassage> PassageManager::openPassages() const {
   std::vector<OpenPassage> out;
-  for (const auto& a : active_) out.push_back({a.request.id, a.request.train_id});
+  for (const auto& a : active_) {
+    if (!a.decay_ended) out.push_back({a.request.id, a.request.train_id});
+  }
   for (const auto& p : pending_) out.push_back({p.id, p.train_id});
   return out;
 }
@@ -236,10 +244,20 @@ void PassageManager::afterStep(std::vector<PassageEventRecord>& events) {
     if (!a.removed && rear > rail_end_) removeFromModel(a);
   }
   for (auto it = active_.begin(); it != active_.end();) {
-    if (it->left && it->removed && t >= it->left_time + o_.free_decay - 1e-12) {
+    if (it->left && !it->decay_ended && t >= it->left_time + o_.free_decay - 1e-12) {
+      // As documented: free_decay after LEFT, even if the train is still on the rail beyond.
+      it->decay_ended = true;
       events.push_back({it->request.id, it->request.train_id, PassageEventType::kFreeDecayEnded,
                         t, ""});
-      it = active_.erase(it);
+    }
+    if (it->decay_ended) {
+      // Kept only until its last axle is off the rail line; then nothing is left of it.
+      if (it->removed || t > it->deadline) {
+        removeFromModel(*it);
+        it = active_.erase(it);
+      } else {
+        ++it;
+      }
     } else if (t > it->deadline) {
       ++deadlines_missed_;
       removeFromModel(*it);

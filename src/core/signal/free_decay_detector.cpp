@@ -14,7 +14,10 @@ std::optional<double> FreeDecayDetector::push(double t, double v) {
   }
   std::optional<double> result;
   if (t >= block_start_ + o_.block_seconds && n_ > 0) {
-    const double rms = std::sqrt(sum2_ / n_);
+    // About the block's mean: a constant offset (gravity in a specific force, a sensor bias)
+    // is no vibration.
+    const double mean = sum_ / n_;
+    const double rms = std::sqrt(std::max(0.0, sum2_ / n_ - mean * mean));
     const double floor = floor_ < 0.0 ? rms : floor_;
     if (!forced_) {
       if (rms > o_.trigger_rms && rms > o_.trigger_ratio * floor) {
@@ -33,9 +36,10 @@ std::optional<double> FreeDecayDetector::push(double t, double v) {
       }
     }
     block_start_ = t;
-    sum2_ = 0.0;
+    sum_ = sum2_ = 0.0;
     n_ = 0;
   }
+  sum_ += v;
   sum2_ += v * v;
   ++n_;
   return result;

@@ -191,6 +191,71 @@ TEST(FreeDecayMonitor, SignalOnlyPathOpensWindowAfterForcedVibrationStops) {
   EXPECT_TRUE(r[0].within_tolerance) << r[0].verdict;
 }
 
+// REP-145: an accelerometer's specific force carries +g. The filters and the detector ignore a
+// constant offset: the same windows and frequencies with it as without.
+TEST(FreeDecayMonitor, AConstantOffsetSuchAsGravityChangesNoResult) {
+  for (bool events : {true, false}) {
+    Results with, without;
+    for (double offset : {0.0, 9.81}) {
+      FreeDecayMonitor m;
+      m.setModel({kF}, {}, {});
+      Results& r = offset == 0.0 ? without : with;
+      const double w = 2 * M_PI * kF;
+      for (int k = 0; k < 4000; ++k) {  // quiet to 2 s, forced 2..6 s, free decay after
+        const double t = k / kFs;
+        double v = 1e-9 * std::sin(7.0 * t);
+        if (t >= 2.0 && t < 6.0) v = 0.01 * std::sin(w * t);
+        if (t >= 6.0) v = 0.01 * std::exp(-kZeta * w * (t - 6.0)) * std::sin(w * t);
+        if (events && k == 1200) m.onPassageEvent(PassageEventType::kLeft, 1, t, "", r);
+        m.push(t, v + offset, r);
+      }
+    }
+    ASSERT_EQ(with.size(), 1u) << "events " << events;
+    ASSERT_EQ(without.size(), 1u);
+    EXPECT_EQ(with[0].start, without[0].start);
+    ASSERT_FALSE(with[0].discarded) << with[0].discard_reason;
+    ASSERT_FALSE(with[0].matches.empty());
+    EXPECT_NEAR(with[0].matches[0].identified.frequency_hz,
+                without[0].matches[0].identified.frequency_hz, 1e-9);
+    EXPECT_NEAR(with[0].matches[0].identified.damping_ratio,
+                without[0].matches[0].identified.damping_ratio, 1e-6);
+    EXPECT_TRUE(with[0].within_tolerance) << with[0].verdict;
+  }
+}
+
+// analyse_now: the last window of the stream, without any passage event.
+TEST(FreeDecayMonitor, AnalyseNowTakesTheLastWindowOfTheStream) {
+  FreeDecayMonitor m;
+  m.setModel({1.2, kF, 7.5}, {"a", "b", "c"}, {});
+  EXPECT_EQ(m.analyseNow().discard_reason, "no sample received yet");
+  Results r;
+  FreeDecayMonitorOptions o;
+  o.detect_free_decay = false;  // no window of its own: only the asked one
+  m = FreeDecayMonitor(o);
+  m.setModel({1.2, kF, 7.5}, {"a", "b", "c"}, {});
+  pushSamples(m, 0, static_cast<int>(8.0 * kFs), r);
+  EXPECT_TRUE(r.empty());
+  const FreeDecayWindowResult now = m.analyseNow(5.0);
+  EXPECT_EQ(now.passage_id, 0u);
+  EXPECT_DOUBLE_EQ(now.end, (8.0 * kFs - 1) / kFs);
+  EXPECT_DOUBLE_EQ(now.start, now.end - 5.0);
+  ASSERT_FALSE(now.discarded) << now.discard_reason;
+  ASSERT_FALSE(now.matches.empty());
+  EXPECT_NEAR(now.matches[0].identified.frequency_hz, kF, 0.01);
+  EXPECT_TRUE(now.within_tolerance) << now.verdict;
+  EXPECT_EQ(now.verdict.rfind("PASS: ", 0), 0u) << now.verdict;
+  // The whole default window (10 s) is not covered by 8 s of samples.
+  EXPECT_TRUE(m.analyseNow().discarded);
+  EXPECT_NE(m.analyseNow(0.1).discard_reason.find("window 0.1 s is out of range: accepted [0.5, 3600] s"),
+            std::string::npos);
+  // A train on the bridge during the window: no free decay.
+  m.onPassageEvent(PassageEventType::kEntered, 4, 7.0, "", r);
+  const FreeDecayWindowResult busy = m.analyseNow(5.0);
+  EXPECT_TRUE(busy.discarded);
+  EXPECT_NE(busy.discard_reason.find("passage 4 was on the bridge"), std::string::npos)
+      << busy.discard_reason;
+}
+
 TEST(FreeDecayMonitor, GapLongerThanMaxGapDiscardsTheWindow) {
   FreeDecayMonitor m;  // max_gap 0.05 s
   m.setModel({kF}, {}, {});

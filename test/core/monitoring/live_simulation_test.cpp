@@ -58,8 +58,9 @@ TEST(LiveSimulation, RefusesAnOptionOutOfRangeNamingIt) {
   }
 }
 
-// Without noise and gravity, the scenario's own train gives vbi_simulate's rows exactly.
-TEST(LiveSimulation, PlayedScenarioTrainGivesTheScenarioRunnersRowsBitForBit) {
+// Without noise, the scenario's own train gives vbi_simulate's rows exactly; with gravity
+// (the default, REP-145 specific force) the acceleration is vbi_simulate's + g, one addition.
+void expectScenarioRunnersRows(bool include_gravity) {
   const Scenario sc = sprungMassScenario();
   ScenarioRunner runner(sc);
   std::vector<std::vector<double>> rows;
@@ -68,9 +69,12 @@ TEST(LiveSimulation, PlayedScenarioTrainGivesTheScenarioRunnersRowsBitForBit) {
   LiveSimulationOptions o;
   o.sensor_rate = 200.0;  // every 5th row
   o.play_scenario_train = true;
+  o.include_gravity = include_gravity;
   LiveSimulation live(sc, o);
   ASSERT_EQ(live.decimation(), 5);
   ASSERT_EQ(live.numSensors(), 1);
+  const double g = include_gravity ? sc.gravity : 0.0;
+  EXPECT_EQ(live.gravityOffset(), g);
   std::vector<PassageEventRecord> events;
   int compared = 0;
   for (size_t k = 0; k < rows.size(); k += 5) {
@@ -79,7 +83,7 @@ TEST(LiveSimulation, PlayedScenarioTrainGivesTheScenarioRunnersRowsBitForBit) {
     EXPECT_TRUE(sameBits(s[0].displacement, rows[k][1])) << "t = " << rows[k][0];
     EXPECT_TRUE(sameBits(s[0].velocity, rows[k][2])) << "t = " << rows[k][0];
     // + 0.0 (no gravity) may turn a -0 into +0: equal as numbers, as vbi_simulate's CSV reads.
-    EXPECT_EQ(s[0].acceleration, rows[k][3]) << "t = " << rows[k][0];
+    EXPECT_EQ(s[0].acceleration, rows[k][3] + g) << "t = " << rows[k][0];
     EXPECT_TRUE(s[0].finite);
     ++compared;
     live.advance(events);
@@ -88,6 +92,14 @@ TEST(LiveSimulation, PlayedScenarioTrainGivesTheScenarioRunnersRowsBitForBit) {
   ASSERT_FALSE(events.empty());
   EXPECT_EQ(events.front().type, PassageEventType::kEntered);
   EXPECT_EQ(events.front().id, 0u);
+}
+
+TEST(LiveSimulation, PlayedScenarioTrainGivesTheScenarioRunnersRowsBitForBit) {
+  expectScenarioRunnersRows(false);
+}
+
+TEST(LiveSimulation, WithGravityTheAccelerationIsTheScenarioRunnersPlusG) {
+  expectScenarioRunnersRows(true);
 }
 
 TEST(LiveSimulation, SubmittedPassageIsScheduledEntersLeavesAndEndsItsFreeDecay) {
@@ -135,13 +147,19 @@ TEST(LiveSimulation, SameSeedGivesTheSameNoiseAndAnotherSeedOther) {
   EXPECT_NE(a[0], 0.0);
 }
 
-TEST(LiveSimulation, GravityIsAddedToTheAccelerationOnly) {
+// REP-145: by default an accelerometer at rest reads +g (z up), the scenario's gravity.
+TEST(LiveSimulation, ByDefaultASensorAtRestReadsPlusGOnTheAccelerationOnly) {
   LiveSimulationOptions o;
-  o.include_gravity = true;
+  ASSERT_TRUE(o.include_gravity);
   LiveSimulation live(sprungMassScenario(), o);
   const auto& s = live.readSensors();
-  EXPECT_EQ(s[0].acceleration, kStandardGravity);  // at rest
+  EXPECT_EQ(s[0].acceleration, 9.81);  // at rest; paper_sprung_mass.yaml: gravity 9.81
   EXPECT_EQ(s[0].velocity, 0.0);
+  EXPECT_EQ(s[0].displacement, 0.0);
+  LiveSimulationOptions without;
+  without.include_gravity = false;
+  LiveSimulation motion_only(sprungMassScenario(), without);
+  EXPECT_EQ(motion_only.readSensors()[0].acceleration, 0.0);
 }
 
 // A force near the largest double used to overflow the state within a few steps; now it is not a
@@ -168,6 +186,7 @@ TEST(LiveSimulation, AnImplausibleLoadIsRefusedAtTheDoor) {
 // interrupted, those still to come kept.
 TEST(LiveSimulation, ResetBringsTheBridgeToRestAndKeepsPassagesStillToCome) {
   LiveSimulationOptions o;
+  o.include_gravity = false;
   LiveSimulation live(sprungMassScenario(), o);
   PassageRequest r;
   r.id = 9;
@@ -203,6 +222,43 @@ TEST(LiveSimulation, ResetBringsTheBridgeToRestAndKeepsPassagesStillToCome) {
   EXPECT_EQ(s[0].displacement, 0.0);
   EXPECT_EQ(s[0].velocity, 0.0);
   EXPECT_EQ(s[0].acceleration, 0.0);
+}
+
+// The reset service: every passage, on the bridge and still to come, INTERRUPTED with the
+// reason; the bridge at rest; the clock goes on and new passages are accepted.
+TEST(LiveSimulation, AskedResetInterruptsEveryPassageAndBringsTheBridgeToRest) {
+  LiveSimulationOptions o;
+  o.include_gravity = false;
+  LiveSimulation live(sprungMassScenario(), o);
+  ASSERT_EQ(live.submit(sprungMassPassage(1, 0.1)).type, PassageEventType::kScheduled);
+  ASSERT_EQ(live.submit(sprungMassPassage(2, 30.0)).type, PassageEventType::kScheduled);
+  std::vector<PassageEventRecord> events;
+  while (live.time() < 0.4) live.advance(events);
+  ASSERT_EQ(live.numVehicles(), 1);
+  ASSERT_NE(live.readSensors()[0].displacement, 0.0);
+  const double t = live.time();
+  events.clear();
+  EXPECT_EQ(live.reset("reset asked by the operator", events), 2);
+  ASSERT_EQ(events.size(), 2u);
+  for (const auto& e : events) {
+    EXPECT_EQ(e.type, PassageEventType::kInterrupted);
+    EXPECT_EQ(e.detail, "reset asked by the operator");
+    EXPECT_EQ(e.time, t);
+  }
+  EXPECT_EQ(events[0].id + events[1].id, 3u);
+  EXPECT_TRUE(live.openPassages().empty());
+  EXPECT_EQ(live.numVehicles(), 0);
+  EXPECT_EQ(live.readSensors()[0].displacement, 0.0);
+  events.clear();
+  live.advance(events);
+  EXPECT_TRUE(events.empty());
+  EXPECT_GT(live.time(), t);
+  const auto& s = live.readSensors();
+  EXPECT_EQ(s[0].displacement, 0.0);
+  EXPECT_EQ(s[0].velocity, 0.0);
+  // An interrupted id stays received; a new one is taken.
+  EXPECT_EQ(live.submit(sprungMassPassage(2, 30.0)).type, PassageEventType::kRefused);
+  EXPECT_EQ(live.submit(sprungMassPassage(3, 30.0)).type, PassageEventType::kScheduled);
 }
 
 TEST(LiveSimulation, ResumedClockContinuesAtTheGivenTime) {

@@ -56,6 +56,34 @@ TEST(PassageManager, TrainEntersAndLeavesAtTheScheduledTimes) {
   EXPECT_TRUE(b.sim->vehicles().empty());
 }
 
+// FREE_DECAY_ENDED comes ~free_decay after LEFT (as documented), also while the train is still
+// on the rail line beyond the bridge; the train leaves the model when it is off the rail.
+TEST(PassageManager, FreeDecayEndsItsDurationAfterLeftEvenWithTheTrainStillOnTheRail) {
+  Bridge b;  // rail line 0..25 m; the bridge judged as 0..10 m
+  PassageManager pm(*b.sim, {0.0, 10.0, 1.0, 0.2, {}});
+  ASSERT_EQ(pm.submit(sprungMass(1, 0.1)).type, PassageEventType::kScheduled);
+  std::vector<PassageEventRecord> ev;
+  double ended_with_wheels_on = -1.0;
+  while (b.sim->time() < 2.0) {
+    pm.beforeStep(ev);
+    b.sim->step();
+    const size_t n = ev.size();
+    pm.afterStep(ev);
+    if (ev.size() > n && ev.back().type == PassageEventType::kFreeDecayEnded) {
+      ended_with_wheels_on = b.sim->vehicles().size();
+      EXPECT_TRUE(pm.openPassages().empty());  // complete: a restart would not interrupt it
+    }
+  }
+  ASSERT_EQ(ev.size(), 3u);
+  EXPECT_EQ(ev[1].type, PassageEventType::kLeft);
+  EXPECT_NEAR(ev[1].time, 0.1 + 10.0 / 25.0, 1e-3 + 1e-12);
+  EXPECT_EQ(ev[2].type, PassageEventType::kFreeDecayEnded);
+  EXPECT_NEAR(ev[2].time, ev[1].time + 0.2, 1e-3 + 1e-12);
+  EXPECT_EQ(ended_with_wheels_on, 1.0);  // still on the rail (it leaves it at 1.1 s)
+  EXPECT_FALSE(pm.busy());
+  EXPECT_TRUE(b.sim->vehicles().empty());
+}
+
 TEST(PassageManager, OpenPassagesListWaitingAndRunningTrainsUntilTheirFreeDecayEnds) {
   Bridge b;
   PassageManager pm(*b.sim, {0.0, 25.0, 1.0, 0.5, {}});

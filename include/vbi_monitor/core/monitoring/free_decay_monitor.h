@@ -118,6 +118,11 @@ class FreeDecayMonitor {
   void onPassageEvent(PassageEventType type, std::uint32_t passage_id, double t,
                       const std::string& detail, std::vector<FreeDecayWindowResult>& results);
 
+  /// The last `window` s of the stream (0: options().window) analysed now, as for a real
+  /// sensor without passage events: passage_id 0, discarded with the reason if it cannot be
+  /// (no samples yet, not covered, a train on the bridge during it, window out of [0.5, 3600]).
+  FreeDecayWindowResult analyseNow(double window = 0.0);
+
   /// The model to compare with: eigenfrequencies (Hz), their descriptions, and optionally each
   /// mode's shape at this sensor (empty if unknown; see matchModes).
   void setModel(std::vector<double> frequencies_hz, std::vector<std::string> descriptions,

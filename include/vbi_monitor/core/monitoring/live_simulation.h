@@ -17,10 +17,6 @@
 
 namespace vbi {
 
-/// Standard gravity added to the acceleration for a specific force (what an accelerometer
-/// at rest reads), m/s^2.
-constexpr double kStandardGravity = 9.80665;
-
 struct LiveSimulationOptions {
   double sensor_rate = 100.0;      ///< Hz; 1/dt must be a whole multiple of it
   struct Noise {
@@ -28,7 +24,9 @@ struct LiveSimulationOptions {
     double velocity_std = 0.0;      ///< m/s, white noise on the velocity
     std::uint64_t seed = 1;
   } noise;
-  bool include_gravity = false;    ///< add +g to the acceleration (specific force)
+  /// Report specific force, as an accelerometer does (REP-145): + the scenario's `gravity`
+  /// (m/s^2, z up) on the acceleration, so a sensor at rest reads +g. false: the motion alone.
+  bool include_gravity = true;
   double free_decay = 10.0;        ///< s after a train has left until FREE_DECAY_ENDED
   double approach_distance = 1.0;  ///< m before the bridge where trains are put on
   std::optional<double> bridge_start, bridge_end;  ///< m; default: the scenario's extent
@@ -55,7 +53,7 @@ struct SensorSample {
   std::string name;
   double displacement = 0.0;  ///< m, positive up (no noise)
   double velocity = 0.0;      ///< m/s, with noise
-  double acceleration = 0.0;  ///< m/s^2, with noise and, if asked, gravity
+  double acceleration = 0.0;  ///< m/s^2, with noise and (include_gravity) + g: specific force
   bool finite = true;         ///< velocity and acceleration are finite (else: withhold it)
 };
 
@@ -85,8 +83,16 @@ class LiveSimulation {
 
   /// The bridge's displacement and velocity are finite.
   bool stateFinite() const;
-  /// After a non-finite state: every passage INTERRUPTED (vehicles removed), the bridge at rest.
+  /// After a non-finite state: the passages on the bridge INTERRUPTED (vehicles removed), the
+  /// bridge at rest; those still to come stay scheduled.
   void resetToRest(std::vector<PassageEventRecord>& events);
+  /// Asked for (a reset service): every passage, on the bridge or still to come, INTERRUPTED
+  /// with `reason` and dropped, the bridge at rest. The clock goes on. Returns how many.
+  int reset(const std::string& reason, std::vector<PassageEventRecord>& events);
+  /// These passage ids count as received (see PassageManager::markReceived).
+  void markReceived(const std::vector<std::uint32_t>& ids) { passages_->markReceived(ids); }
+  /// m/s^2 added to the acceleration: the scenario's gravity with include_gravity, else 0.
+  double gravityOffset() const { return gravity_offset_; }
   /// Continues the clock at `t` s with the bridge at rest (a restart after a lost run); no
   /// vehicle may be on the model.
   void resumeClock(double t);
@@ -121,6 +127,7 @@ class LiveSimulation {
   std::unique_ptr<ScenarioRunner> runner_;
   std::unique_ptr<PassageManager> passages_;
   int decimation_ = 1;
+  double gravity_offset_ = 0.0;  ///< m/s^2
   double bridge_start_ = 0.0, bridge_end_ = 0.0;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};

@@ -67,14 +67,20 @@ class PassageManager {
   /// Call before each step: puts due trains on the rail.
   void beforeStep(std::vector<PassageEventRecord>& events);
   /// Call after each step: ENTERED / LEFT / FREE_DECAY_ENDED, and removes trains off the model.
+  /// FREE_DECAY_ENDED comes free_decay s after LEFT, whether or not the train is still on the
+  /// rail line beyond the bridge (it stays on the model until its last axle is off the rail).
   void afterStep(std::vector<PassageEventRecord>& events);
 
   /// Tracks a train already put on the rail by the caller (e.g. a scenario's own train) so its
   /// ENTERED / LEFT events are reported. Its id counts as received.
   void track(const PassageRequest& r, const std::vector<int>& vehicle_ids);
   /// Drops every pending and active passage (removing their vehicles) and reports each as
-  /// INTERRUPTED with `reason`.
+  /// INTERRUPTED with `reason` (one whose free decay has ended is removed without an event).
   void interruptAll(const std::string& reason, std::vector<PassageEventRecord>& events);
+  /// These ids count as received: a later request with one of them is refused as a duplicate
+  /// (a restarted simulator's lost run reported them INTERRUPTED; a latched copy must not
+  /// run them again).
+  void markReceived(const std::vector<std::uint32_t>& ids);
   /// Drops only the passages on the model (e.g. after a reset of the bridge state); those still
   /// waiting for their entry stay scheduled.
   void interruptActive(const std::string& reason, std::vector<PassageEventRecord>& events);
@@ -101,6 +107,7 @@ class PassageManager {
     std::vector<double> offsets;  // leading axle of each vehicle behind the train's, m
     double length = 0.0;          // last axle behind leading axle, m
     bool entered = false, left = false, removed = false;
+    bool decay_ended = false;     // FREE_DECAY_ENDED reported (it may still be on the rail)
     double left_time = 0.0;
     double deadline = 0.0;        // s: reported INTERRUPTED if not done by then
     int wheels = 0;

@@ -1,6 +1,8 @@
 // Finds the end of forced vibration in a sensor stream from the signal alone (no passage
-// events), e.g. a real sensor's recording: a block-RMS envelope rises when a train arrives and
-// the forced phase is taken to end when it has fallen below `decay_ratio` of its peak.
+// events), e.g. a real sensor's recording: a block-RMS envelope (about each block's mean, so a
+// constant offset such as gravity in an accelerometer's specific force does not count) rises
+// when a train arrives and the forced phase is taken to end when it has fallen below
+// `decay_ratio` of its peak.
 #pragma once
 
 #include <optional>
@@ -27,7 +29,7 @@ class FreeDecayDetector {
 
  private:
   FreeDecayDetectorOptions o_;
-  double block_start_ = 0.0, sum2_ = 0.0;
+  double block_start_ = 0.0, sum_ = 0.0, sum2_ = 0.0;
   long n_ = 0;
   bool started_ = false, forced_ = false;
   double floor_ = -1.0, peak_ = 0.0, forced_start_ = -1e300;
