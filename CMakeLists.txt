@@ -43,6 +43,11 @@ add_message_files(FILES
   Spectrum.msg
   ModalComparison.msg
 )
+add_service_files(FILES
+  AnalyseNow.srv
+  ResetSimulation.srv
+  SchedulePassage.srv
+)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -200,14 +205,15 @@ if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
     VBI_SIMULATE_EXE="$<TARGET_FILE:vbi_simulate>"
     VBI_SIMULATOR_EXE="$<TARGET_FILE:vbi_simulator>"
     VBI_SCHEDULER_EXE="$<TARGET_FILE:vbi_train_scheduler>"
-    VBI_RECORDER_EXE="$<TARGET_FILE:vbi_recorder>")
+    VBI_RECORDER_EXE="$<TARGET_FILE:vbi_recorder>"
+    VBI_ANALYSIS_EXE="$<TARGET_FILE:vbi_analysis>")
   catkin_add_executable_with_gtest(vbi_rostest_faults test/ros/fault_checks.cpp EXCLUDE_FROM_ALL)
   target_include_directories(vbi_rostest_faults PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(vbi_rostest_faults ${catkin_LIBRARIES})
   add_dependencies(vbi_rostest_faults ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(tests vbi_rostest_checks vbi_rostest_faults vbi_simulator vbi_train_scheduler
                    vbi_analysis vbi_recorder)
-  foreach(t end_to_end bag_replay sensor_rate cli_equivalence bad_input case_study)
+  foreach(t end_to_end bag_replay sensor_rate cli_equivalence bad_input case_study services)
     add_rostest(test/ros/${t}.test DEPENDENCIES vbi_rostest_checks)
   endforeach()
   add_rostest(test/ros/faults.test DEPENDENCIES vbi_rostest_faults)

@@ -18,6 +18,7 @@
   <arg name="timetable_b" default="$(find vbi_monitor)/config/timetables/paper_rigid_bar.yaml" doc="timetable of bridge B"/>
   <arg name="record" default="false" doc="record a bag with vbi_recorder (every lost message counted)"/>
   <arg name="overwrite" default="false" doc="replace an existing bag at the path"/>
+  <arg name="include_gravity" default="true" doc="REP-145: the Imu reports specific force, gravity included (+g on z at rest); false: the motion alone"/>
 
   <param name="/use_sim_time" value="false"/>
   <machine name="bridge_a_host" address="$(arg machine_a)" user="$(arg user)"
@@ -36,6 +37,7 @@
     <arg name="timetable" value="$(arg timetable_a)"/>
     <arg name="record" value="$(arg record)"/>
     <arg name="overwrite" value="$(arg overwrite)"/>
+    <arg name="include_gravity" value="$(arg include_gravity)"/>
     <arg name="bag" value="bridge_a.bag"/>
   </include>
   <include file="$(find vbi_monitor)/launch/monitoring.launch">
@@ -49,6 +51,7 @@
     <arg name="timetable" value="$(arg timetable_b)"/>
     <arg name="record" value="$(arg record)"/>
     <arg name="overwrite" value="$(arg overwrite)"/>
+    <arg name="include_gravity" value="$(arg include_gravity)"/>
     <arg name="bag" value="bridge_b.bag"/>
   </include>
 </launch>

@@ -33,6 +33,7 @@
   <arg name="overwrite" default="false" doc="replace an existing bag file at the path (otherwise the recorder refuses it)"/>
   <arg name="machine" default="" doc="roslaunch machine to run the three nodes on (fleet.launch); empty: this one"/>
   <arg name="set_use_sim_time" default="true" doc="false when an including file sets /use_sim_time"/>
+  <arg name="include_gravity" default="true" doc="REP-145: the Imu reports specific force, the scenario's gravity included (a sensor at rest reads +g on z, z up); false: the motion alone"/>
   <arg name="acceleration_noise" default="0.0" doc="m/s^2"/>
   <arg name="velocity_noise" default="0.0" doc="m/s"/>
   <arg name="respawn" default="false"
@@ -59,6 +60,7 @@
       <param name="max_duration" value="$(arg max_duration)"/>
       <!-- with a recorder, hold the clock until it listens: the bag holds every sample -->
       <param name="min_subscribers" value="$(eval 1 if arg('record') else 0)"/>
+      <param name="include_gravity" value="$(arg include_gravity)"/>
       <param name="noise/acceleration_std" value="$(arg acceleration_noise)"/>
       <param name="noise/velocity_std" value="$(arg velocity_noise)"/>
       <param name="frame_prefix" value="$(arg ns)/"/>

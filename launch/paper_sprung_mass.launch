@@ -7,8 +7,10 @@
   <arg name="bag" default="paper_sprung_mass.bag" doc="bag path (relative: in ROS_HOME)"/>
   <arg name="real_time_factor" default="10" doc="simulated s per wall s (sim time; 0: as fast as possible)"/>
   <arg name="ns" default="bridge" doc="namespace of this bridge (topics, node names, frame ids)"/>
+  <arg name="include_gravity" default="true" doc="REP-145: the Imu reports specific force, gravity included (+g on z at rest); false: the motion alone"/>
   <include file="$(find vbi_monitor)/launch/monitoring.launch">
     <arg name="ns" value="$(arg ns)"/>
+    <arg name="include_gravity" value="$(arg include_gravity)"/>
     <arg name="scenario" value="$(find vbi_monitor)/config/scenarios/paper_sprung_mass.yaml"/>
     <arg name="timetable" value="$(find vbi_monitor)/config/timetables/paper_sprung_mass.yaml"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>

@@ -211,11 +211,16 @@ def bag_spectrum(out, s, fmax, modes, comparison, title):
     ax.plot(freq[show], amp[show] * scale, color="tab:blue", lw=1.2,
             label="FFT of the band-passed window")
     matched = -1
-    if comparison is not None and len(comparison.model_indices):
-        matched = int(comparison.model_indices[0])
+    indices = []  # 0-based index into modal_frequencies per identified frequency, -1 none
+    if comparison is not None:
+        if hasattr(comparison, "model_modes"):  # numbered from 1, 0 none
+            indices = [int(m) - 1 for m in comparison.model_modes]
+        else:  # bags recorded before the rename: 0-based model_indices
+            indices = [int(m) for m in comparison.model_indices]
+    if indices:
+        matched = indices[0]
     draw_modes(ax, modes.frequencies if modes else [], fmax, matched)
     if comparison is not None:
-        indices = list(comparison.model_indices)
         for i, fi in enumerate(comparison.identified_frequencies):
             if fi > fmax or freq.size == 0:
                 continue

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
     vbi_ros::MasterWatch watch("vbi_analysis");  // a restarted master: exit for respawn
     ros::spin();
     if (watch.masterRestarted()) return vbi_ros::kExitMasterRestarted;
+    return node.exitCode();  // 1: a verdict failed before ~exit_after ended it
   } catch (const std::exception& e) {
     ROS_FATAL("vbi_analysis: %s", e.what());
     return 2;

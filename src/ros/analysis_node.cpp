@@ -55,7 +55,9 @@ AnalysisNode::AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   // Deep enough for every passage the simulator's bounds admit to be reported at once.
   event_sub_ = nh_.subscribe("passage_events", 5000, &AnalysisNode::onEvent, this);
   modal_sub_ = nh_.subscribe("modal_frequencies", 1, &AnalysisNode::onModal, this);
-  comparison_pub_ = nh_.advertise<vbi_monitor::ModalComparison>("analysis/modal_comparison", 10);
+  // Latched: a late subscriber (or a bag record started after it) still gets the last result.
+  comparison_pub_ = nh_.advertise<vbi_monitor::ModalComparison>("analysis/modal_comparison", 10, true);
+  analyse_now_srv_ = pnh_.advertiseService("analyse_now", &AnalysisNode::onAnalyseNow, this);
   highpass_pub_ = nh_.advertise<vbi_monitor::SignalWindow>("analysis/highpass", 10);
   lowpass_pub_ = nh_.advertise<vbi_monitor::SignalWindow>("analysis/lowpass", 10);
   spectrum_pub_ = nh_.advertise<vbi_monitor::Spectrum>("analysis/spectrum", 10);
@@ -140,28 +142,50 @@ void AnalysisNode::onModal(const vbi_monitor::ModalFrequencies::ConstPtr& m) {
   monitor_.setModel(m->frequencies, m->descriptions, sensorAmplitudes(*m, o_.sensor));
 }
 
-void AnalysisNode::publish(const std::vector<vbi::FreeDecayWindowResult>& results) {
-  for (const auto& r : results) {
-    if (r.discarded) {
-      comparison_pub_.publish(comparisonMessage(r, o_));
-      ROS_WARN("vbi_analysis: window [%.3f, %.3f] s of passage %u discarded: %s", r.start, r.end,
-               r.passage_id, r.discard_reason.c_str());
-      continue;
-    }
-    highpass_pub_.publish(signalWindowMessage(r, r.highpass, o_));
-    lowpass_pub_.publish(signalWindowMessage(r, r.lowpass, o_));
-    spectrum_pub_.publish(spectrumMessage(r, o_));
-    comparison_pub_.publish(comparisonMessage(r, o_));
-    ++windows_published_;
+void AnalysisNode::publishResult(const vbi::FreeDecayWindowResult& r) {
+  // The sensor's frame (~frame_id, or the first one seen), so the result says where it applies.
+  if (r.discarded) {
+    comparison_pub_.publish(comparisonMessage(r, o_, frame_id_));
+    ROS_WARN("vbi_analysis: window [%.3f, %.3f] s of passage %u discarded: %s", r.start, r.end,
+             r.passage_id, r.discard_reason.c_str());
+    return;
+  }
+  highpass_pub_.publish(signalWindowMessage(r, r.highpass, o_, frame_id_));
+  lowpass_pub_.publish(signalWindowMessage(r, r.lowpass, o_, frame_id_));
+  spectrum_pub_.publish(spectrumMessage(r, o_, frame_id_));
+  comparison_pub_.publish(comparisonMessage(r, o_, frame_id_));
+  if (r.within_tolerance) {
     ROS_INFO("vbi_analysis: passage %u, window [%.3f, %.3f] s: %s", r.passage_id, r.start, r.end,
              r.verdict.c_str());
+  } else {
+    ROS_WARN("vbi_analysis: passage %u, window [%.3f, %.3f] s: %s", r.passage_id, r.start, r.end,
+             r.verdict.c_str());
+  }
+}
+
+void AnalysisNode::publish(const std::vector<vbi::FreeDecayWindowResult>& results) {
+  for (const auto& r : results) {
+    publishResult(r);
+    if (r.discarded) continue;
+    ++windows_published_;
+    windows_failed_ += !r.within_tolerance;
     if (exit_after_ > 0 && windows_published_ >= exit_after_) {
-      ROS_INFO("vbi_analysis: %ld window(s) analysed, exiting as asked (~exit_after)",
-               windows_published_);
+      exit_code_ = windows_failed_ > 0 ? 1 : 0;
+      ROS_INFO("vbi_analysis: %ld window(s) analysed, %ld out of tolerance: exiting as asked "
+               "(~exit_after) with status %d", windows_published_, windows_failed_, exit_code_);
       updater_.force_update();
       ros::shutdown();
     }
   }
+}
+
+bool AnalysisNode::onAnalyseNow(vbi_monitor::AnalyseNow::Request& req,
+                                vbi_monitor::AnalyseNow::Response& res) {
+  // Not counted for ~exit_after: that counts the passages' own windows.
+  const vbi::FreeDecayWindowResult r = monitor_.analyseNow(req.window);
+  publishResult(r);
+  res.comparison = comparisonMessage(r, o_, frame_id_);
+  return true;
 }
 
 void AnalysisNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {

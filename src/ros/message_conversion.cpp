@@ -172,9 +172,11 @@ std::vector<double> sensorAmplitudes(const vbi_monitor::ModalFrequencies& m,
 }
 
 vbi_monitor::ModalComparison comparisonMessage(const vbi::FreeDecayWindowResult& r,
-                                               const vbi::FreeDecayMonitorOptions& o) {
+                                               const vbi::FreeDecayMonitorOptions& o,
+                                               const std::string& frame_id) {
   vbi_monitor::ModalComparison c;
   c.header.stamp = ros::Time(r.end);
+  c.header.frame_id = frame_id;
   c.sensor = o.sensor;
   c.passage_id = r.passage_id;
   c.window_start = ros::Time(r.start);
@@ -185,7 +187,8 @@ vbi_monitor::ModalComparison comparisonMessage(const vbi::FreeDecayWindowResult&
     // No NaN leaves the node: documented sentinels instead.
     c.damping_ratios.push_back(std::isfinite(m.identified.damping_ratio) ? m.identified.damping_ratio
                                                                          : -1.0);
-    c.model_indices.push_back(m.model_index);
+    // Mode numbers from 1, as the verdict and vbi_simulate --modes-output say them; 0: none.
+    c.model_modes.push_back(m.model_index >= 0 ? m.model_index + 1 : 0);
     c.model_frequencies.push_back(m.model_index >= 0 ? m.model_frequency_hz : 0.0);
     c.relative_errors.push_back(m.model_index >= 0 ? m.relative_error : 0.0);
   }
@@ -197,9 +200,11 @@ vbi_monitor::ModalComparison comparisonMessage(const vbi::FreeDecayWindowResult&
 
 vbi_monitor::SignalWindow signalWindowMessage(const vbi::FreeDecayWindowResult& r,
                                               const vbi::FilteredWindow& w,
-                                              const vbi::FreeDecayMonitorOptions& o) {
+                                              const vbi::FreeDecayMonitorOptions& o,
+                                              const std::string& frame_id) {
   vbi_monitor::SignalWindow m;
   m.header.stamp = ros::Time(r.start);
+  m.header.frame_id = frame_id;
   m.sensor = o.sensor;
   m.quantity = w.description;
   m.passage_id = r.passage_id;
@@ -209,9 +214,11 @@ vbi_monitor::SignalWindow signalWindowMessage(const vbi::FreeDecayWindowResult& 
 }
 
 vbi_monitor::Spectrum spectrumMessage(const vbi::FreeDecayWindowResult& r,
-                                      const vbi::FreeDecayMonitorOptions& o) {
+                                      const vbi::FreeDecayMonitorOptions& o,
+                                      const std::string& frame_id) {
   vbi_monitor::Spectrum m;
   m.header.stamp = ros::Time(r.start);
+  m.header.frame_id = frame_id;
   m.sensor = o.sensor;
   m.passage_id = r.passage_id;
   m.window_start = ros::Time(r.start);

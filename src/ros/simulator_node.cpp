@@ -31,7 +31,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   p_.scenario = existingFileParam(pnh_, "scenario", "", true);
   p_.sensor_rate = numberParam(pnh_, "sensor_rate", 100.0, Range::any(), "Hz");
   p_.real_time_factor = numberParam(pnh_, "real_time_factor", 1.0, Range::nonNegative());
-  p_.include_gravity = boolParam(pnh_, "include_gravity", false);
+  p_.include_gravity = boolParam(pnh_, "include_gravity", p_.include_gravity);
   p_.acceleration_noise = numberParam(pnh_, "noise/acceleration_std", 0.0, Range::any(), "m/s^2");
   p_.velocity_noise = numberParam(pnh_, "noise/velocity_std", 0.0, Range::any(), "m/s");
   p_.noise_seed = intParam(pnh_, "noise/seed", 1, 0, 2147483647);
@@ -96,6 +96,9 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   }
   // Up to 1000 queued passages: a scheduler publishing a whole timetable at once loses none.
   passage_sub_ = nh_.subscribe("passages", 1000, &SimulatorNode::onPassage, this);
+  // Served by the main loop's spinOnce, between two sample periods: no lock needed.
+  reset_srv_ = pnh_.advertiseService("reset", &SimulatorNode::onReset, this);
+  schedule_srv_ = pnh_.advertiseService("schedule_passage", &SimulatorNode::onSchedulePassage, this);
 
   checkpoint_writer_ = std::make_unique<AsyncParamWriter>(pnh_, kCheckpointKey);
   updater_.setHardwareID("vbi_simulator: " + sc.name);
@@ -157,12 +160,37 @@ void SimulatorNode::onPassage(const ros::MessageEvent<vbi_monitor::TrainPassage 
              "diagnostics)", static_cast<unsigned long>(lost), event.getPublisherName().c_str(),
              msg->header.seq);
   }
+  submit(*msg);
+}
+
+bool SimulatorNode::onSchedulePassage(vbi_monitor::SchedulePassage::Request& req,
+                                      vbi_monitor::SchedulePassage::Response& res) {
+  const vbi::PassageEventRecord ev = submit(req.passage);
+  res.accepted = ev.type == vbi::PassageEventType::kScheduled;
+  res.detail = ev.detail;
+  return true;
+}
+
+bool SimulatorNode::onReset(vbi_monitor::ResetSimulation::Request& req,
+                            vbi_monitor::ResetSimulation::Response& res) {
+  std::vector<vbi::PassageEventRecord> events;
+  const std::string reason = req.reason.empty() ? "reset asked" : "reset asked: " + req.reason;
+  res.interrupted = static_cast<uint32_t>(live_->reset(reason, events));
+  res.stamp = stamp(live_->time());
+  ++resets_asked_;
+  ROS_WARN("vbi_simulator: %s: the bridge is at rest, %u passage(s) interrupted at %.4f s",
+           reason.c_str(), res.interrupted, res.stamp.toSec());
+  publishEvents(events);
+  writeCheckpoint();
+  return true;
+}
+
+vbi::PassageEventRecord SimulatorNode::submit(const vbi_monitor::TrainPassage& msg) {
   vbi::PassageEventRecord ev;
   try {
-    ev = live_->submit(fromMessage(*msg, origin_));
+    ev = live_->submit(fromMessage(msg, origin_));
   } catch (const std::exception& e) {
-    ev = {msg->passage_id, msg->train_id, vbi::PassageEventType::kRefused, live_->time(),
-          e.what()};
+    ev = {msg.passage_id, msg.train_id, vbi::PassageEventType::kRefused, live_->time(), e.what()};
   }
   if (ev.type == vbi::PassageEventType::kRefused) {
     // A refused id is echoed shortened: a huge one must not travel back, or into the log.
@@ -180,6 +208,7 @@ void SimulatorNode::onPassage(const ros::MessageEvent<vbi_monitor::TrainPassage 
              ev.detail.c_str());
   }
   publishEvents({ev});
+  return ev;
 }
 
 void SimulatorNode::publishEvents(const std::vector<vbi::PassageEventRecord>& events) {
@@ -244,6 +273,7 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
   stat.add("samples published", samples_published_);
   stat.add("non-finite samples withheld", non_finite_samples_);
   stat.add("state resets", state_resets_);
+  stat.add("resets asked (~reset)", resets_asked_);
   stat.add("resumed after a lost run", resumed_ ? "yes" : "no");
   stat.add("passages interrupted by a lost run", passages_lost_);
   stat.add("passages accepted", passages_accepted_);
@@ -281,6 +311,11 @@ void SimulatorNode::run() {
                                                        live_->samplePeriod())
                                     : ros::Time::now().toSec();
     live_->resumeClock(std::max(0.0, resume - lost->origin));
+    // Reported INTERRUPTED below: a copy arriving again (the scheduler's latched last passage)
+    // is refused as a duplicate, never run a second time.
+    std::vector<std::uint32_t> ids;
+    for (const auto& o : lost->open_passages) ids.push_back(o.id);
+    live_->markReceived(ids);
     event_listeners_ = std::max(event_listeners_, lost->event_subscribers);
     sample_listeners_ = std::max(sample_listeners_, lost->sample_subscribers);
     resumed_ = true;

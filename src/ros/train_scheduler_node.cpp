@@ -75,7 +75,10 @@ TrainSchedulerNode::TrainSchedulerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   max_unanswered_ = intParam(pnh_, "max_unanswered", max_unanswered_, 1, 100000);
   answer_timeout_ = numberParam(pnh_, "answer_timeout", answer_timeout_, Range{0.1, 86400, true, true}, "s");
   // The queue holds every passage that may be unanswered at once: none is dropped here.
-  pub_ = nh_.advertise<vbi_monitor::TrainPassage>("passages", static_cast<uint32_t>(max_unanswered_));
+  // Latched: a late subscriber (a bag record started later, a simulator restarted) still gets
+  // the last passage; a restarted simulator refuses the copy of one its lost run had.
+  pub_ = nh_.advertise<vbi_monitor::TrainPassage>("passages", static_cast<uint32_t>(max_unanswered_),
+                                                  true);
   event_sub_ = nh_.subscribe("passage_events", 10000, &TrainSchedulerNode::onEvent, this);
   updater_.setHardwareID("vbi_train_scheduler");
   updater_.add("schedule", this, &TrainSchedulerNode::diagnose);

@@ -19,10 +19,14 @@
 #include <sstream>
 #include <string>
 
+#include "vbi_monitor/AnalyseNow.h"
 #include "vbi_monitor/ModalComparison.h"
+#include "vbi_monitor/ResetSimulation.h"
+#include "vbi_monitor/SchedulePassage.h"
 #include "vbi_monitor/ModalFrequencies.h"
 #include "vbi_monitor/PassageEvent.h"
 #include "vbi_monitor/TrainPassage.h"
+#include "vbi_monitor/core/io/scenario_loader.h"
 
 namespace {
 
@@ -61,16 +65,22 @@ TEST(EndToEnd, IdentifiedFirstFrequencyMatchesTheModel) {
   ASSERT_FALSE(c->identified_frequencies.empty());
   EXPECT_TRUE(c->within_tolerance) << c->verdict;
   // The dominant peak is the first vertical mode (of a span): one of the lowest model modes.
-  EXPECT_LT(c->model_indices[0], privateDouble("lowest_modes", 1.0)) << c->verdict;
+  // Numbered from 1, as the verdict says it.
+  EXPECT_GE(c->model_modes[0], 1) << c->verdict;
+  EXPECT_LE(c->model_modes[0], privateDouble("lowest_modes", 1.0)) << c->verdict;
+  EXPECT_NE(c->verdict.find("model mode " + std::to_string(c->model_modes[0]) + " "),
+            std::string::npos) << c->verdict;
+  EXPECT_EQ(c->header.frame_id, privateString("frame_id", "bridge/midspan"));
   EXPECT_LT(std::abs(c->relative_errors[0]), c->tolerance) << c->verdict;
   EXPECT_NEAR(c->window_end.toSec() - c->window_start.toSec(), privateDouble("window", 10.0), 1e-6);
   // Keep the record (if any) running long enough to take this message too.
   ros::WallDuration(1.0).sleep();
 }
 
-// 3. The simulator's midspan velocity equals vbi_simulate's for the same scenario.
+// 3. The simulator's midspan velocity equals vbi_simulate's for the same scenario, and its Imu
+// z is vbi_simulate's acceleration + g (REP-145 specific force, the default), both bit for bit.
 TEST(CliEquivalence, PublishedVelocityEqualsTheCommandLineOutput) {
-  std::map<long, double> published;  // key: time in microseconds of simulated time
+  std::map<long, double> published, published_imu;  // key: time in us of simulated time
   ros::NodeHandle nh;
   const double origin = 1.0;  // the simulator's sim-time origin
   ros::Subscriber s = nh.subscribe<geometry_msgs::Vector3Stamped>(
@@ -79,12 +89,17 @@ TEST(CliEquivalence, PublishedVelocityEqualsTheCommandLineOutput) {
         published[std::lround((m->header.stamp.toSec() - origin) * 1e6)] = m->vector.z;
       });
   // The simulator holds its clock until someone listens to its events, too.
-  int events_seen = 0;  // (counts imu samples and events: only their subscriptions matter)
+  int events_seen = 0;
   ros::Subscriber imu = nh.subscribe<sensor_msgs::Imu>(
-      "/bridge/sensors/midspan/imu", 100000, [&](const sensor_msgs::Imu::ConstPtr&) { ++events_seen; });
+      "/bridge/sensors/midspan/imu", 100000, [&](const sensor_msgs::Imu::ConstPtr& m) {
+        published_imu[std::lround((m->header.stamp.toSec() - origin) * 1e6)] = m->linear_acceleration.z;
+      });
   ros::Subscriber events = nh.subscribe<vbi_monitor::PassageEvent>(
       "/bridge/passage_events", 10,
       [&](const vbi_monitor::PassageEvent::ConstPtr&) { ++events_seen; });
+  // The gravity the simulator adds is the scenario's (include_gravity true by default).
+  const double g = vbi::loadScenario(privateString("scenario")).gravity;
+  ASSERT_GT(g, 0.0);
   const double duration = privateDouble("duration", 0.8);
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(60.0);
   while (ros::ok() && ros::WallTime::now() < end &&
@@ -101,22 +116,31 @@ TEST(CliEquivalence, PublishedVelocityEqualsTheCommandLineOutput) {
   std::string line;
   std::getline(in, line);
   ASSERT_EQ(line.rfind("t,midspan.displacement,midspan.velocity", 0), 0u) << line;
-  int compared = 0;
-  double max_diff = 0.0;
+  int compared = 0, compared_imu = 0;
+  double max_diff = 0.0, max_diff_imu = 0.0;
   while (std::getline(in, line)) {
     std::stringstream ss(line);
-    std::string t, d, v;
+    std::string t, d, v, a;
     std::getline(ss, t, ',');
     std::getline(ss, d, ',');
     std::getline(ss, v, ',');
-    auto it = published.find(std::lround(std::stod(t) * 1e6));
-    if (it == published.end()) continue;
-    max_diff = std::max(max_diff, std::abs(it->second - std::stod(v)));
-    ++compared;
+    std::getline(ss, a, ',');
+    const long key = std::lround(std::stod(t) * 1e6);
+    if (auto it = published.find(key); it != published.end()) {
+      max_diff = std::max(max_diff, std::abs(it->second - std::stod(v)));
+      ++compared;
+    }
+    if (auto it = published_imu.find(key); it != published_imu.end()) {
+      // The node adds g to the same double in one addition: the same bits again.
+      max_diff_imu = std::max(max_diff_imu, std::abs(it->second - (std::stod(a) + g)));
+      ++compared_imu;
+    }
   }
   // Same core, same steps: identical to the last bit (CSV keeps 17 significant digits).
   EXPECT_GE(compared, static_cast<int>(duration * 1000) - 1);
   EXPECT_EQ(max_diff, 0.0);
+  EXPECT_GE(compared_imu, static_cast<int>(duration * 1000) - 1);
+  EXPECT_EQ(max_diff_imu, 0.0);
 }
 
 // 4. A recorded bag replayed into the analysis node alone gives the live comparison again.
@@ -540,6 +564,272 @@ TEST(BadInput, NanSamplesAreCountedAndTheNextWindowIsStillAnalysed) {
   EXPECT_EQ(duplicates_reported, duplicates_sent);
   EXPECT_EQ(huge_reported, 1);
   EXPECT_EQ(foreign_reported, foreign_sent);  // refused, and the second window still passed
+}
+
+// 8. Services, exit status and latched results (services.test).
+
+/// Spins until done() or the wall timeout; returns done().
+bool spinUntil(const std::function<bool()>& done, double wall_timeout) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_timeout);
+  while (ros::ok() && !done() && ros::WallTime::now() < end) {
+    ros::spinOnce();
+    ros::WallDuration(0.01).sleep();
+  }
+  return done();
+}
+
+vbi_monitor::TrainPassage movingMass(std::uint32_t id, double speed, double entry_in) {
+  vbi_monitor::TrainPassage p;
+  p.passage_id = id;
+  p.train_id = "service";
+  p.speed = speed;
+  p.entry_time = ros::Time::now() + ros::Duration(entry_in);
+  vbi_monitor::VehicleDescription v;
+  v.type = "moving_mass";
+  v.mass = 5750.0;
+  p.vehicles.push_back(v);
+  return p;
+}
+
+/// The simulator's events, collected.
+struct EventLog {
+  std::vector<vbi_monitor::PassageEvent> events;
+  ros::Subscriber sub;
+  explicit EventLog(const std::string& topic) {
+    sub = ros::NodeHandle().subscribe<vbi_monitor::PassageEvent>(
+        topic, 100, [this](const vbi_monitor::PassageEvent::ConstPtr& e) { events.push_back(*e); });
+  }
+  const vbi_monitor::PassageEvent* find(std::uint32_t id, std::uint8_t type) const {
+    for (const auto& e : events)
+      if (e.passage_id == id && e.event == type) return &e;
+    return nullptr;
+  }
+};
+
+// ~schedule_passage: the topic's validation, the answer in the response and on passage_events.
+TEST(Services, SchedulePassageAnswersAsThePassagesTopicDoes) {
+  ASSERT_TRUE(ros::service::waitForService("/svc_sim/simulator/schedule_passage", 30000));
+  EventLog log("/svc_sim/passage_events");
+  ASSERT_TRUE(spinUntil([&] { return log.sub.getNumPublishers() > 0; }, 10.0));
+  using E = vbi_monitor::PassageEvent;
+  vbi_monitor::SchedulePassage srv;
+  srv.request.passage = movingMass(101, 20.0, 100.0);
+  ASSERT_TRUE(ros::service::call("/svc_sim/simulator/schedule_passage", srv));
+  EXPECT_TRUE(srv.response.accepted) << srv.response.detail;
+  EXPECT_NE(srv.response.detail.find("1 vehicle(s) at 20 m/s"), std::string::npos)
+      << srv.response.detail;
+  srv.request.passage = movingMass(102, -10.0, 100.0);
+  ASSERT_TRUE(ros::service::call("/svc_sim/simulator/schedule_passage", srv));
+  EXPECT_FALSE(srv.response.accepted);
+  EXPECT_NE(srv.response.detail.find("speed -10 m/s out of range: accepted [0.5, 200] m/s"),
+            std::string::npos) << srv.response.detail;
+  srv.request.passage = movingMass(101, 20.0, 100.0);
+  ASSERT_TRUE(ros::service::call("/svc_sim/simulator/schedule_passage", srv));
+  EXPECT_FALSE(srv.response.accepted);
+  EXPECT_NE(srv.response.detail.find("passage id 101 was already received"), std::string::npos)
+      << srv.response.detail;
+  srv.request.passage = movingMass(103, 20.0, 100.0);
+  srv.request.passage.vehicles[0].type = "hovercraft";
+  ASSERT_TRUE(ros::service::call("/svc_sim/simulator/schedule_passage", srv));
+  EXPECT_FALSE(srv.response.accepted);
+  EXPECT_NE(srv.response.detail.find("'hovercraft'"), std::string::npos) << srv.response.detail;
+  // The same answers on passage_events, as for a passage from the topic.
+  ASSERT_TRUE(spinUntil([&] { return log.events.size() >= 4; }, 10.0));
+  ASSERT_NE(log.find(101, E::SCHEDULED), nullptr);
+  ASSERT_NE(log.find(101, E::REFUSED), nullptr);
+  ASSERT_NE(log.find(102, E::REFUSED), nullptr);
+  EXPECT_EQ(log.find(102, E::REFUSED)->detail, "speed -10 m/s out of range: accepted [0.5, 200] m/s");
+  ASSERT_NE(log.find(103, E::REFUSED), nullptr);
+}
+
+// ~reset: every passage (on the bridge, still to come) INTERRUPTED, the bridge at rest; the
+// Imu then reads +g exactly (REP-145, the default) and the velocity 0.
+TEST(Services, ResetInterruptsEveryPassageAndBringsTheBridgeToRest) {
+  ASSERT_TRUE(ros::service::waitForService("/svc_sim/simulator/reset", 30000));
+  EventLog log("/svc_sim/passage_events");
+  double imu_z = NAN, velocity = NAN;
+  ros::Time last_stamp;
+  ros::NodeHandle nh;
+  ros::Subscriber imu = nh.subscribe<sensor_msgs::Imu>(
+      "/svc_sim/sensors/midspan/imu", 1000, [&](const sensor_msgs::Imu::ConstPtr& m) {
+        imu_z = m->linear_acceleration.z;
+        last_stamp = m->header.stamp;
+      });
+  ros::Subscriber vel = nh.subscribe<geometry_msgs::Vector3Stamped>(
+      "/svc_sim/sensors/midspan/velocity", 1000,
+      [&](const geometry_msgs::Vector3Stamped::ConstPtr& m) { velocity = m->vector.z; });
+  ASSERT_TRUE(spinUntil([&] { return log.sub.getNumPublishers() > 0 && std::isfinite(imu_z); }, 10.0));
+  EXPECT_EQ(imu_z, 9.81);  // at rest: +g, the scenario's gravity
+  vbi_monitor::SchedulePassage srv;
+  srv.request.passage = movingMass(201, 5.0, 0.5);  // 5 s on the 25 m bridge
+  ASSERT_TRUE(ros::service::call("/svc_sim/simulator/schedule_passage", srv));
+  ASSERT_TRUE(srv.response.accepted) << srv.response.detail;
+  srv.request.passage = movingMass(202, 20.0, 300.0);  // still to come
+  ASSERT_TRUE(ros::service::call("/svc_sim/simulator/schedule_passage", srv));
+  ASSERT_TRUE(srv.response.accepted) << srv.response.detail;
+  using E = vbi_monitor::PassageEvent;
+  ASSERT_TRUE(spinUntil([&] { return log.find(201, E::ENTERED) != nullptr; }, 20.0));
+  ASSERT_TRUE(spinUntil([&] { return std::abs(velocity) > 1e-6; }, 10.0)) << "the bridge never moved";
+  vbi_monitor::ResetSimulation reset;
+  reset.request.reason = "test";
+  ASSERT_TRUE(ros::service::call("/svc_sim/simulator/reset", reset));
+  EXPECT_GE(reset.response.interrupted, 2u);  // (101 from the test before, if it ran, too)
+  ASSERT_TRUE(spinUntil([&] { return log.find(202, E::INTERRUPTED) != nullptr; }, 10.0));
+  ASSERT_NE(log.find(201, E::INTERRUPTED), nullptr);
+  EXPECT_EQ(log.find(201, E::INTERRUPTED)->detail, "reset asked: test");
+  EXPECT_EQ(log.find(202, E::INTERRUPTED)->header.stamp, reset.response.stamp);
+  // At rest from then on: exactly +g and 0.
+  const ros::Time after = reset.response.stamp;
+  ASSERT_TRUE(spinUntil([&] { return last_stamp > after + ros::Duration(0.2); }, 10.0));
+  EXPECT_EQ(imu_z, 9.81);
+  EXPECT_EQ(velocity, 0.0);
+  EXPECT_EQ(log.find(201, E::LEFT), nullptr);
+  // The simulation goes on and takes new passages.
+  srv.request.passage = movingMass(203, 20.0, 300.0);
+  ASSERT_TRUE(ros::service::call("/svc_sim/simulator/schedule_passage", srv));
+  EXPECT_TRUE(srv.response.accepted) << srv.response.detail;
+}
+
+/// Publishes a 3 Hz free decay (damping 1 %) on NS/sensors/midspan/velocity in frame `frame`,
+/// from stamp 10 s for `seconds`, with model frequencies `model_hz` latched and, if
+/// `left_at` > 0, a LEFT of passage 1 at that stamp.
+void publishDecay(const std::string& ns, const std::string& frame, double seconds,
+                  const std::vector<double>& model_hz, double left_at) {
+  ros::NodeHandle nh;
+  auto vel = nh.advertise<geometry_msgs::Vector3Stamped>(ns + "/sensors/midspan/velocity", 10000);
+  auto events = nh.advertise<vbi_monitor::PassageEvent>(ns + "/passage_events", 10, true);
+  auto modal = nh.advertise<vbi_monitor::ModalFrequencies>(ns + "/modal_frequencies", 1, true);
+  ASSERT_TRUE(spinUntil([&] { return vel.getNumSubscribers() > 0 && modal.getNumSubscribers() > 0 &&
+                                     events.getNumSubscribers() > 0; }, 20.0));
+  vbi_monitor::ModalFrequencies mf;
+  mf.frequencies = model_hz;
+  for (size_t i = 0; i < model_hz.size(); ++i) mf.descriptions.push_back("mode");
+  modal.publish(mf);
+  ros::WallDuration(0.3).sleep();
+  const double fs = 100.0, f = 3.0, zeta = 0.01, t0 = 10.0;
+  if (left_at > 0.0) {
+    vbi_monitor::PassageEvent ev;
+    ev.header.stamp = ros::Time(left_at);
+    ev.passage_id = 1;
+    ev.event = vbi_monitor::PassageEvent::LEFT;
+    events.publish(ev);
+    ros::WallDuration(0.2).sleep();
+  }
+  for (int i = 0; i < static_cast<int>(seconds * fs); ++i) {
+    geometry_msgs::Vector3Stamped m;
+    const double tau = i / fs;
+    m.header.stamp = ros::Time(t0 + tau);
+    m.header.frame_id = frame;
+    m.vector.z = std::exp(-zeta * 2 * M_PI * f * tau) * std::sin(2 * M_PI * f * tau);
+    vel.publish(m);
+    if (i % 50 == 0) ros::WallDuration(0.01).sleep();
+  }
+  ros::WallDuration(0.5).sleep();  // queued messages on their way before the publishers go
+}
+
+// ~analyse_now: the last window of a stream without passage events, returned and published
+// (latched: a subscriber that connects afterwards still gets it), in the sensor's frame.
+TEST(Services, AnalyseNowAnalysesTheLastWindowAndALateSubscriberGetsIt) {
+  publishDecay("/probe", "probe/midspan", 6.0, {1.2, 3.0, 7.5}, 0.0);
+  ASSERT_TRUE(ros::service::waitForService("/probe/analysis/analyse_now", 10000));
+  vbi_monitor::AnalyseNow srv;
+  srv.request.window = 5.0;
+  ASSERT_TRUE(ros::service::call("/probe/analysis/analyse_now", srv));
+  const auto& c = srv.response.comparison;
+  EXPECT_FALSE(c.discarded) << c.verdict;
+  EXPECT_EQ(c.passage_id, 0u);
+  EXPECT_EQ(c.header.frame_id, "probe/midspan");
+  EXPECT_NEAR(c.window_end.toSec() - c.window_start.toSec(), 5.0, 1e-6);
+  ASSERT_FALSE(c.identified_frequencies.empty()) << c.verdict;
+  EXPECT_NEAR(c.identified_frequencies[0], 3.0, 0.01) << c.verdict;
+  EXPECT_TRUE(c.within_tolerance) << c.verdict;
+  ASSERT_FALSE(c.model_modes.empty());
+  EXPECT_EQ(c.model_modes[0], 2) << c.verdict;  // 3.0 Hz is the second mode: numbered from 1
+  EXPECT_NE(c.verdict.find("model mode 2 3 Hz"), std::string::npos) << c.verdict;
+  // The default window (10 s) is not covered by 6 s of samples: discarded, with the reason.
+  srv.request.window = 0.0;
+  ASSERT_TRUE(ros::service::call("/probe/analysis/analyse_now", srv));
+  EXPECT_TRUE(srv.response.comparison.discarded);
+  // Against a model 10 % off: FAIL, and the node's diagnostics say WARN.
+  ros::NodeHandle nh;
+  auto modal = nh.advertise<vbi_monitor::ModalFrequencies>("/probe/modal_frequencies", 1, true);
+  vbi_monitor::ModalFrequencies mf;
+  mf.frequencies = {3.3};
+  mf.descriptions = {"off"};
+  modal.publish(mf);
+  int level = -1;
+  std::string summary;
+  ros::Subscriber diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& a) {
+        for (const auto& st : a->status)
+          if (st.name.find("probe/analysis") != std::string::npos) {
+            level = st.level;
+            summary = st.message;
+          }
+      });
+  for (int k = 0; k < 50; ++k) {  // until the new model has arrived
+    srv.request.window = 5.0;
+    ASSERT_TRUE(ros::service::call("/probe/analysis/analyse_now", srv));
+    if (!srv.response.comparison.within_tolerance) break;
+    spinUntil([] { return false; }, 0.1);
+  }
+  const auto failed = srv.response.comparison;
+  EXPECT_EQ(failed.verdict.rfind("FAIL: ", 0), 0u) << failed.verdict;
+  EXPECT_TRUE(spinUntil([&] { return level == diagnostic_msgs::DiagnosticStatus::WARN; }, 5.0))
+      << level << " " << summary;
+  // Latched: this process subscribes only now, after they were published, and gets the last.
+  const auto late = waitFor<vbi_monitor::ModalComparison>("/probe/analysis/modal_comparison", 10.0);
+  ASSERT_TRUE(late) << "a late subscriber got no modal_comparison (not latched?)";
+  EXPECT_EQ(late->verdict, failed.verdict);
+  EXPECT_EQ(late->window_end, failed.window_end);
+}
+
+// passages is latched: a subscriber connecting after a passage was published still gets it
+// (as a rosbag record started late does).
+TEST(Services, ALateSubscriberOfPassagesGetsTheLastOne) {
+  std::string published;
+  ros::Subscriber diag = ros::NodeHandle().subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& a) {
+        for (const auto& st : a->status)
+          if (st.name.find("late/scheduler") != std::string::npos)
+            for (const auto& kv : st.values)
+              if (kv.key == "passages published") published = kv.value;
+      });
+  ASSERT_TRUE(spinUntil([&] { return published == "1"; }, 30.0)) << "published: " << published;
+  const auto p = waitFor<vbi_monitor::TrainPassage>("/late/passages", 10.0);
+  ASSERT_TRUE(p) << "a late subscriber got no passage (not latched?)";
+  EXPECT_EQ(p->passage_id, 1u);
+  EXPECT_EQ(p->train_id, "paper_sprung_mass");
+}
+
+/// Runs vbi_analysis under `ns` with ~exit_after 1 on a decay matched against `model_hz`;
+/// returns its exit status and its output.
+Exit analysisExitStatus(const std::string& ns, const std::vector<double>& model_hz) {
+  const std::string cmd = std::string(VBI_ANALYSIS_EXE) + " __name:=analysis __ns:=/" + ns +
+                          " _exit_after:=1 _window:=5 _detect_free_decay:=false 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {-1, "popen failed"};
+  publishDecay("/" + ns, "", 8.0, model_hz, 10.0);
+  std::string out;
+  char buf[4096];
+  while (fgets(buf, sizeof(buf), p)) out += buf;
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// With ~exit_after the analysis node (required in the paper launch files) exits 1 when the
+// verdict fails, 0 when it passes; a failed verdict is a warning in the log.
+TEST(Services, TheAnalysisNodeExitsNonZeroWhenItsVerdictFails) {
+  const Exit pass = analysisExitStatus("verdict_pass", {3.0});
+  EXPECT_EQ(pass.code, 0) << pass.output;
+  EXPECT_NE(pass.output.find("PASS: identified"), std::string::npos) << pass.output;
+  const Exit fail = analysisExitStatus("verdict_fail", {3.3});
+  EXPECT_EQ(fail.code, 1) << fail.output;
+  const auto at = fail.output.find("FAIL: identified");
+  ASSERT_NE(at, std::string::npos) << fail.output;
+  const auto start = fail.output.rfind('\n', at) + 1;  // (npos + 1 = 0)
+  const std::string line = fail.output.substr(start, at - start);
+  EXPECT_NE(line.find("WARN"), std::string::npos) << line;
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "vbi_monitor/AnalyseNow.h"
 #include "vbi_monitor/ModalFrequencies.h"
 #include "vbi_monitor/PassageEvent.h"
 #include "vbi_monitor/core/monitoring/free_decay_monitor.h"
@@ -22,6 +23,9 @@ namespace vbi_ros {
 class AnalysisNode {
  public:
   AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  /// The process's exit status after ros::spin(): 0, or 1 if it stopped after ~exit_after
+  /// windows and any of them was not within the tolerance (a launch that is a test fails).
+  int exitCode() const { return exit_code_; }
 
  private:
   void onVelocity(const ros::MessageEvent<geometry_msgs::Vector3Stamped const>& e);
@@ -31,6 +35,11 @@ class AnalysisNode {
   void onModal(const vbi_monitor::ModalFrequencies::ConstPtr& m);
   /// Publishes and logs the results, in order; shuts down after ~exit_after analysed windows.
   void publish(const std::vector<vbi::FreeDecayWindowResult>& results);
+  /// Publishes one result's messages (comparison, and the filtered windows and spectrum of an
+  /// analysed one) and logs its verdict (a warning unless it passed).
+  void publishResult(const vbi::FreeDecayWindowResult& r);
+  /// ~analyse_now: the last window analysed now, published and returned.
+  bool onAnalyseNow(vbi_monitor::AnalyseNow::Request& req, vbi_monitor::AnalyseNow::Response& res);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_, pnh_;
@@ -39,7 +48,10 @@ class AnalysisNode {
   vbi::FreeDecayMonitor monitor_;
   std::vector<vbi::FreeDecayWindowResult> results_;  ///< scratch, reused per callback
   long windows_published_ = 0;  ///< analysed windows published, for ~exit_after
+  long windows_failed_ = 0;     ///< of those, not within the tolerance
+  int exit_code_ = 0;
   ros::Subscriber sample_sub_, event_sub_, modal_sub_;
+  ros::ServiceServer analyse_now_srv_;
   ros::Publisher comparison_pub_, highpass_pub_, lowpass_pub_, spectrum_pub_;
   diagnostic_updater::Updater updater_;
   ros::WallTimer diagnostics_timer_;  // diagnostics go on when the stream stops

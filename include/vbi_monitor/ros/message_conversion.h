@@ -56,15 +56,19 @@ std::optional<vbi::PassageEventType> passageEventType(uint8_t event);
 std::vector<double> sensorAmplitudes(const vbi_monitor::ModalFrequencies& m,
                                      const std::string& sensor);
 
-/// The comparison of one window (analysed or discarded); stamped at the window's end.
+/// The comparison of one window (analysed or discarded); stamped at the window's end, in the
+/// sensor's frame; model modes numbered from 1 as the verdict says them.
 vbi_monitor::ModalComparison comparisonMessage(const vbi::FreeDecayWindowResult& r,
-                                               const vbi::FreeDecayMonitorOptions& o);
-/// One filtered signal of an analysed window; stamped at the window's start.
+                                               const vbi::FreeDecayMonitorOptions& o,
+                                               const std::string& frame_id);
+/// One filtered signal of an analysed window; stamped at the window's start, sensor's frame.
 vbi_monitor::SignalWindow signalWindowMessage(const vbi::FreeDecayWindowResult& r,
                                               const vbi::FilteredWindow& w,
-                                              const vbi::FreeDecayMonitorOptions& o);
-/// The (cut) spectrum of an analysed window; stamped at the window's start.
+                                              const vbi::FreeDecayMonitorOptions& o,
+                                              const std::string& frame_id);
+/// The (cut) spectrum of an analysed window; stamped at the window's start, sensor's frame.
 vbi_monitor::Spectrum spectrumMessage(const vbi::FreeDecayWindowResult& r,
-                                      const vbi::FreeDecayMonitorOptions& o);
+                                      const vbi::FreeDecayMonitorOptions& o,
+                                      const std::string& frame_id);
 
 }  // namespace vbi_ros

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "vbi_monitor/ResetSimulation.h"
+#include "vbi_monitor/SchedulePassage.h"
 #include "vbi_monitor/TrainPassage.h"
 #include "vbi_monitor/ros/async_param_writer.h"
 #include "vbi_monitor/core/monitoring/sequence_gap_counter.h"
@@ -22,7 +24,7 @@ struct SimulatorParameters {
   std::string scenario;              ///< path of the scenario YAML (required)
   double sensor_rate = 100.0;        ///< Hz; 1/dt must be a whole multiple of it
   double real_time_factor = 1.0;     ///< simulated s per wall s; 0 = as fast as possible (sim time)
-  bool include_gravity = false;      ///< add +g to linear_acceleration.z (specific force)
+  bool include_gravity = true;       ///< REP-145 specific force: + the scenario's g on the Imu z
   double acceleration_noise = 0.0;   ///< m/s^2, std of white noise on the Imu z
   double velocity_noise = 0.0;       ///< m/s, std of white noise on the velocity
   int noise_seed = 1;
@@ -51,6 +53,15 @@ class SimulatorNode {
 
  private:
   void onPassage(const ros::MessageEvent<vbi_monitor::TrainPassage const>& event);
+  /// One passage request, from the topic or the service: validated by the core, logged,
+  /// counted and answered on passage_events (SCHEDULED or REFUSED).
+  vbi::PassageEventRecord submit(const vbi_monitor::TrainPassage& msg);
+  /// ~schedule_passage: submit(), with the answer in the response too.
+  bool onSchedulePassage(vbi_monitor::SchedulePassage::Request& req,
+                         vbi_monitor::SchedulePassage::Response& res);
+  /// ~reset: the bridge to rest, every passage INTERRUPTED (vbi::LiveSimulation::reset).
+  bool onReset(vbi_monitor::ResetSimulation::Request& req,
+               vbi_monitor::ResetSimulation::Response& res);
   void publishEvents(const std::vector<vbi::PassageEventRecord>& events);
   void publishSamples();
   void publishModalFrequencies();
@@ -67,6 +78,7 @@ class SimulatorNode {
   vbi::RealTimePacer pacer_{0.0};
 
   ros::Subscriber passage_sub_;
+  ros::ServiceServer reset_srv_, schedule_srv_;
   ros::Publisher clock_pub_, event_pub_, modal_pub_;
   std::vector<ros::Publisher> imu_pubs_, velocity_pubs_;
   diagnostic_updater::Updater updater_;
@@ -74,6 +86,7 @@ class SimulatorNode {
   // statistics for diagnostics
   long samples_published_ = 0, non_finite_samples_ = 0, state_resets_ = 0;
   long passages_accepted_ = 0, passages_refused_ = 0;
+  long resets_asked_ = 0;
   /// Per publisher of passages: messages lost on the way (their header sequence numbers).
   std::map<std::string, vbi::SequenceGapCounter> passage_sequences_;
   std::uint64_t passages_lost_in_transit_ = 0;
