@@ -17,8 +17,8 @@ PACKAGES=(
   libdiagnostic-updater-dev ros-diagnostic-msgs
   python3-roslaunch rosout python3-rosbag python3-rostest
   python3-rostopic rosbash python3-rosnode python3-sensor-msgs
-  # rosmsg show, rostopic echo /diagnostics
-  python3-rosmsg python3-diagnostic-msgs
+  # rosmsg show, rostopic echo /diagnostics; rosservice call (the nodes' services)
+  python3-rosmsg python3-diagnostic-msgs python3-rosservice
   # sanitizer and fuzz builds
   clang libclang-rt-14-dev
   # plotting scripts
