@@ -20,8 +20,14 @@ source .build/devel/setup.bash
 
 echo "== paper case study, monitored (roslaunch vbi_monitor paper_case_study.launch record:=true)"
 roslaunch -p "${VBI_DEMO_PORT:-11411}" vbi_monitor paper_case_study.launch \
-  record:=true bag:="$out/paper_case_study.bag" 2>&1 |
+  record:=true bag:="$out/paper_case_study.bag" 2>&1 | tee "$out/paper_case_study.log" |
   grep --line-buffered -E "vbi_(simulator|train_scheduler|analysis):" || true
+# roslaunch exits 0 whatever its nodes do: the analysis node's status 1 (a failed verdict) is in
+# the line after roslaunch's "REQUIRED process [...] has died!".
+if grep -A1 "REQUIRED process \[[^]]*analysis" "$out/paper_case_study.log" | grep -q "exit code 1,"; then
+  echo "demo: the verdict at A2 failed (the analysis node exited with status 1)" >&2
+  exit 1
+fi
 
 sim=./.build/devel/lib/vbi_monitor/vbi_simulate
 plot() { /usr/bin/python3 scripts/plot_results.py "$@"; }

@@ -208,6 +208,12 @@ TEST(Faults, KilledNodesComeBackAndNothingIsDoubledOrSilentlyLost) {
   // The passage gets a result saying why it was not analysed.
   ASSERT_TRUE(o.until([&] { return o.result(p1, true) != nullptr; }, T)) << "no result for " << p1;
   EXPECT_NE(o.result(p1, true)->verdict.find("interrupted"), std::string::npos);
+  // passages is latched: the restarted simulator receives the last one (p1) again, and refuses
+  // it as already received: its train is never run a second time.
+  ASSERT_TRUE(o.until([&] { return o.event(p1, PassageEvent::REFUSED) != nullptr; }, 10.0))
+      << "the latched copy of passage " << p1 << " got no answer";
+  EXPECT_NE(o.event(p1, PassageEvent::REFUSED)->detail.find("already received"), std::string::npos)
+      << o.event(p1, PassageEvent::REFUSED)->detail;
   // The next passage is analysed normally.
   std::uint32_t p_ok = 0;
   ASSERT_TRUE(o.until(
@@ -263,6 +269,11 @@ TEST(Faults, KilledNodesComeBackAndNothingIsDoubledOrSilentlyLost) {
     EXPECT_GT(o.passages[i].entry_time, o.passages[i - 1].entry_time) << "a timetable entry repeated";
   }
   EXPECT_TRUE(o.until([&] { return o.diagnostic("scheduler", "resumed after a lost run") == "yes"; }, T));
+
+  // No passage was run twice (a latched copy after a restart is refused).
+  std::map<std::uint32_t, int> entered;
+  for (const auto& e : o.events) entered[e.passage_id] += e.event == PassageEvent::ENTERED;
+  for (const auto& [id, n] : entered) EXPECT_LE(n, 1) << "passage " << id << " entered twice";
 
   // Throughout: stamps never went back, whatever restarted.
   EXPECT_EQ(o.stamps_backwards, 0);
