@@ -55,7 +55,10 @@ bool MasterWatch::check() {
     }
     return true;
   }
-  if (!ros::ok()) return false;  // shutting down: unregistered on purpose
+  // Shutting down (e.g. the analysis node after ~exit_after): unregistered on purpose. roscpp
+  // sets isShuttingDown() before it unregisters and ok() false only after, so ok() alone
+  // mistook a node's own shutdown for a restarted master (exit status 3 instead of its own).
+  if (!ros::ok() || ros::isShuttingDown()) return false;
   reachable_ = true;
   restarted_ = true;
   ROS_ERROR("%s: the ROS master at %s no longer knows this node (it restarted): stopping with "
