@@ -98,6 +98,7 @@ add_library(vbi_monitor_core
   src/core/monitoring/sequence_gap_counter.cpp
   src/core/monitoring/live_simulation.cpp
   src/core/monitoring/real_time_pacer.cpp
+  src/core/monitoring/bridge_snapshot.cpp
 )
 target_include_directories(vbi_monitor_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -100,6 +100,8 @@ class LiveSimulation {
   SensorModes sensorModes();
 
   const Scenario& scenario() const { return runner_->scenario(); }
+  /// The coupled model as it stands (e.g. for a BridgeLayout snapshot).
+  const VbiSimulation& simulation() const { return runner_->simulation(); }
   const LiveSimulationOptions& options() const { return o_; }
   double time() const;            ///< s of simulated time
   double dt() const;              ///< s, the time step

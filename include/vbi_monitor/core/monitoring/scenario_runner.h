@@ -54,6 +54,7 @@ class ScenarioRunner {
 
   const Scenario& scenario() const { return scenario_; }
   VbiSimulation& simulation() { return *sim_; }
+  const VbiSimulation& simulation() const { return *sim_; }
   const std::vector<SensorPoint>& sensors() const { return sensors_; }
   double duration() const { return duration_; }
   int numWheels() const;

@@ -58,12 +58,16 @@ class VehicleModel {
   /// Names of the full DOFs, e.g. "body.bounce", "body.pitch", "wheel0".
   std::vector<std::string> fullDofNames() const;
 
- private:
+  /// A rigid body: mass kg, pitch inertia kg m^2, centre x (m, from the leading axle) and its
+  /// indices among the full DOFs (pitch -1 if it has none; both -1 before finalize()).
   struct Body {
     std::string name;
     double mass, inertia, x;
-    int bounce_dof, pitch_dof;  // full DOF indices (pitch -1 if none)
+    int bounce_dof, pitch_dof;
   };
+  const std::vector<Body>& bodies() const { return bodies_; }
+
+ private:
   struct Wheel {
     double mass, x, force;
   };
