@@ -32,7 +32,7 @@ endif()
 if(NOT VBI_CORE_ONLY)
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs sensor_msgs geometry_msgs rosgraph_msgs diagnostic_msgs diagnostic_updater
-  rosbag topic_tools message_generation)
+  rosbag topic_tools tf2_ros visualization_msgs message_generation)
 
 add_message_files(FILES
   VehicleDescription.msg
@@ -49,7 +49,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vbi_monitor_core vbi_monitor_ros
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs rosgraph_msgs diagnostic_msgs
-                 diagnostic_updater rosbag topic_tools message_runtime
+                 diagnostic_updater rosbag topic_tools tf2_ros visualization_msgs message_runtime
 )
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -206,7 +206,7 @@ if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
   add_dependencies(vbi_rostest_faults ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(tests vbi_rostest_checks vbi_rostest_faults vbi_simulator vbi_train_scheduler
                    vbi_analysis vbi_recorder)
-  foreach(t end_to_end bag_replay sensor_rate cli_equivalence bad_input case_study)
+  foreach(t end_to_end bag_replay sensor_rate cli_equivalence bad_input case_study visualization)
     add_rostest(test/ros/${t}.test DEPENDENCIES vbi_rostest_checks)
   endforeach()
   add_rostest(test/ros/faults.test DEPENDENCIES vbi_rostest_faults)

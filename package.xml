@@ -24,7 +24,10 @@
   <depend>diagnostic_updater</depend>
   <depend>rosbag</depend>
   <depend>topic_tools</depend>
+  <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
   <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
 
   <depend>eigen</depend>

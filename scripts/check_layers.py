@@ -27,7 +27,8 @@ ALLOWED = {
 # Headers of ROS and its message packages: the core must build without any of them.
 ROS_INCLUDE = re.compile(
     r'#\s*include\s*[<"](ros/|rosbag/|roscpp|std_msgs/|sensor_msgs/|geometry_msgs/|'
-    r'diagnostic_|rosgraph_msgs/|topic_tools/|vbi_monitor/[A-Z]|vbi_monitor/ros/)')
+    r'diagnostic_|rosgraph_msgs/|topic_tools/|tf2|visualization_msgs/|vbi_monitor/[A-Z]|'
+    r'vbi_monitor/ros/)')
 CORE_INCLUDE = re.compile(r'#\s*include\s*"vbi_monitor/core/([^"]+)"')
 
 

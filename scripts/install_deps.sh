@@ -19,6 +19,9 @@ PACKAGES=(
   python3-rostopic rosbash python3-rosnode python3-sensor-msgs
   # rosmsg show, rostopic echo /diagnostics
   python3-rosmsg python3-diagnostic-msgs
+  # TF and RViz markers (rviz:=true), rostopic echo of them, the RViz screenshot (Xvfb)
+  libtf2-ros-dev libvisualization-msgs-dev rviz python3-tf2-ros python3-visualization-msgs
+  xvfb imagemagick
   # sanitizer and fuzz builds
   clang libclang-rt-14-dev
   # plotting scripts

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 namespace vbi_ros {
@@ -112,6 +114,154 @@ geometry_msgs::Vector3Stamped toVelocity(const vbi::SensorSample& s, const std_m
   v.header = header;
   v.vector.z = s.velocity;
   return v;
+}
+
+namespace {
+std_msgs::ColorRGBA rgba(float r, float g, float b, float a = 1.0f) {
+  std_msgs::ColorRGBA c;
+  c.r = r;
+  c.g = g;
+  c.b = b;
+  c.a = a;
+  return c;
+}
+
+// Diverging map: blue (downward, -range) - white (0) - red (upward, +range), clipped.
+std_msgs::ColorRGBA diverging(double value, double range) {
+  const double t = std::clamp(std::isfinite(value) ? value / range : 0.0, -1.0, 1.0);
+  const auto f = static_cast<float>(1.0 - std::abs(t));
+  return t >= 0.0 ? rgba(1.0f, f, f) : rgba(f, f, 1.0f);
+}
+
+geometry_msgs::Point point(double x, double z) {
+  geometry_msgs::Point p;
+  p.x = x;
+  p.z = z;
+  return p;
+}
+
+visualization_msgs::Marker marker(const std_msgs::Header& header, const std::string& ns, int id,
+                                  int type) {
+  visualization_msgs::Marker m;
+  m.header = header;
+  m.ns = ns;
+  m.id = id;
+  m.type = type;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = m.scale.y = m.scale.z = 1.0;
+  m.color = rgba(1.0f, 1.0f, 1.0f);
+  return m;
+}
+}  // namespace
+
+visualization_msgs::MarkerArray toMarkers(const vbi::BridgeSnapshot& s, const MarkerStyle& style,
+                                          const std_msgs::Header& header) {
+  using visualization_msgs::Marker;
+  const double k = style.displacement_scale;
+  visualization_msgs::MarkerArray out;
+  Marker clear;
+  clear.header = header;
+  clear.action = Marker::DELETEALL;
+  out.markers.push_back(clear);
+
+  for (size_t l = 0; l < s.lines.size(); ++l) {
+    const vbi::SnapshotLine& line = s.lines[l];
+    Marker m = marker(header, "lines", static_cast<int>(l), Marker::LINE_STRIP);
+    m.scale.x = 0.25;  // m, line width
+    for (size_t n = 0; n < line.x.size(); ++n) {
+      m.points.push_back(point(line.x[n], line.deformedZ(n, k)));
+      m.colors.push_back(
+          diverging(style.color_by_acceleration ? line.a[n] : line.v[n], style.color_range));
+    }
+    out.markers.push_back(m);
+  }
+
+  Marker springs = marker(header, "supports", 0, Marker::LINE_LIST);
+  springs.scale.x = 0.4;
+  springs.color = rgba(0.6f, 0.6f, 0.6f);
+  Marker rigid = marker(header, "supports", 1, Marker::LINE_LIST);
+  rigid.scale.x = 0.6;
+  rigid.color = rgba(1.0f, 0.55f, 0.0f);
+  for (const auto& p : s.supports) {
+    Marker& m = p.kind == vbi::SnapshotSupport::Kind::kRigid ? rigid : springs;
+    m.points.push_back(point(p.top.x, p.top.deformedZ(k)));
+    m.points.push_back(point(p.bottom.x, p.bottom.deformedZ(k)));
+  }
+  for (Marker* m : {&springs, &rigid}) {
+    if (!m->points.empty()) out.markers.push_back(*m);
+  }
+
+  Marker wheels = marker(header, "wheels", 0, Marker::SPHERE_LIST);
+  wheels.scale.x = wheels.scale.y = wheels.scale.z = 0.9;  // m, a wheel's diameter
+  wheels.color = rgba(0.2f, 0.2f, 0.2f);
+  for (const auto& v : s.vehicles) {
+    Marker m = marker(header, "vehicles", v.id, Marker::CUBE);
+    m.pose.position = point(v.x, v.deformedZ(k));
+    // Pitch about y: a positive angle lowers the front (+x), as a positive body pitch does.
+    const double half = 0.5 * v.drawnPitch(k);
+    m.pose.orientation.y = std::sin(half);
+    m.pose.orientation.w = std::cos(half);
+    m.scale.x = v.length;
+    m.scale.y = 3.0;  // m, a car's width
+    m.scale.z = v.height;
+    m.color = rgba(0.2f, 0.75f, 0.3f, 0.85f);
+    out.markers.push_back(m);
+    for (size_t j = 0; j < v.wheel_x.size(); ++j) {
+      wheels.points.push_back(point(v.wheel_x[j], v.wheel_z + 0.45 + k * v.wheel_w[j]));
+    }
+  }
+  if (!wheels.points.empty()) out.markers.push_back(wheels);
+
+  Marker sensors = marker(header, "sensors", 0, Marker::SPHERE_LIST);
+  sensors.scale.x = sensors.scale.y = sensors.scale.z = 0.8;
+  sensors.color = rgba(1.0f, 0.85f, 0.0f);
+  for (size_t i = 0; i < s.sensors.size(); ++i) {
+    const auto& p = s.sensors[i].at;
+    sensors.points.push_back(point(p.x, p.deformedZ(k)));
+    Marker name = marker(header, "sensor_names", static_cast<int>(i), Marker::TEXT_VIEW_FACING);
+    name.pose.position = point(p.x, p.deformedZ(k) - 1.2);
+    name.scale.z = 1.0;  // m, text height
+    name.color = sensors.color;
+    name.text = s.sensors[i].name;
+    out.markers.push_back(name);
+  }
+  if (!sensors.points.empty()) out.markers.push_back(sensors);
+
+  Marker time = marker(header, "time", 0, Marker::TEXT_VIEW_FACING);
+  double x0 = 0.0;
+  for (const auto& line : s.lines) x0 = std::min(x0, line.x.front());
+  time.pose.position = point(x0, -2.0);
+  time.scale.z = 2.0;
+  std::ostringstream label;
+  label << std::fixed << std::setprecision(2) << "t = " << s.time << " s" << std::defaultfloat
+        << ", displacements x " << k;
+  time.text = label.str();
+  out.markers.push_back(time);
+  return out;
+}
+
+std::vector<geometry_msgs::TransformStamped> bridgeTransforms(
+    const std::vector<vbi::SnapshotSensor>& sensors, const std::string& world_frame,
+    const std::string& bridge_frame, const std::string& frame_prefix,
+    const geometry_msgs::Vector3& origin, const ros::Time& stamp) {
+  std::vector<geometry_msgs::TransformStamped> out;
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = world_frame;
+  t.child_frame_id = bridge_frame;
+  t.transform.translation = origin;
+  t.transform.rotation.w = 1.0;
+  out.push_back(t);
+  for (const auto& s : sensors) {
+    t.header.frame_id = bridge_frame;
+    t.child_frame_id = frame_prefix + s.name;
+    t.transform.translation.x = s.at.x;
+    t.transform.translation.y = 0.0;
+    t.transform.translation.z = s.at.z;
+    out.push_back(t);
+  }
+  return out;
 }
 
 uint8_t toMessage(vbi::PassageEventType t) {

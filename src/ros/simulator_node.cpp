@@ -46,6 +46,26 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   p_.resume = boolParam(pnh_, "resume", true);
   p_.linger = numberParam(pnh_, "linger", 1.0, Range{0, 600, true, true}, "s");
   p_.checkpoint_period = numberParam(pnh_, "checkpoint_period", 0.5, Range{0.05, 60, true, true}, "s");
+  p_.world_frame = stringParam(pnh_, "world_frame", "map");
+  p_.bridge_frame = stringParam(pnh_, "bridge_frame", p_.frame_prefix + "bridge");
+  for (int i = 0; i < 3; ++i) {
+    const std::string key = std::string("bridge_origin/") + "xyz"[i];
+    p_.bridge_origin[i] = numberParam(pnh_, key, 0.0, Range::any(), "m");
+  }
+  p_.visualization_rate =
+      numberParam(pnh_, "visualization/rate", 5.0, Range::closed(0.0, 50.0), "Hz");
+  p_.marker_style.displacement_scale = numberParam(
+      pnh_, "visualization/displacement_scale", 100.0, Range{0.0, 1e6, false, true});
+  const std::string color_by = stringParam(pnh_, "visualization/color_by", "velocity");
+  if (color_by != "velocity" && color_by != "acceleration") {
+    throw std::runtime_error("parameter " + paramName(pnh_, "visualization/color_by") + " = '" +
+                             color_by + "': accepted velocity | acceleration");
+  }
+  p_.marker_style.color_by_acceleration = color_by == "acceleration";
+  p_.marker_style.color_range = numberParam(pnh_, "visualization/color_range", 0.0,
+                                            Range::nonNegative(), "m/s or m/s^2");
+  p_.line_spacing =
+      numberParam(pnh_, "visualization/line_spacing", 2.0, Range{0.0, 100.0, false, true}, "m");
 
   sim_time_ = false;
   ros::param::get("/use_sim_time", sim_time_);
@@ -84,6 +104,10 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   }
   p_.bridge_start = live_->bridgeStart();
   p_.bridge_end = live_->bridgeEnd();
+  vbi::BridgeLayoutOptions layout;
+  layout.line_spacing = p_.line_spacing;
+  layout_ = std::make_unique<vbi::BridgeLayout>(live_->scenario(), live_->simulation().model(),
+                                                layout);
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   // Deep enough for every passage the bounds admit to be reported at once (a reset, a restart).
@@ -94,6 +118,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
     velocity_pubs_.push_back(
         nh_.advertise<geometry_msgs::Vector3Stamped>("sensors/" + name + "/velocity", 1000));
   }
+  marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("visualization/bridge", 2);
   // Up to 1000 queued passages: a scheduler publishing a whole timetable at once loses none.
   passage_sub_ = nh_.subscribe("passages", 1000, &SimulatorNode::onPassage, this);
 
@@ -256,6 +281,38 @@ void SimulatorNode::publishClock(const ros::Time& t) {
   clock_pub_.publish(c);
 }
 
+void SimulatorNode::publishFrames() {
+  geometry_msgs::Vector3 origin;
+  origin.x = p_.bridge_origin[0];
+  origin.y = p_.bridge_origin[1];
+  origin.z = p_.bridge_origin[2];
+  static_frames_.sendTransform(bridgeTransforms(layout_->sensorsAtRest(), p_.world_frame,
+                                                p_.bridge_frame, p_.frame_prefix, origin,
+                                                stamp(live_->time())));
+}
+
+void SimulatorNode::publishVisualization() {
+  // Off the real-time path unless someone looks, and then only a few times per wall second.
+  if (p_.visualization_rate <= 0.0 || marker_pub_.getNumSubscribers() == 0) return;
+  const ros::WallTime now = ros::WallTime::now();
+  if (now < next_markers_) return;
+  next_markers_ = now + ros::WallDuration(1.0 / p_.visualization_rate);
+  const vbi::BridgeSnapshot s = layout_->snapshot(live_->simulation());
+  MarkerStyle style = p_.marker_style;
+  if (style.color_range == 0.0) {
+    for (const auto& line : s.lines) {
+      for (double x : style.color_by_acceleration ? line.a : line.v) {
+        if (std::isfinite(x)) color_seen_ = std::max(color_seen_, std::abs(x));
+      }
+    }
+    style.color_range = std::max(color_seen_, 1e-9);
+  }
+  std_msgs::Header header;
+  header.stamp = stamp(live_->time());
+  header.frame_id = p_.bridge_frame;
+  marker_pub_.publish(toMarkers(s, style, header));
+}
+
 void SimulatorNode::run() {
   std::optional<vbi::SimulatorCheckpoint> lost;
   try {
@@ -281,6 +338,7 @@ void SimulatorNode::run() {
              lost->last_stamp, stamp(live_->time()).toSec(), lost->open_passages.size());
   }
   live_->setReportOffset(origin_.toSec());
+  publishFrames();
   pacer_ = vbi::RealTimePacer(p_.real_time_factor);
   pacer_.start(live_->time());
   if (lost) {
@@ -308,6 +366,7 @@ void SimulatorNode::run() {
   // First the listeners (a recorder must not miss the start); passages wait in their queue.
   while (ros::ok() && listeners_missing() && ros::WallTime::now() < hold_until) {
     if (sim_time_) publishClock(stamp(live_->time()));
+    publishVisualization();
     ros::WallDuration(0.02).sleep();
   }
   if (event_listeners_ > 0 || sample_listeners_ > 0) {
@@ -341,6 +400,7 @@ void SimulatorNode::run() {
   while (ros::ok() && passages_accepted_ < wait_for_passages &&
          ros::WallTime::now() < hold_until) {
     if (sim_time_) publishClock(stamp(live_->time()));
+    publishVisualization();
     ros::spinOnce();
     ros::WallDuration(0.02).sleep();
   }
@@ -371,6 +431,7 @@ void SimulatorNode::run() {
     if (sim_time_) publishClock(stamp(live_->time()));
     publishEvents(events);
     publishSamples();
+    publishVisualization();
     if (!events.empty()) checkpoint_dirty_ = true;
     if (checkpoint_dirty_ ||
         (ros::WallTime::now() - checkpoint_wall_).toSec() >= p_.checkpoint_period) {

@@ -7,6 +7,9 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sys/stat.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -540,6 +543,110 @@ TEST(BadInput, NanSamplesAreCountedAndTheNextWindowIsStillAnalysed) {
   EXPECT_EQ(duplicates_reported, duplicates_sent);
   EXPECT_EQ(huge_reported, 1);
   EXPECT_EQ(foreign_reported, foreign_sent);  // refused, and the second window still passed
+}
+
+// 7. The bridge in RViz: markers on visualization/bridge while subscribed, a vehicle box once a
+// passage is on, and TF from the world frame to every sensor frame the samples name.
+const visualization_msgs::Marker* findMarker(const visualization_msgs::MarkerArray& a,
+                                             const std::string& ns, int id = -1) {
+  for (const auto& m : a.markers) {
+    if (m.ns == ns && (id < 0 || m.id == id)) return &m;
+  }
+  return nullptr;
+}
+
+TEST(Visualization, MarkersShowTheBridgeAndAVehicleAndTfReachesTheSensors) {
+  ros::NodeHandle nh;
+  const std::string ns = privateString("ns", "/viz");
+  const std::string prefix = privateString("frame_prefix", "viz/");
+  const double level = privateDouble("line_level", 2.0);  // m, the beam's drawn height
+  visualization_msgs::MarkerArray::ConstPtr first, with_vehicle;
+  ros::Subscriber markers = nh.subscribe<visualization_msgs::MarkerArray>(
+      ns + "/visualization/bridge", 10, [&](const visualization_msgs::MarkerArray::ConstPtr& m) {
+        if (!first) first = m;
+        if (!with_vehicle && findMarker(*m, "vehicles")) with_vehicle = m;
+      });
+  sensor_msgs::Imu::ConstPtr sample;
+  ros::Subscriber imu = nh.subscribe<sensor_msgs::Imu>(
+      ns + "/sensors/midspan/imu", 10, [&](const sensor_msgs::Imu::ConstPtr& m) { sample = m; });
+  auto spinUntil = [](const std::function<bool()>& done, double wall_s) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_s);
+    while (ros::ok() && !done() && ros::WallTime::now() < end) {
+      ros::spinOnce();
+      ros::WallDuration(0.01).sleep();
+    }
+    return done();
+  };
+  ASSERT_TRUE(spinUntil([&] { return first && sample; }, 30.0)) << "no markers or samples";
+
+  // The bridge at rest (nothing on it yet): one beam of 100 elements at its drawn height.
+  EXPECT_EQ(first->markers.front().action, visualization_msgs::Marker::DELETEALL);
+  const auto* beam = findMarker(*first, "lines", 0);
+  ASSERT_TRUE(beam);
+  EXPECT_EQ(beam->header.frame_id, prefix + "bridge");
+  EXPECT_EQ(beam->type, visualization_msgs::Marker::LINE_STRIP);
+  ASSERT_EQ(beam->points.size(), 101u);
+  ASSERT_EQ(beam->colors.size(), 101u);
+  EXPECT_DOUBLE_EQ(beam->points.front().x, 0.0);
+  EXPECT_DOUBLE_EQ(beam->points.back().x, 25.0);
+  for (const auto& p : beam->points) EXPECT_NEAR(p.z, level, 1e-9);
+  const auto* rigid = findMarker(*first, "supports", 1);
+  ASSERT_TRUE(rigid);
+  EXPECT_EQ(rigid->points.size(), 4u);  // two posts, ground to beam
+  const auto* sensors = findMarker(*first, "sensors");
+  ASSERT_TRUE(sensors);
+  ASSERT_EQ(sensors->points.size(), 1u);
+  EXPECT_DOUBLE_EQ(sensors->points[0].x, 12.5);
+  EXPECT_FALSE(findMarker(*first, "vehicles"));
+
+  // A moving mass at 10 m/s: its box appears on the beam, and the beam bends under it.
+  auto pub = nh.advertise<vbi_monitor::TrainPassage>(ns + "/passages", 10, true);
+  vbi_monitor::TrainPassage p;
+  p.passage_id = 1;
+  p.train_id = "viz";
+  p.speed = 10.0;
+  p.entry_time = ros::Time::now() + ros::Duration(2.0);
+  p.vehicles.resize(1);
+  p.vehicles[0].type = "moving_mass";
+  p.vehicles[0].mass = 20000.0;
+  pub.publish(p);
+  ASSERT_TRUE(spinUntil([&] { return bool(with_vehicle); }, 20.0)) << "no vehicle drawn";
+  const auto* box = findMarker(*with_vehicle, "vehicles");
+  EXPECT_EQ(box->type, visualization_msgs::Marker::CUBE);
+  EXPECT_GT(box->pose.position.x, -5.0);
+  EXPECT_LT(box->pose.position.x, 30.0);
+  EXPECT_GT(box->pose.position.z, level);
+  EXPECT_GT(box->scale.x, 0.0);
+  EXPECT_TRUE(findMarker(*with_vehicle, "wheels"));
+  // Keep drawing until the mass is on the beam: then the drawn beam sags below its level.
+  visualization_msgs::MarkerArray::ConstPtr last;
+  markers = nh.subscribe<visualization_msgs::MarkerArray>(
+      ns + "/visualization/bridge", 10,
+      [&](const visualization_msgs::MarkerArray::ConstPtr& m) { last = m; });
+  auto sags = [&] {
+    if (!last) return false;
+    const auto* b = findMarker(*last, "lines", 0);
+    for (const auto& q : b->points) {
+      if (q.z < level - 1e-3) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(spinUntil(sags, 20.0)) << "the drawn beam never bent";
+
+  // TF: the world frame reaches the sensor frame the samples carry, at the sensor's place.
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  const std::string world = privateString("world_frame", "map");
+  std::string why;
+  EXPECT_TRUE(buffer.canTransform(world, sample->header.frame_id, ros::Time(0),
+                                  ros::Duration(10.0), &why))
+      << sample->header.frame_id << ": " << why;
+  EXPECT_EQ(sample->header.frame_id, prefix + "midspan");
+  geometry_msgs::TransformStamped t;
+  ASSERT_NO_THROW(t = buffer.lookupTransform(world, prefix + "midspan", ros::Time(0)));
+  EXPECT_DOUBLE_EQ(t.transform.translation.x, 12.5);
+  EXPECT_DOUBLE_EQ(t.transform.translation.y, privateDouble("origin_y", 0.0));
+  EXPECT_DOUBLE_EQ(t.transform.translation.z, level);
 }
 
 }  // namespace

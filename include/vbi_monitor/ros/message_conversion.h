@@ -1,9 +1,11 @@
 // The one place where core types and ROS messages meet.
 #pragma once
 
+#include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Vector3Stamped.h>
 #include <ros/time.h>
 #include <sensor_msgs/Imu.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <optional>
 #include <string>
@@ -16,6 +18,7 @@
 #include "vbi_monitor/Spectrum.h"
 #include "vbi_monitor/TrainPassage.h"
 #include "vbi_monitor/VehicleDescription.h"
+#include "vbi_monitor/core/monitoring/bridge_snapshot.h"
 #include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/free_decay_monitor.h"
 #include "vbi_monitor/core/monitoring/passage_manager.h"
@@ -38,6 +41,28 @@ sensor_msgs::Imu toImu(const vbi::SensorSample& s, const ros::Time& stamp,
                        const std::string& frame_prefix, double acceleration_noise_std);
 /// The sample's velocity (vector.z, m/s) under `header` (the Imu's).
 geometry_msgs::Vector3Stamped toVelocity(const vbi::SensorSample& s, const std_msgs::Header& header);
+
+/// How a bridge snapshot is drawn (the simulator's ~visualization parameters).
+struct MarkerStyle {
+  double displacement_scale = 100.0;   ///< displacements drawn this many times larger
+  bool color_by_acceleration = false;  ///< colour the lines by acceleration, else by velocity
+  double color_range = 1.0;            ///< m/s or m/s^2 drawn in full colour (> 0)
+};
+
+/// The snapshot as RViz markers under `header` (the bridge frame): a DELETEALL first (vehicles
+/// come and go), then namespaces "lines" (a strip per line, coloured blue-white-red by vertical
+/// velocity or acceleration), "supports" (posts: springs grey, rigid orange), "vehicles" (a box
+/// each, id = vehicle id, pitched), "wheels", "sensors" (spheres), "sensor_names" and "time".
+visualization_msgs::MarkerArray toMarkers(const vbi::BridgeSnapshot& s, const MarkerStyle& style,
+                                          const std_msgs::Header& header);
+
+/// The static frames of a bridge: `bridge_frame` in `world_frame` at `origin` (m, no rotation:
+/// x along the track, z up), and one frame per sensor, frame_prefix + name as on its samples,
+/// at the sensor's place at rest.
+std::vector<geometry_msgs::TransformStamped> bridgeTransforms(
+    const std::vector<vbi::SnapshotSensor>& sensors, const std::string& world_frame,
+    const std::string& bridge_frame, const std::string& frame_prefix,
+    const geometry_msgs::Vector3& origin, const ros::Time& stamp);
 
 uint8_t toMessage(vbi::PassageEventType t);
 /// A passage event, stamped at its simulated time + `time_origin`.

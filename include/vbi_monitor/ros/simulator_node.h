@@ -3,6 +3,7 @@
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 
 #include <map>
 #include <memory>
@@ -10,9 +11,11 @@
 #include <vector>
 
 #include "vbi_monitor/TrainPassage.h"
+#include "vbi_monitor/core/monitoring/bridge_snapshot.h"
 #include "vbi_monitor/core/monitoring/sequence_gap_counter.h"
 #include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/real_time_pacer.h"
+#include "vbi_monitor/ros/message_conversion.h"
 
 namespace vbi_ros {
 
@@ -38,6 +41,12 @@ struct SimulatorParameters {
   bool resume = true;                ///< continue a lost run from its checkpoint (~checkpoint)
   double checkpoint_period = 0.5;    ///< s (wall) between checkpoints, and after every event
   double linger = 1.0;               ///< s (wall) to stay after ~max_duration (queues drain)
+  std::string world_frame = "map";   ///< parent of the bridge frame
+  std::string bridge_frame;          ///< default: frame_prefix + "bridge"
+  double bridge_origin[3] = {0.0, 0.0, 0.0};  ///< m, the bridge frame in the world frame
+  double visualization_rate = 5.0;   ///< Hz (wall) of visualization/bridge; 0 = never
+  MarkerStyle marker_style;          ///< color_range 0 here: the largest value seen so far
+  double line_spacing = 2.0;         ///< m between the drawn levels of the lines
 };
 
 class SimulatorNode {
@@ -54,6 +63,10 @@ class SimulatorNode {
   void publishSamples();
   void publishModalFrequencies();
   void publishClock(const ros::Time& t);
+  /// The static frames: the bridge in the world frame, one frame per sensor.
+  void publishFrames();
+  /// The bridge as markers, at ~visualization/rate (wall) while anyone subscribes.
+  void publishVisualization();
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
   void writeCheckpoint();
   ros::Time stamp(double t_sim) const { return origin_ + ros::Duration(t_sim); }
@@ -68,6 +81,11 @@ class SimulatorNode {
   ros::Subscriber passage_sub_;
   ros::Publisher clock_pub_, event_pub_, modal_pub_;
   std::vector<ros::Publisher> imu_pubs_, velocity_pubs_;
+  ros::Publisher marker_pub_;
+  tf2_ros::StaticTransformBroadcaster static_frames_;
+  std::unique_ptr<vbi::BridgeLayout> layout_;
+  ros::WallTime next_markers_;
+  double color_seen_ = 0.0;  ///< largest |velocity| or |acceleration| drawn so far
   diagnostic_updater::Updater updater_;
 
   // statistics for diagnostics
