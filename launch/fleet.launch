@@ -18,6 +18,7 @@
   <arg name="timetable_b" default="$(find vbi_monitor)/config/timetables/paper_rigid_bar.yaml" doc="timetable of bridge B"/>
   <arg name="record" default="false" doc="record a bag with vbi_recorder (every lost message counted)"/>
   <arg name="overwrite" default="false" doc="replace an existing bag at the path"/>
+  <arg name="rviz" default="false" doc="start RViz showing both bridges (B drawn 20 m beside A)"/>
 
   <param name="/use_sim_time" value="false"/>
   <machine name="bridge_a_host" address="$(arg machine_a)" user="$(arg user)"
@@ -50,5 +51,8 @@
     <arg name="record" value="$(arg record)"/>
     <arg name="overwrite" value="$(arg overwrite)"/>
     <arg name="bag" value="bridge_b.bag"/>
+    <arg name="bridge_y" value="20"/>
   </include>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz_fleet"
+        args="-d $(find vbi_monitor)/config/rviz/fleet.rviz"/>
 </launch>

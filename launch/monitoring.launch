@@ -1,5 +1,6 @@
 <!-- One monitored bridge: train scheduler -> VBI simulator -> analysis, under a namespace.
-     roslaunch vbi_monitor monitoring.launch [scenario:=...] [timetable:=...] [record:=true bag:=...] -->
+     roslaunch vbi_monitor monitoring.launch [scenario:=...] [timetable:=...] [record:=true bag:=...]
+     [rviz:=true] -->
 <launch>
   <arg name="ns" default="bridge" doc="namespace of the bridge: all topics are relative to it"/>
   <arg name="scenario" default="$(find vbi_monitor)/config/scenarios/paper_sprung_mass.yaml" doc="scenario YAML (docs/scenario_format.md)"/>
@@ -38,6 +39,13 @@
   <arg name="respawn" default="false"
        doc="roslaunch restarts a node that dies; the simulator then resumes at rest from its checkpoint (the launch no longer ends when it dies)"/>
   <arg name="respawn_delay" default="1.0" doc="s before a dead node is restarted"/>
+  <arg name="rviz" default="false" doc="start RViz showing the bridge (markers on visualization/bridge, TF)"/>
+  <arg name="rviz_config" default="$(find vbi_monitor)/config/rviz/bridge.rviz" doc="RViz configuration (its topics relative to the namespace)"/>
+  <arg name="world_frame" default="map" doc="TF parent of the bridge frame (ns/bridge)"/>
+  <arg name="bridge_y" default="0" doc="m, the bridge frame's y in the world frame (fleet.launch sets bridges apart)"/>
+  <arg name="displacement_scale" default="100" doc="displacements drawn this many times larger in RViz"/>
+  <arg name="color_by" default="velocity" doc="velocity | acceleration: what colours the drawn lines"/>
+  <arg name="line_spacing" default="2" doc="m between the drawn levels of the lines (rail, slab, girder, pier)"/>
 
   <arg name="hostname" default="localhost"
        doc="ROS_HOSTNAME of these nodes: localhost keeps them reachable from this machine only (README Network exposure); a host name or address the other hosts reach exposes them deliberately"/>
@@ -62,6 +70,11 @@
       <param name="noise/acceleration_std" value="$(arg acceleration_noise)"/>
       <param name="noise/velocity_std" value="$(arg velocity_noise)"/>
       <param name="frame_prefix" value="$(arg ns)/"/>
+      <param name="world_frame" value="$(arg world_frame)"/>
+      <param name="bridge_origin/y" value="$(arg bridge_y)"/>
+      <param name="visualization/displacement_scale" value="$(arg displacement_scale)"/>
+      <param name="visualization/color_by" value="$(arg color_by)"/>
+      <param name="visualization/line_spacing" value="$(arg line_spacing)"/>
     </node>
     <node pkg="vbi_monitor" type="vbi_train_scheduler" name="scheduler" output="screen"
           respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)" machine="$(arg machine)">
@@ -89,6 +102,8 @@
       <!-- the simulator's frame for this sensor: samples in any other frame are refused -->
       <param name="frame_id" value="$(arg ns)/$(arg sensor)"/>
     </node>
+    <!-- in the namespace: the configuration's relative topics are this bridge's -->
+    <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
   </group>
 
   <!-- vbi_recorder rather than rosbag record: a deep queue, and every lost message counted -->

@@ -1,13 +1,15 @@
 <!-- The paper's case study (section 4), monitored end to end: the 4-car, 16-wheel train at
      60 km/h over the three-span bridge with its floating-slab track and an irregular rail, then
      the free decay at A2 analysed against the eigen-analysis. Ends by itself.
-     roslaunch vbi_monitor paper_case_study.launch [record:=true bag:=PATH] [real_time_factor:=1] -->
+     roslaunch vbi_monitor paper_case_study.launch [record:=true bag:=PATH] [rviz:=true] [real_time_factor:=1] -->
 <launch>
   <arg name="record" default="false" doc="record a bag with vbi_recorder (every lost message counted)"/>
   <arg name="overwrite" default="false" doc="replace an existing bag at the path"/>
   <arg name="bag" default="paper_case_study.bag" doc="bag path (relative: in ROS_HOME)"/>
   <arg name="real_time_factor" default="0" doc="0: as fast as possible (about 3x real time here)"/>
   <arg name="ns" default="bridge" doc="namespace of this bridge (topics, node names, frame ids)"/>
+  <arg name="rviz" default="false" doc="start RViz showing the bridge, the train and the sensors"/>
+  <arg name="displacement_scale" default="200" doc="displacements drawn this many times larger in RViz"/>
   <include file="$(find vbi_monitor)/launch/monitoring.launch">
     <arg name="ns" value="$(arg ns)"/>
     <arg name="scenario" value="$(find vbi_monitor)/config/scenarios/paper_case_study.yaml"/>
@@ -28,5 +30,9 @@
     <arg name="record" value="$(arg record)"/>
     <arg name="overwrite" value="$(arg overwrite)"/>
     <arg name="bag" value="$(arg bag)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="rviz_config" value="$(find vbi_monitor)/config/rviz/paper_case_study.rviz"/>
+    <arg name="displacement_scale" value="$(arg displacement_scale)"/>
+    <arg name="line_spacing" value="3"/>
   </include>
 </launch>

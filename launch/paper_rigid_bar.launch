@@ -1,12 +1,13 @@
 <!-- The paper's section 3.2 case, monitored: one passage of the suspended rigid bar, 10 s of free decay,
      then the analysis compares the identified frequency with the eigen-analysis and the launch
-     ends by itself. roslaunch vbi_monitor paper_rigid_bar.launch [record:=true bag:=PATH] -->
+     ends by itself. roslaunch vbi_monitor paper_rigid_bar.launch [record:=true bag:=PATH] [rviz:=true] -->
 <launch>
   <arg name="record" default="false" doc="record a bag with vbi_recorder (every lost message counted)"/>
   <arg name="overwrite" default="false" doc="replace an existing bag at the path"/>
   <arg name="bag" default="paper_rigid_bar.bag" doc="bag path (relative: in ROS_HOME)"/>
   <arg name="real_time_factor" default="10" doc="simulated s per wall s (sim time; 0: as fast as possible)"/>
   <arg name="ns" default="bridge" doc="namespace of this bridge (topics, node names, frame ids)"/>
+  <arg name="rviz" default="false" doc="start RViz showing the bridge, the train and the sensors"/>
   <include file="$(find vbi_monitor)/launch/monitoring.launch">
     <arg name="ns" value="$(arg ns)"/>
     <arg name="scenario" value="$(find vbi_monitor)/config/scenarios/paper_rigid_bar.yaml"/>
@@ -20,5 +21,7 @@
     <arg name="record" value="$(arg record)"/>
     <arg name="overwrite" value="$(arg overwrite)"/>
     <arg name="bag" value="$(arg bag)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="rviz_config" value="$(find vbi_monitor)/config/rviz/bridge.rviz"/>
   </include>
 </launch>

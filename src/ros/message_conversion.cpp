@@ -229,13 +229,18 @@ visualization_msgs::MarkerArray toMarkers(const vbi::BridgeSnapshot& s, const Ma
   if (!sensors.points.empty()) out.markers.push_back(sensors);
 
   Marker time = marker(header, "time", 0, Marker::TEXT_VIEW_FACING);
+  // Under the middle of the sensors (the monitored part), else of the lines.
   double x0 = 0.0;
-  for (const auto& line : s.lines) x0 = std::min(x0, line.x.front());
+  if (!s.sensors.empty()) {
+    for (const auto& p : s.sensors) x0 += p.at.x / s.sensors.size();
+  } else if (!s.lines.empty()) {
+    x0 = 0.5 * (s.lines.front().x.front() + s.lines.front().x.back());
+  }
   time.pose.position = point(x0, -2.0);
   time.scale.z = 2.0;
   std::ostringstream label;
   label << std::fixed << std::setprecision(2) << "t = " << s.time << " s" << std::defaultfloat
-        << ", displacements x " << k;
+        << std::setprecision(6) << ", displacements x " << k;
   time.text = label.str();
   out.markers.push_back(time);
   return out;

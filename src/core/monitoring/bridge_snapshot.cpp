@@ -26,7 +26,7 @@ int lineIndex(const StructuralModel& model, const std::string& name) {
 
 BridgeLayout::BridgeLayout(const Scenario& scenario, const StructuralModel& model,
                            const BridgeLayoutOptions& o)
-    : o_(o) {
+    : o_(o), gravity_(scenario.gravity) {
   check("line_spacing", o.line_spacing, Range::positive());
   check("vehicle_height", o.vehicle_height, Range::positive());
   check("vehicle_overhang", o.vehicle_overhang, Range::nonNegative());
@@ -101,6 +101,17 @@ BridgeLayout::BridgeLayout(const Scenario& scenario, const StructuralModel& mode
   }
 }
 
+Eigen::VectorXd BridgeLayout::restOnRigidRail(const VehicleModel& vehicle, double gravity) {
+  // K q = f with the wheel DOFs (the last ones of q) held at 0: the free bodies' block only.
+  const int nb = vehicle.numFreeBodyDofs();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(vehicle.numReducedDofs());
+  if (nb > 0) {
+    q.head(nb) = vehicle.stiffness().topLeftCorner(nb, nb).ldlt().solve(
+        vehicle.externalLoad(gravity).head(nb));
+  }
+  return vehicle.fullFromReduced() * q;
+}
+
 std::vector<SnapshotSensor> BridgeLayout::sensorsAtRest() const {
   std::vector<SnapshotSensor> out;
   for (const auto& s : sensors_) out.push_back(s.at_rest);
@@ -166,9 +177,12 @@ BridgeSnapshot BridgeLayout::snapshot(const VbiSimulation& sim) const {
         bodies.begin(), bodies.end(),
         [](const VehicleModel::Body& p, const VehicleModel::Body& q) { return p.mass < q.mass; });
     if (heaviest != bodies.end()) {
+      const Eigen::VectorXd rest = restOnRigidRail(mv.model, gravity_);
       out.x = front + heaviest->x;
-      out.bounce = full[heaviest->bounce_dof];
-      out.pitch = heaviest->pitch_dof >= 0 ? full[heaviest->pitch_dof] : 0.0;
+      out.bounce = full[heaviest->bounce_dof] - rest[heaviest->bounce_dof];
+      if (heaviest->pitch_dof >= 0) {
+        out.pitch = full[heaviest->pitch_dof] - rest[heaviest->pitch_dof];
+      }
     } else {
       // A moving force or mass: no body, the box rides on the wheels.
       out.x = front - 0.5 * last_axle;

@@ -122,14 +122,29 @@ TEST(BridgeSnapshot, VehicleBoxStandsAtTheVehicleWithItsBounceAndPitch) {
   EXPECT_NEAR(v.wheel_x[0], front, 1e-9);
   EXPECT_NEAR(v.wheel_x[1], front - 17.5, 1e-9);
   const Eigen::VectorXd full = mv.fullDisplacement();  // bounce, pitch, wheels
-  EXPECT_EQ(v.bounce, full[0]);
-  EXPECT_EQ(v.pitch, full[1]);
+  const Eigen::VectorXd rest = BridgeLayout::restOnRigidRail(mv.model, sc.gravity);
+  EXPECT_EQ(v.bounce, full[0] - rest[0]);
+  EXPECT_EQ(v.pitch, full[1] - rest[1]);
   EXPECT_EQ(v.wheel_w[0], full[2]);
   EXPECT_NE(v.pitch, 0.0);  // the front wheel is on the beam, the rear one on the ground
   EXPECT_DOUBLE_EQ(v.wheel_z, layout.lineZ(sim.railLine()));
   EXPECT_DOUBLE_EQ(v.z, v.wheel_z + o.vehicle_clearance + 0.5 * o.vehicle_height);
   EXPECT_DOUBLE_EQ(v.deformedZ(100.0), v.z + 100.0 * v.bounce);
   EXPECT_DOUBLE_EQ(v.drawnPitch(100.0), std::atan(100.0 * v.pitch));
+}
+
+TEST(BridgeSnapshot, ABodyAtRestOnARigidRailHasNoBounce) {
+  // A sprung mass on a spring: its rest is the static sag m g / k below the unloaded spring.
+  VehicleSpec spec;
+  spec.type = VehicleType::kSprungMass;
+  spec.body_mass = 5000.0;
+  spec.wheel_mass = 100.0;
+  spec.suspension_stiffness = 2.0e6;
+  const VehicleModel v = buildVehicle(spec);
+  const Eigen::VectorXd rest = BridgeLayout::restOnRigidRail(v, 9.81);
+  ASSERT_EQ(rest.size(), 2);  // bounce, wheel
+  EXPECT_NEAR(rest[0], -5000.0 * 9.81 / 2.0e6, 1e-12);
+  EXPECT_EQ(rest[1], 0.0);
 }
 
 TEST(BridgeSnapshot, RefusesANonPositiveLineSpacingNamingIt) {

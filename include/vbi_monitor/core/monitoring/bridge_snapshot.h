@@ -55,8 +55,12 @@ struct SnapshotVehicle {
   std::string type;
   double x = 0.0;       ///< m, centre of the box along the track
   double z = 0.0;       ///< m, drawn height of the box's centre at rest
-  double bounce = 0.0;  ///< m, the body's vertical displacement (positive up)
-  double pitch = 0.0;   ///< rad about REP-103 y: a point dx ahead of the centre moves by -dx pitch
+  /// m, the body's vertical displacement (positive up) from where it rests on a rigid, even
+  /// rail (its suspension's static sag taken out: that sag, magnified, would bury the box).
+  double bounce = 0.0;
+  /// rad about REP-103 y (a point dx ahead of the centre moves by -dx pitch), from the body's
+  /// rest on a rigid, even rail.
+  double pitch = 0.0;
   double length = 0.0, height = 0.0;  ///< m, the box
   double wheel_z = 0.0;               ///< m, drawn height of the rail at rest
   std::vector<double> wheel_x, wheel_w;  ///< m: each wheel's position and displacement
@@ -94,6 +98,10 @@ class BridgeLayout {
 
   /// m, drawn height of line `line` at rest.
   double lineZ(int line) const { return line_z_.at(line); }
+  /// The full DOFs (bodies, then wheels) of `vehicle` resting on a rigid, even rail (wheels at
+  /// 0) under gravity `gravity` (m/s^2): its suspension's static sag.
+  static Eigen::VectorXd restOnRigidRail(const VehicleModel& vehicle, double gravity);
+
   /// The sensors at rest (w, v, a zero): where their frames stand.
   std::vector<SnapshotSensor> sensorsAtRest() const;
   /// The state of `sim` (whose model this layout was made from).
@@ -111,6 +119,7 @@ class BridgeLayout {
     InterpolationRow row;
   };
   BridgeLayoutOptions o_;
+  double gravity_ = 0.0;  ///< m/s^2, the scenario's
   std::vector<double> line_z_;
   std::vector<std::vector<int>> node_dofs_;  ///< per line, per node: reduced w DOF or -1
   std::vector<SupportRef> supports_;
