@@ -4,7 +4,8 @@
 # bridge, the simulator runs it in simulated time (recording a bag), the analysis node compares
 # the free decay at A2 with the eigen-analysis, and the launch ends by itself. Then the
 # command-line simulator runs the same case and the two verification cases, and the plotting
-# script draws the paper's figures. Everything lands in .build/demo/.
+# script draws the paper's figures, and RViz (under Xvfb) pictures the train on the bridge.
+# Everything lands in .build/demo/.
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
@@ -45,4 +46,8 @@ plot spectrum "$out/paper_case_study.csv" --sensor A2 --start 11.429 --duration 
   --modes-file "$out/paper_case_study_modes.csv" --max-frequency 20 \
   --out "$out/figure15_A2.png"
 plot bag "$out/paper_case_study.bag" --out-dir "$out/bag_figures" --sensor A2
+if [ "${VBI_DEMO_RVIZ:-1}" != 0 ]; then
+  echo "== RViz: the case study's train on the bridge (scripts/rviz_screenshot.sh; VBI_DEMO_RVIZ=0 skips it)"
+  bash scripts/rviz_screenshot.sh "$out/rviz_paper_case_study.png"
+fi
 echo "demo: results in $out"
