@@ -271,6 +271,7 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
   stat.add("passages lost in transit (sequence gaps)", passages_lost_in_transit_);
   stat.add("passages pending", live_->pendingPassages());
   stat.add("passages active", live_->activePassages());
+  stat.add("visualization pictures published", pictures_published_);
   stat.add("DOFs", live_->numDofs());
   stat.add("vehicles on the model", live_->numVehicles());
 }
@@ -311,6 +312,7 @@ void SimulatorNode::publishVisualization() {
   header.stamp = stamp(live_->time());
   header.frame_id = p_.bridge_frame;
   marker_pub_.publish(toMarkers(s, style, header));
+  ++pictures_published_;
 }
 
 void SimulatorNode::run() {

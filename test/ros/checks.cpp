@@ -560,6 +560,28 @@ TEST(Visualization, MarkersShowTheBridgeAndAVehicleAndTfReachesTheSensors) {
   const std::string ns = privateString("ns", "/viz");
   const std::string prefix = privateString("frame_prefix", "viz/");
   const double level = privateDouble("line_level", 2.0);  // m, the beam's drawn height
+  auto spinUntil = [](const std::function<bool()>& done, double wall_s) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_s);
+    while (ros::ok() && !done() && ros::WallTime::now() < end) {
+      ros::spinOnce();
+      ros::WallDuration(0.01).sleep();
+    }
+    return done();
+  };
+  // Nobody subscribes yet: the simulator runs (samples published) and draws nothing.
+  std::map<std::string, std::string> stats;
+  ros::Subscriber diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 10, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& a) {
+        for (const auto& st : a->status) {
+          if (st.hardware_id.find("vbi_simulator") == std::string::npos) continue;
+          for (const auto& kv : st.values) stats[kv.key] = kv.value;
+        }
+      });
+  auto running = [&] {
+    return stats.count("samples published") && std::stol(stats["samples published"]) > 0;
+  };
+  ASSERT_TRUE(spinUntil(running, 30.0)) << "no simulator diagnostics";
+  EXPECT_EQ(stats["visualization pictures published"], "0");
   visualization_msgs::MarkerArray::ConstPtr first, with_vehicle;
   ros::Subscriber markers = nh.subscribe<visualization_msgs::MarkerArray>(
       ns + "/visualization/bridge", 10, [&](const visualization_msgs::MarkerArray::ConstPtr& m) {
@@ -569,14 +591,6 @@ TEST(Visualization, MarkersShowTheBridgeAndAVehicleAndTfReachesTheSensors) {
   sensor_msgs::Imu::ConstPtr sample;
   ros::Subscriber imu = nh.subscribe<sensor_msgs::Imu>(
       ns + "/sensors/midspan/imu", 10, [&](const sensor_msgs::Imu::ConstPtr& m) { sample = m; });
-  auto spinUntil = [](const std::function<bool()>& done, double wall_s) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_s);
-    while (ros::ok() && !done() && ros::WallTime::now() < end) {
-      ros::spinOnce();
-      ros::WallDuration(0.01).sleep();
-    }
-    return done();
-  };
   ASSERT_TRUE(spinUntil([&] { return first && sample; }, 30.0)) << "no markers or samples";
 
   // The bridge at rest (nothing on it yet): one beam of 100 elements at its drawn height.
@@ -647,6 +661,13 @@ TEST(Visualization, MarkersShowTheBridgeAndAVehicleAndTfReachesTheSensors) {
   EXPECT_DOUBLE_EQ(t.transform.translation.x, 12.5);
   EXPECT_DOUBLE_EQ(t.transform.translation.y, privateDouble("origin_y", 0.0));
   EXPECT_DOUBLE_EQ(t.transform.translation.z, level);
+  // And the pictures drawn for this subscriber are counted.
+  stats.clear();
+  auto counted = [&] {
+    return stats.count("visualization pictures published") &&
+           std::stol(stats["visualization pictures published"]) > 0;
+  };
+  EXPECT_TRUE(spinUntil(counted, 10.0));
 }
 
 }  // namespace

@@ -86,6 +86,7 @@ class SimulatorNode {
   std::unique_ptr<vbi::BridgeLayout> layout_;
   ros::WallTime next_markers_;
   double color_seen_ = 0.0;  ///< largest |velocity| or |acceleration| drawn so far
+  long pictures_published_ = 0;  ///< marker arrays on visualization/bridge
   diagnostic_updater::Updater updater_;
 
   // statistics for diagnostics
