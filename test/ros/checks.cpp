@@ -670,6 +670,26 @@ TEST(Visualization, MarkersShowTheBridgeAndAVehicleAndTfReachesTheSensors) {
   EXPECT_TRUE(spinUntil(counted, 10.0));
 }
 
+TEST(Visualization, BadParametersStopTheSimulatorNamingThem) {
+  const std::string scenario = "_scenario:=" + privateString("scenario");
+  Exit e = runNode(VBI_SIMULATOR_EXE, "bad_viz_color", scenario + " _visualization/color_by:=colour");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("parameter /bad_viz_color/visualization/color_by = 'colour': accepted "
+                          "velocity | acceleration"),
+            std::string::npos) << e.output;
+  e = runNode(VBI_SIMULATOR_EXE, "bad_viz_scale",
+              scenario + " _visualization/displacement_scale:=0");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("parameter /bad_viz_scale/visualization/displacement_scale = 0 is out of "
+                          "range: accepted (0, "),
+            std::string::npos) << e.output;
+  e = runNode(VBI_SIMULATOR_EXE, "bad_viz_rate", scenario + " _visualization/rate:=-1");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("parameter /bad_viz_rate/visualization/rate = -1 is out of range: "
+                          "accepted [0, 50] Hz"),
+            std::string::npos) << e.output;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
