@@ -48,6 +48,8 @@ plot spectrum "$out/paper_case_study.csv" --sensor A2 --start 11.429 --duration 
 plot bag "$out/paper_case_study.bag" --out-dir "$out/bag_figures" --sensor A2
 if [ "${VBI_DEMO_RVIZ:-1}" != 0 ]; then
   echo "== RViz: the case study's train on the bridge (scripts/rviz_screenshot.sh; VBI_DEMO_RVIZ=0 skips it)"
-  bash scripts/rviz_screenshot.sh "$out/rviz_paper_case_study.png"
+  # A picture, not a result: its failure (e.g. no X server possible) does not fail the demo.
+  bash scripts/rviz_screenshot.sh "$out/rviz_paper_case_study.png" ||
+    echo "demo: the RViz screenshot failed (above); everything else is done"
 fi
 echo "demo: results in $out"
