@@ -48,6 +48,14 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   p_.checkpoint_period = numberParam(pnh_, "checkpoint_period", 0.5, Range{0.05, 60, true, true}, "s");
   p_.world_frame = stringParam(pnh_, "world_frame", "map");
   p_.bridge_frame = stringParam(pnh_, "bridge_frame", p_.frame_prefix + "bridge");
+  for (const char* key : {"world_frame", "bridge_frame"}) {
+    // tf2 refuses empty frame ids and ones with a leading '/'.
+    const std::string& f = std::string(key) == "world_frame" ? p_.world_frame : p_.bridge_frame;
+    if (f.empty() || f[0] == '/') {
+      throw std::runtime_error("parameter " + paramName(pnh_, key) + " = '" + f +
+                               "': accepted a non-empty TF frame id without a leading '/'");
+    }
+  }
   for (int i = 0; i < 3; ++i) {
     const std::string key = std::string("bridge_origin/") + "xyz"[i];
     p_.bridge_origin[i] = numberParam(pnh_, key, 0.0, Range::any(), "m");

@@ -683,6 +683,11 @@ TEST(Visualization, BadParametersStopTheSimulatorNamingThem) {
   EXPECT_NE(e.output.find("parameter /bad_viz_scale/visualization/displacement_scale = 0 is out of "
                           "range: accepted (0, "),
             std::string::npos) << e.output;
+  e = runNode(VBI_SIMULATOR_EXE, "bad_viz_frame", scenario + " _world_frame:=/map");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("parameter /bad_viz_frame/world_frame = '/map': accepted a non-empty TF "
+                          "frame id without a leading '/'"),
+            std::string::npos) << e.output;
   e = runNode(VBI_SIMULATOR_EXE, "bad_viz_rate", scenario + " _visualization/rate:=-1");
   EXPECT_EQ(e.code, 2) << e.output;
   EXPECT_NE(e.output.find("parameter /bad_viz_rate/visualization/rate = -1 is out of range: "
