@@ -32,7 +32,7 @@ endif()
 if(NOT VBI_CORE_ONLY)
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs sensor_msgs geometry_msgs rosgraph_msgs diagnostic_msgs diagnostic_updater
-  rosbag topic_tools tf2_ros visualization_msgs message_generation)
+  rosbag topic_tools tf2_ros visualization_msgs message_generation dynamic_reconfigure)
 
 add_message_files(FILES
   VehicleDescription.msg
@@ -42,6 +42,7 @@ add_message_files(FILES
   SignalWindow.msg
   Spectrum.msg
   ModalComparison.msg
+  BridgeState.msg
 )
 add_service_files(FILES
   AnalyseNow.srv
@@ -49,12 +50,17 @@ add_service_files(FILES
   SchedulePassage.srv
 )
 generate_messages(DEPENDENCIES std_msgs)
+# Settings that change while the nodes run (vbi_monitor/AnalysisConfig.h, SimulatorConfig.h).
+generate_dynamic_reconfigure_options(
+  config/dynamic_reconfigure/Analysis.cfg
+  config/dynamic_reconfigure/Simulator.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vbi_monitor_core vbi_monitor_ros
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs rosgraph_msgs diagnostic_msgs
                  diagnostic_updater rosbag topic_tools tf2_ros visualization_msgs message_runtime
+                 dynamic_reconfigure
 )
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -133,7 +139,7 @@ add_library(vbi_monitor_ros
 )
 target_include_directories(vbi_monitor_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(vbi_monitor_ros PUBLIC vbi_monitor_core ${catkin_LIBRARIES})
-add_dependencies(vbi_monitor_ros ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(vbi_monitor_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 target_compile_options(vbi_monitor_ros PRIVATE -Wall -Wextra)
 
 foreach(node vbi_simulator vbi_train_scheduler vbi_analysis vbi_recorder)
@@ -218,7 +224,8 @@ if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
   add_dependencies(vbi_rostest_attack ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(tests vbi_rostest_checks vbi_rostest_faults vbi_rostest_attack vbi_simulator vbi_train_scheduler
                    vbi_analysis vbi_recorder)
-  foreach(t end_to_end bag_replay sensor_rate cli_equivalence bad_input case_study services visualization)
+  foreach(t end_to_end bag_replay sensor_rate cli_equivalence bad_input case_study services visualization
+            reconfigure)
     add_rostest(test/ros/${t}.test DEPENDENCIES vbi_rostest_checks)
   endforeach()
   add_rostest(test/ros/faults.test DEPENDENCIES vbi_rostest_faults)

@@ -26,6 +26,7 @@
   <depend>topic_tools</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
+  <depend>dynamic_reconfigure</depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>

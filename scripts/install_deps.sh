@@ -22,6 +22,8 @@ PACKAGES=(
   # TF and RViz markers (rviz:=true), rostopic echo of them, the RViz screenshot (Xvfb)
   libtf2-ros-dev libvisualization-msgs-dev rviz python3-tf2-ros python3-visualization-msgs
   xvfb imagemagick
+  # dynamic_reconfigure of the analysis and simulator settings (rosrun dynamic_reconfigure dynparam)
+  libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   # sanitizer and fuzz builds
   clang libclang-rt-14-dev
   # plotting scripts

@@ -61,6 +61,10 @@ AnalysisNode::AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   highpass_pub_ = nh_.advertise<vbi_monitor::SignalWindow>("analysis/highpass", 10);
   lowpass_pub_ = nh_.advertise<vbi_monitor::SignalWindow>("analysis/lowpass", 10);
   spectrum_pub_ = nh_.advertise<vbi_monitor::Spectrum>("analysis/spectrum", 10);
+  // Last: its first callback applies the start values (already checked above) to the monitor.
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<vbi_monitor::AnalysisConfig>>(pnh_);
+  reconfigure_->setCallback(
+      [this](vbi_monitor::AnalysisConfig& c, uint32_t level) { onReconfigure(c, level); });
   updater_.setHardwareID("vbi_analysis: " + o_.sensor);
   updater_.add("analysis", this, &AnalysisNode::diagnose);
   diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(0.25),
@@ -232,6 +236,8 @@ void AnalysisNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("sequence gaps", gaps);
   stat.add("sequence restarts", restarts);
   stat.add("sample publishers", static_cast<int>(sequences_.size()));
+  stat.add("reconfigurations refused", reconfigure_refused_);
+  stat.add("last reconfiguration refused", last_reconfigure_refusal_);
   stat.add("passage events received", events_received_);
   stat.add("passage events lost in transit (sequence gaps)", events_lost_);
   stat.add("events ignored (unknown passage or implausible stamp)", m.events_ignored);
@@ -245,6 +251,42 @@ void AnalysisNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("last verdict", m.last_verdict);
   stat.add("last discard reason", m.last_discard_reason);
   stat.add("model frequencies", m.model_frequencies);
+}
+
+void AnalysisNode::onReconfigure(vbi_monitor::AnalysisConfig& c, uint32_t) {
+  vbi::FreeDecayMonitorOptions o = monitor_.options();
+  o.highpass_hz = c.highpass_hz;
+  o.lowpass_hz = c.lowpass_hz;
+  o.filter_order = c.filter_order;
+  o.window = c.window;
+  o.tolerance = c.tolerance;
+  o.min_frequency = c.min_frequency;
+  o.max_frequency = c.max_frequency;
+  try {
+    monitor_.reconfigure(o);
+    o_ = monitor_.options();
+  } catch (const std::invalid_argument& e) {
+    // The monitor names its option; the user set a parameter of this node.
+    std::string why = e.what();
+    const std::string prefix = "FreeDecayMonitorOptions.";
+    if (why.rfind(prefix, 0) == 0) {
+      const std::size_t end = why.find(' ', prefix.size());
+      const std::string key = why.substr(prefix.size(), end - prefix.size());
+      why = "parameter " + paramName(pnh_, key) + (end == std::string::npos ? "" : why.substr(end));
+    }
+    ++reconfigure_refused_;
+    last_reconfigure_refusal_ = why;
+    ROS_WARN("vbi_analysis: reconfiguration refused, the settings stay as they were: %s",
+             why.c_str());
+    const vbi::FreeDecayMonitorOptions& now = monitor_.options();
+    c.highpass_hz = now.highpass_hz;
+    c.lowpass_hz = now.lowpass_hz;
+    c.filter_order = now.filter_order;
+    c.window = now.window;
+    c.tolerance = now.tolerance;
+    c.min_frequency = now.min_frequency;
+    c.max_frequency = now.max_frequency;
+  }
 }
 
 }  // namespace vbi_ros

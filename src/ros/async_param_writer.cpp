@@ -32,13 +32,11 @@ AsyncParamWriter::AsyncParamWriter(const ros::NodeHandle& pnh, const std::string
 AsyncParamWriter::~AsyncParamWriter() { stop(1.0); }
 
 void AsyncParamWriter::post(XmlRpc::XmlRpcValue value) {
-  const std::size_t size = value.toXml().size();
   {
     std::lock_guard<std::mutex> lock(s_->m);
     if (s_->stop) return;
     if (s_->pending) ++s_->superseded;
     s_->pending = std::move(value);
-    s_->last_size = size;
   }
   s_->cv.notify_all();
 }
@@ -94,6 +92,10 @@ void AsyncParamWriter::writeLoop(const std::shared_ptr<State>& s) {
     args[1] = s->pnh.resolveName(s->key);
     args[2] = value;
     bool written = false;
+    lock.unlock();
+    const std::size_t size = value.toXml().size();  // here, not on the caller's real-time path
+    lock.lock();
+    s->last_size = size;
     lock.unlock();
     while (!(written = ros::master::execute("setParam", args, result, payload, false))) {
       lock.lock();

@@ -106,6 +106,31 @@ vbi::PassageRequest fromMessage(const vbi_monitor::TrainPassage& m, const ros::T
   return r;
 }
 
+bool toBridgeState(const std::vector<vbi::SensorSample>& samples,
+                   const std::vector<vbi::WheelState>& wheels, const ros::Time& stamp,
+                   const std::string& frame_id, vbi_monitor::BridgeState& m) {
+  m.header.stamp = stamp;
+  m.header.frame_id = frame_id;
+  m.sensor_names.clear();
+  m.sensor_displacement.clear();
+  m.wheel_passage_id.clear();
+  m.wheel_position.clear();
+  m.wheel_contact_force.clear();
+  bool finite = true;
+  for (const auto& s : samples) {
+    m.sensor_names.push_back(s.name);
+    m.sensor_displacement.push_back(s.displacement);
+    finite = finite && std::isfinite(s.displacement);
+  }
+  for (const auto& w : wheels) {
+    m.wheel_passage_id.push_back(w.passage_id);
+    m.wheel_position.push_back(w.position);
+    m.wheel_contact_force.push_back(w.contact_force);
+    finite = finite && std::isfinite(w.position) && std::isfinite(w.contact_force);
+  }
+  return finite;
+}
+
 sensor_msgs::Imu toImu(const vbi::SensorSample& s, const ros::Time& stamp,
                        const std::string& frame_prefix, double acceleration_noise_std) {
   sensor_msgs::Imu imu;

@@ -45,6 +45,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   p_.wait_timeout = numberParam(pnh_, "wait_timeout", 30.0, Range{0, 86400, true, true}, "s");
   p_.max_duration = numberParam(pnh_, "max_duration", 0.0, Range::nonNegative(), "s");
   p_.frame_prefix = stringParam(pnh_, "frame_prefix", "");
+  p_.state_rate = numberParam(pnh_, "state_rate", 10.0, Range{0, 1e6, true, true}, "Hz");
   p_.resume = boolParam(pnh_, "resume", true);
   p_.linger = numberParam(pnh_, "linger", 1.0, Range{0, 600, true, true}, "s");
   p_.checkpoint_period = numberParam(pnh_, "checkpoint_period", 0.5, Range{0.05, 60, true, true}, "s");
@@ -119,7 +120,19 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   layout_ = std::make_unique<vbi::BridgeLayout>(live_->scenario(), live_->simulation().model(),
                                                 layout);
 
+  if (p_.state_rate > 0.0) {
+    // Every state_every_-th sample: the state rate must divide the sensor rate.
+    const double every = p_.sensor_rate / p_.state_rate;
+    state_every_ = static_cast<long>(std::lround(every));
+    if (state_every_ < 1 || std::abs(every - static_cast<double>(state_every_)) > 1e-9 * every) {
+      std::ostringstream os;
+      os << "parameter " << paramName(pnh_, "state_rate") << " = " << p_.state_rate
+         << " Hz must divide ~sensor_rate = " << p_.sensor_rate << " Hz (or be 0: no state)";
+      throw std::runtime_error(os.str());
+    }
+  }
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  state_pub_ = nh_.advertise<vbi_monitor::BridgeState>("state", 10);
   // Deep enough for every passage the bounds admit to be reported at once (a reset, a restart).
   event_pub_ = nh_.advertise<vbi_monitor::PassageEvent>("passage_events", 5000);
   modal_pub_ = nh_.advertise<vbi_monitor::ModalFrequencies>("modal_frequencies", 1, true);
@@ -142,6 +155,16 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   schedule_srv_ = pnh_.advertiseService("schedule_passage", &SimulatorNode::onSchedulePassage, this);
 
   checkpoint_writer_ = std::make_unique<AsyncParamWriter>(pnh_, kCheckpointKey);
+  // The noise starts from ~noise/*: the server is told the start values before its first call.
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<vbi_monitor::SimulatorConfig>>(pnh_);
+  vbi_monitor::SimulatorConfig start;
+  reconfigure_->getConfigDefault(start);
+  start.real_time_factor = p_.real_time_factor;
+  start.acceleration_noise_std = p_.acceleration_noise;
+  start.velocity_noise_std = p_.velocity_noise;
+  reconfigure_->updateConfig(start);
+  reconfigure_->setCallback(
+      [this](vbi_monitor::SimulatorConfig& c, uint32_t level) { onReconfigure(c, level); });
   updater_.setHardwareID("vbi_simulator: " + sc.name);
   updater_.add("simulation", this, &SimulatorNode::diagnose);
   ROS_INFO("vbi_simulator: scenario '%s' (%s), %d DOFs, %d sensor(s) at %.6g Hz, dt %.6g s, %s",
@@ -181,6 +204,47 @@ void SimulatorNode::writeCheckpoint() {
   checkpoint_writer_->post(toXmlRpc(c));
   checkpoint_wall_ = now;
   checkpoint_dirty_ = false;
+}
+
+void SimulatorNode::onReconfigure(vbi_monitor::SimulatorConfig& c, uint32_t) {
+  std::string why;
+  const double rtf = c.real_time_factor;
+  if (!(rtf >= 0.0 && std::isfinite(rtf))) {
+    std::ostringstream os;
+    os << "parameter " << paramName(pnh_, "real_time_factor") << " = " << rtf
+       << " is out of range: accepted [0, inf)";
+    why = os.str();
+  } else if (!sim_time_ && rtf != 1.0) {
+    std::ostringstream os;
+    os << "parameter " << paramName(pnh_, "real_time_factor") << " = " << rtf
+       << " needs /use_sim_time true (on the wall clock only 1.0 keeps stamps at acquisition time)";
+    why = os.str();
+  } else {
+    try {
+      live_->setNoise(c.acceleration_noise_std, c.velocity_noise_std);
+    } catch (const vbi::LiveSimulationOptionError& e) {
+      const std::string key = e.option() == "noise.acceleration_std" ? "acceleration_noise_std"
+                                                                     : "velocity_noise_std";
+      why = "parameter " + paramName(pnh_, key) + e.detail();
+    }
+  }
+  if (!why.empty()) {
+    ++reconfigure_refused_;
+    last_reconfigure_refusal_ = why;
+    ROS_WARN("vbi_simulator: reconfiguration refused, the settings stay as they were: %s",
+             why.c_str());
+    c.real_time_factor = p_.real_time_factor;
+    c.acceleration_noise_std = p_.acceleration_noise;
+    c.velocity_noise_std = p_.velocity_noise;
+    return;
+  }
+  p_.acceleration_noise = c.acceleration_noise_std;
+  p_.velocity_noise = c.velocity_noise_std;
+  if (rtf != p_.real_time_factor) {
+    p_.real_time_factor = rtf;
+    if (!holding_) pacer_.setFactor(rtf, live_->time());  // before the start: run() reads p_
+    ROS_INFO("vbi_simulator: real-time factor now %g", rtf);
+  }
 }
 
 void SimulatorNode::publishModalFrequencies() {
@@ -252,6 +316,7 @@ vbi::PassageEventRecord SimulatorNode::submit(const vbi_monitor::TrainPassage& m
     }
   } else {
     ++passages_accepted_;
+    checkpoint_dirty_ = true;  // a restart must know of it, to report it if it is lost
     ROS_INFO("vbi_simulator: passage %u (%s) scheduled: %s", ev.id, ev.train_id.c_str(),
              ev.detail.c_str());
   }
@@ -283,6 +348,16 @@ void SimulatorNode::publishSamples() {
     last_sample_stamp_ = t.toSec();
     velocity_pubs_[i].publish(toVelocity(samples[i], imu.header));
     ++samples_published_;
+  }
+  // The state at its own rate, from the same samples (reading them again would draw new noise).
+  if (state_every_ > 0 && sample_index_++ % state_every_ == 0 && state_pub_.getNumSubscribers() > 0) {
+    live_->wheelStates(wheels_);
+    if (toBridgeState(samples, wheels_, t, p_.bridge_frame, state_msg_)) {
+      state_pub_.publish(state_msg_);
+      ++states_published_;
+    } else {
+      ++non_finite_samples_;  // withheld like a sample, never published as NaN
+    }
   }
 }
 
@@ -329,6 +404,9 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
   stat.add("passages lost in transit (sequence gaps)", passages_lost_in_transit_);
   stat.add("passages pending", live_->pendingPassages());
   stat.add("passages active", live_->activePassages());
+  stat.add("states published", states_published_);
+  stat.add("reconfigurations refused", reconfigure_refused_);
+  stat.add("last reconfiguration refused", last_reconfigure_refusal_);
   stat.add("checkpoints written", checkpoint_writer_->written());
   stat.add("checkpoints superseded before written", checkpoint_writer_->superseded());
   stat.add("checkpoint size (bytes)", checkpoint_writer_->lastSize());

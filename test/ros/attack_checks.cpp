@@ -139,6 +139,8 @@ TEST(Attack, HugeAndFloodingPassagesLeaveTheSimulatorRunningWithinItsBounds) {
   spinUntil(5.0, [&] {
     return answered() >= diag.count("passages accepted") + diag.count("passages refused");
   });
+  // The checkpoint holds every accepted passage (written after each acceptance, coalesced).
+  spinUntil(5.0, [&] { return diag.count("checkpoint size (bytes)") > 256000; });
   const double rss_after = vbi_test::residentMiB(pid);
   std::printf("attack: %ld accepted, %ld refused, %ld lost in transit; %ld answers received, %ld "
               "lost; simulator %.0f -> %.0f MiB, max lag %.3f s, longest gap between samples "

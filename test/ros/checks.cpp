@@ -3,6 +3,7 @@
 #include <sensor_msgs/Imu.h>
 #include <gtest/gtest.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <ros/ros.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -23,6 +24,7 @@
 #include <string>
 
 #include "vbi_monitor/AnalyseNow.h"
+#include "vbi_monitor/BridgeState.h"
 #include "vbi_monitor/ModalComparison.h"
 #include "vbi_monitor/ResetSimulation.h"
 #include "vbi_monitor/SchedulePassage.h"
@@ -992,4 +994,152 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "vbi_rostest_checks");
   ros::NodeHandle nh;
   return RUN_ALL_TESTS();
+}
+
+// 11. dynamic_reconfigure (reconfigure.test): values taken live, a refused one kept as it was,
+// with the reason on diagnostics.
+namespace {
+
+/// Sends `doubles` and `ints` to NODE/set_parameters; returns the configuration the server
+/// answers with (what it now holds).
+dynamic_reconfigure::Config reconfigure(const std::string& node,
+                                        const std::map<std::string, double>& doubles,
+                                        const std::map<std::string, int>& ints = {}) {
+  dynamic_reconfigure::Reconfigure srv;
+  for (const auto& [name, value] : doubles) {
+    dynamic_reconfigure::DoubleParameter p;
+    p.name = name;
+    p.value = value;
+    srv.request.config.doubles.push_back(p);
+  }
+  for (const auto& [name, value] : ints) {
+    dynamic_reconfigure::IntParameter p;
+    p.name = name;
+    p.value = value;
+    srv.request.config.ints.push_back(p);
+  }
+  EXPECT_TRUE(ros::service::waitForService(node + "/set_parameters", 20000));
+  EXPECT_TRUE(ros::service::call(node + "/set_parameters", srv));
+  return srv.response.config;
+}
+
+double configDouble(const dynamic_reconfigure::Config& c, const std::string& name) {
+  for (const auto& p : c.doubles)
+    if (p.name == name) return p.value;
+  return NAN;
+}
+
+/// The latest diagnostics values of the status whose name contains `who`, after `wait` s.
+std::map<std::string, std::string> diagnosticsOf(const std::string& who, double wait) {
+  std::map<std::string, std::string> values;
+  ros::Subscriber sub = ros::NodeHandle().subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& a) {
+        for (const auto& st : a->status)
+          if (st.name.find(who) != std::string::npos)
+            for (const auto& kv : st.values) values[kv.key] = kv.value;
+      });
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wait);
+  while (ros::ok() && ros::WallTime::now() < end) {
+    ros::spinOnce();
+    ros::WallDuration(0.02).sleep();
+  }
+  return values;
+}
+
+}  // namespace
+
+TEST(Reconfigure, TheAnalysisTakesValidSettingsAndKeepsItsOwnOnARefusedOne) {
+  // The start value (~lowpass_hz 25) is what the server holds.
+  auto c = reconfigure("/rcf/analysis", {{"tolerance", 0.02}});
+  EXPECT_EQ(configDouble(c, "tolerance"), 0.02);
+  EXPECT_EQ(configDouble(c, "lowpass_hz"), 25.0);
+  double param = 0.0;
+  EXPECT_TRUE(ros::param::get("/rcf/analysis/tolerance", param));
+  EXPECT_EQ(param, 0.02);
+  // A low-pass below the high-pass cut-off: refused, everything as it was, the reason reported.
+  c = reconfigure("/rcf/analysis", {{"lowpass_hz", 0.1}, {"tolerance", 0.5}});
+  EXPECT_EQ(configDouble(c, "lowpass_hz"), 25.0);
+  EXPECT_EQ(configDouble(c, "tolerance"), 0.02);
+  auto d = diagnosticsOf("rcf/analysis", 2.0);
+  EXPECT_EQ(d["reconfigurations refused"], "1");
+  EXPECT_NE(d["last reconfiguration refused"].find("parameter /rcf/analysis/lowpass_hz = 0.1 is "
+                                                   "out of range"),
+            std::string::npos) << d["last reconfiguration refused"];
+  // An order out of [1, 16] likewise.
+  c = reconfigure("/rcf/analysis", {}, {{"filter_order", 40}});
+  for (const auto& p : c.ints)
+    if (p.name == "filter_order") EXPECT_EQ(p.value, 4);
+}
+
+TEST(Reconfigure, TheSimulatorTakesNoiseLiveAndRefusesAFactorOnTheWallClock) {
+  std::vector<double> velocities;
+  ros::Subscriber vel = ros::NodeHandle().subscribe<geometry_msgs::Vector3Stamped>(
+      "/rcf/sensors/midspan/velocity", 1000,
+      [&](const geometry_msgs::Vector3Stamped::ConstPtr& m) { velocities.push_back(m->vector.z); });
+  auto c = reconfigure("/rcf/simulator", {{"velocity_noise_std", 1e-3}});
+  EXPECT_EQ(configDouble(c, "velocity_noise_std"), 1e-3);
+  velocities.clear();
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (ros::ok() && velocities.size() < 20 && ros::WallTime::now() < end) {
+    ros::spinOnce();
+    ros::WallDuration(0.02).sleep();
+  }
+  ASSERT_GE(velocities.size(), 20u);
+  EXPECT_NE(velocities.back(), 0.0) << "the bridge at rest with noise reads exactly 0";
+  // On the wall clock only 1.0 keeps the stamps at acquisition time: refused, kept.
+  c = reconfigure("/rcf/simulator", {{"real_time_factor", 5.0}});
+  EXPECT_EQ(configDouble(c, "real_time_factor"), 1.0);
+  c = reconfigure("/rcf/simulator", {{"acceleration_noise_std", -1.0}});
+  EXPECT_EQ(configDouble(c, "acceleration_noise_std"), 0.0);
+  EXPECT_EQ(configDouble(c, "velocity_noise_std"), 1e-3);
+  auto d = diagnosticsOf("rcf/simulator", 2.0);
+  EXPECT_EQ(d["reconfigurations refused"], "2");
+  EXPECT_NE(d["last reconfiguration refused"].find("parameter /rcf/simulator/acceleration_noise_std "
+                                                   "= -1 is out of range"),
+            std::string::npos) << d["last reconfiguration refused"];
+}
+
+// The simulator's state message (reconfigure.test): at ~state_rate (10 Hz: stamps 0.1 s apart),
+// in the bridge frame, the sensor's displacement, and a passage's wheel at its place carrying
+// its weight.
+TEST(State, TheSimulatorPublishesItsWheelsAndTheSensorDisplacements) {
+  std::vector<vbi_monitor::BridgeState> states;
+  ros::Subscriber sub = ros::NodeHandle().subscribe<vbi_monitor::BridgeState>(
+      "/rcf/state", 100, [&](const vbi_monitor::BridgeState::ConstPtr& m) { states.push_back(*m); });
+  ASSERT_TRUE(ros::service::waitForService("/rcf/simulator/schedule_passage", 20000));
+  vbi_monitor::SchedulePassage srv;
+  srv.request.passage.passage_id = 77;
+  srv.request.passage.train_id = "state";
+  srv.request.passage.speed = 10.0;
+  srv.request.passage.entry_time = ros::Time::now() + ros::Duration(1.0);
+  vbi_monitor::VehicleDescription v;
+  v.type = "moving_mass";
+  v.mass = 5750.0;
+  srv.request.passage.vehicles.push_back(v);
+  ASSERT_TRUE(ros::service::call("/rcf/simulator/schedule_passage", srv));
+  ASSERT_TRUE(srv.response.accepted) << srv.response.detail;
+  auto with_wheel = [&]() -> const vbi_monitor::BridgeState* {
+    for (const auto& s : states)
+      if (!s.wheel_position.empty() && s.wheel_position[0] > 5.0) return &s;
+    return nullptr;
+  };
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(15.0);
+  while (ros::ok() && !with_wheel() && ros::WallTime::now() < end) {
+    ros::spinOnce();
+    ros::WallDuration(0.02).sleep();
+  }
+  ASSERT_GE(states.size(), 3u);
+  for (size_t k = 1; k < states.size(); ++k) {
+    EXPECT_NEAR((states[k].header.stamp - states[k - 1].header.stamp).toSec(), 0.1, 1e-6);
+  }
+  EXPECT_EQ(states[0].header.frame_id, "bridge");
+  ASSERT_EQ(states[0].sensor_names.size(), 1u);
+  EXPECT_EQ(states[0].sensor_names[0], "midspan");
+  const auto* s = with_wheel();
+  ASSERT_TRUE(s) << "no state with the passage's wheel on the bridge";
+  ASSERT_EQ(s->wheel_passage_id.size(), 1u);
+  EXPECT_EQ(s->wheel_passage_id[0], 77u);
+  EXPECT_LT(s->wheel_position[0], 25.0);
+  EXPECT_NEAR(s->wheel_contact_force[0], 5750.0 * 9.81, 0.2 * 5750.0 * 9.81);
+  EXPECT_LT(s->sensor_displacement[0], 0.0);  // the beam sags under the mass
 }

@@ -2,15 +2,18 @@
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/Vector3Stamped.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "vbi_monitor/AnalyseNow.h"
+#include "vbi_monitor/AnalysisConfig.h"
 #include "vbi_monitor/ModalFrequencies.h"
 #include "vbi_monitor/PassageEvent.h"
 #include "vbi_monitor/core/monitoring/free_decay_monitor.h"
@@ -41,6 +44,9 @@ class AnalysisNode {
   /// ~analyse_now: the last window analysed now, published and returned.
   bool onAnalyseNow(vbi_monitor::AnalyseNow::Request& req, vbi_monitor::AnalyseNow::Response& res);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  /// dynamic_reconfigure: applies the settings if FreeDecayMonitor accepts them; otherwise puts
+  /// the current ones back into `c` (what the server then reports) and says why.
+  void onReconfigure(vbi_monitor::AnalysisConfig& c, uint32_t level);
 
   ros::NodeHandle nh_, pnh_;
   vbi::FreeDecayMonitorOptions o_;
@@ -54,7 +60,10 @@ class AnalysisNode {
   ros::ServiceServer analyse_now_srv_;
   ros::Publisher comparison_pub_, highpass_pub_, lowpass_pub_, spectrum_pub_;
   diagnostic_updater::Updater updater_;
-  ros::WallTimer diagnostics_timer_;  // diagnostics go on when the stream stops
+  ros::WallTimer diagnostics_timer_;
+  std::unique_ptr<dynamic_reconfigure::Server<vbi_monitor::AnalysisConfig>> reconfigure_;
+  long reconfigure_refused_ = 0;
+  std::string last_reconfigure_refusal_;  // diagnostics go on when the stream stops
   std::map<std::string, vbi::SequenceGapCounter> sequences_;  ///< per publisher
   std::uint64_t missing_ = 0;
   /// Passage events per publisher: a gap in its sequence is an event lost on the way (counted).

@@ -29,7 +29,7 @@ class AsyncParamWriter {
 
   long written() const;
   long superseded() const;
-  /// Bytes of the last value posted, as XML-RPC (what travels to the master).
+  /// Bytes of the last value taken for writing, as XML-RPC (what travels to the master).
   std::size_t lastSize() const;
   /// s (wall) since the first write that failed (the master is away; a write is retried every
   /// 0.2 s, or replaced by a newer value); 0 after a success.

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "vbi_monitor/BridgeState.h"
 #include "vbi_monitor/ModalComparison.h"
 #include "vbi_monitor/ModalFrequencies.h"
 #include "vbi_monitor/PassageEvent.h"
@@ -37,6 +38,12 @@ vbi::PassageRequest fromMessage(const vbi_monitor::TrainPassage& m, const ros::T
 /// A sensor sample as an Imu: linear_acceleration.z, frame_id = frame_prefix + sensor name,
 /// orientation and angular velocity marked "not provided" (covariance -1), the acceleration's
 /// variance that of the noise (std in m/s^2) with a tiny floor (all zeros would read "unknown").
+/// The simulator's state message: displacement at each sensor, every wheel's passage, position
+/// and contact force. Returns false (and leaves `m` unusable) if any value is not finite.
+bool toBridgeState(const std::vector<vbi::SensorSample>& samples,
+                   const std::vector<vbi::WheelState>& wheels, const ros::Time& stamp,
+                   const std::string& frame_id, vbi_monitor::BridgeState& m);
+
 sensor_msgs::Imu toImu(const vbi::SensorSample& s, const ros::Time& stamp,
                        const std::string& frame_prefix, double acceleration_noise_std);
 /// The sample's velocity (vector.z, m/s) under `header` (the Imu's).

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -13,6 +14,7 @@
 
 #include "vbi_monitor/ResetSimulation.h"
 #include "vbi_monitor/SchedulePassage.h"
+#include "vbi_monitor/SimulatorConfig.h"
 #include "vbi_monitor/TrainPassage.h"
 #include "vbi_monitor/ros/async_param_writer.h"
 #include "vbi_monitor/core/monitoring/bridge_snapshot.h"
@@ -41,6 +43,7 @@ struct SimulatorParameters {
   double wait_timeout = 30.0;        ///< s (wall) to hold at most, then run anyway (a warning)
   double max_duration = 0.0;         ///< s of simulated time, then exit; 0 = run until shutdown
   std::string frame_prefix;          ///< frame_id = prefix + sensor name
+  double state_rate = 10.0;          ///< Hz of the BridgeState message (divides sensor_rate); 0: none
   double bridge_start = NAN, bridge_end = NAN;  ///< m; default: the rail line's extent
   bool resume = true;                ///< continue a lost run from its checkpoint (~checkpoint)
   double checkpoint_period = 0.5;    ///< s (wall) between checkpoints, and after every event
@@ -81,6 +84,9 @@ class SimulatorNode {
   /// The bridge as markers, at ~visualization/rate (wall) while anyone subscribes.
   void publishVisualization();
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  /// dynamic_reconfigure: real-time factor and noise, checked as at start; a refused value
+  /// keeps the old one (put back into `c`, which the server reports) and says why.
+  void onReconfigure(vbi_monitor::SimulatorConfig& c, uint32_t level);
   void writeCheckpoint();
   ros::Time stamp(double t_sim) const { return origin_ + ros::Duration(t_sim); }
 
@@ -121,6 +127,15 @@ class SimulatorNode {
   std::vector<vbi::OpenPassage> unreported_;        ///< a lost run's passages not yet reported
   ros::WallTime checkpoint_wall_;
   ros::WallTime last_refusal_log_;
+  std::unique_ptr<dynamic_reconfigure::Server<vbi_monitor::SimulatorConfig>> reconfigure_;
+  ros::Publisher state_pub_;
+  long state_every_ = 0;        ///< a state every this many samples; 0: none
+  long sample_index_ = 0;       ///< sample periods published
+  long states_published_ = 0;
+  std::vector<vbi::WheelState> wheels_;  ///< reused: no allocation per state
+  vbi_monitor::BridgeState state_msg_;
+  long reconfigure_refused_ = 0;
+  std::string last_reconfigure_refusal_;
   std::unique_ptr<AsyncParamWriter> checkpoint_writer_;
 };
 

@@ -173,4 +173,15 @@ void LiveSimulation::setNoise(double acceleration_std, double velocity_std) {
   o_.noise = o.noise;
 }
 
+void LiveSimulation::wheelStates(std::vector<WheelState>& out) const {
+  out.clear();
+  const VbiSimulation& sim = simulation();
+  for (const MovingVehicle& v : sim.vehicles()) {
+    const std::uint32_t passage = passages_->passageOfVehicle(v.id);
+    for (int j = 0; j < static_cast<int>(v.wheel_offsets.size()); ++j) {
+      out.push_back({passage, v.id, v.wheelPosition(j, sim.time()), v.contact_force(j)});
+    }
+  }
+}
+
 }  // namespace vbi

@@ -79,6 +79,15 @@ int PassageManager::wheelsOnModel() const {
   return n;
 }
 
+std::uint32_t PassageManager::passageOfVehicle(int vehicle_id) const {
+  for (const auto& a : active_) {
+    if (a.removed) continue;
+    for (int id : a.vehicle_ids)
+      if (id == vehicle_id) return a.request.id;
+  }
+  return 0;
+}
+
 void PassageManager::removeFromModel(Active& a) {
   if (a.removed) return;
   for (int id : a.vehicle_ids) sim_.removeVehicle(id);

@@ -122,6 +122,32 @@ TEST(LiveSimulation, SubmittedPassageIsScheduledEntersLeavesAndEndsItsFreeDecay)
   EXPECT_TRUE(live.openPassages().empty());
 }
 
+// The wheels as the state message reports them: at the passage's position on the rail line
+// (speed x time since its entry, the bridge starting at x = 0), carrying about the body's weight
+// (a sprung mass with no wheel mass: m g, within the dynamic part, under 10 %), tagged with the
+// passage; none once it is off the model.
+TEST(LiveSimulation, WheelStatesFollowThePassageAndCarryItsWeight) {
+  LiveSimulationOptions o;
+  o.free_decay = 0.2;
+  LiveSimulation live(sprungMassScenario(), o);
+  const PassageRequest r = sprungMassPassage(5, 0.2);
+  std::vector<PassageEventRecord> events;
+  ASSERT_EQ(live.submit(r).type, PassageEventType::kScheduled);
+  std::vector<WheelState> wheels;
+  live.wheelStates(wheels);
+  EXPECT_TRUE(wheels.empty());
+  while (live.time() < 0.6) live.advance(events);
+  live.wheelStates(wheels);
+  ASSERT_EQ(wheels.size(), 1u);
+  EXPECT_EQ(wheels[0].passage_id, 5u);
+  EXPECT_NEAR(wheels[0].position, r.speed * (live.time() - r.entry_time), 1e-9);
+  const double weight = r.vehicles[0].body_mass * sprungMassScenario().gravity;
+  EXPECT_NEAR(wheels[0].contact_force, weight, 0.1 * weight);
+  while (live.numVehicles() > 0 && live.time() < 5.0) live.advance(events);
+  live.wheelStates(wheels);
+  EXPECT_TRUE(wheels.empty());
+}
+
 std::vector<double> noisySamples(std::uint64_t seed) {
   LiveSimulationOptions o;
   o.noise.acceleration_std = 0.01;

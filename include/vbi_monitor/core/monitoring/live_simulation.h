@@ -57,6 +57,14 @@ struct SensorSample {
   bool finite = true;         ///< velocity and acceleration are finite (else: withhold it)
 };
 
+/// One wheel on the model now.
+struct WheelState {
+  std::uint32_t passage_id = 0;  ///< 0: not from a passage (the scenario's own train)
+  int vehicle_id = 0;            ///< the simulation's vehicle id
+  double position = 0.0;         ///< m along the rail line (x of the bridge frame)
+  double contact_force = 0.0;    ///< N, compression > 0
+};
+
 /// The lowest modes as seen by the sensors.
 struct SensorModes {
   std::vector<std::string> sensor_names;
@@ -83,6 +91,9 @@ class LiveSimulation {
   /// The sensors now, in scenario order; every call draws fresh noise. The reference stays
   /// valid until the next call.
   const std::vector<SensorSample>& readSensors();
+
+  /// Every wheel on the model now, vehicle by vehicle, leading axle first (into `out`, cleared).
+  void wheelStates(std::vector<WheelState>& out) const;
 
   /// The bridge's displacement and velocity are finite.
   bool stateFinite() const;

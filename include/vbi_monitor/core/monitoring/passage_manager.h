@@ -95,6 +95,8 @@ class PassageManager {
   /// Seconds added to the times quoted in event details: the clock the user reads (e.g. the
   /// ROS stamp of simulated time 0), so "entry at ..." matches the stamps they see.
   void setReportOffset(double seconds) { report_offset_ = seconds; }
+  /// The passage a vehicle on the model belongs to; 0 if none (e.g. the scenario's own train).
+  std::uint32_t passageOfVehicle(int vehicle_id) const;
   int pendingCount() const { return static_cast<int>(pending_.size()); }
   int activeCount() const { return static_cast<int>(active_.size()); }
   /// Trains on the rail or waiting for their free decay to end.
