@@ -27,13 +27,27 @@ std::optional<double> FreeDecayDetector::push(double t, double v) {
       } else {
         floor_ = floor_ < 0.0 ? rms : std::min(floor_, rms);
       }
+    } else if (candidate_) {
+      if (rms > (1.0 + o_.rise_tolerance) * previous_rms_) {
+        candidate_ = false;  // it rose again: still forced (another car, another span)
+        peak_ = std::max(peak_, rms);
+      } else {
+        previous_rms_ = rms;
+        ++held_;
+      }
     } else {
       peak_ = std::max(peak_, rms);
       if (rms < o_.decay_ratio * peak_) {
-        forced_ = false;
-        floor_ = rms;  // a new passage must rise well above the decaying response
-        result = t;
+        candidate_ = true;
+        candidate_time_ = t;
+        previous_rms_ = rms;
+        held_ = 0;
       }
+    }
+    if (forced_ && candidate_ && held_ >= o_.hold_blocks) {
+      forced_ = candidate_ = false;
+      floor_ = previous_rms_;  // a new passage must rise well above the decaying response
+      result = candidate_time_;
     }
     block_start_ = t;
     sum_ = sum2_ = 0.0;

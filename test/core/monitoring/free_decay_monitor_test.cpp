@@ -209,7 +209,7 @@ TEST(FreeDecayMonitor, SignalOnlyPathOpensWindowAfterForcedVibrationStops) {
   Results r;
   const double w = 2 * M_PI * kF;
   long found_at = -1;
-  for (int k = 0; k < 4000; ++k) {  // quiet to 2 s, forced 2..6 s, free decay after
+  for (int k = 0; k < 6000; ++k) {  // quiet to 2 s, forced 2..6 s, free decay after
     const double t = k / kFs;
     double v = 1e-9 * std::sin(7.0 * t);
     if (t >= 2.0 && t < 6.0) v = 0.01 * std::sin(w * t);
@@ -218,10 +218,11 @@ TEST(FreeDecayMonitor, SignalOnlyPathOpensWindowAfterForcedVibrationStops) {
     if (found_at < 0 && m.stats().free_decays_detected == 1) found_at = k;
   }
   ASSERT_GE(found_at, 0);
-  // The envelope halves ln 2 / (zeta w) = 1.84 s into the decay; seen within two 0.5 s blocks.
+  // The envelope falls to a tenth ln 10 / (zeta w) = 6.11 s into the decay; seen within two
+  // 0.5 s blocks (and reported as that block's end once two more have not risen).
   const double start = m.stats().last_free_decay_start;
-  EXPECT_GE(start, 6.0 + 1.84);
-  EXPECT_LE(start, 6.0 + 1.84 + 1.0);
+  EXPECT_GE(start, 6.0 + 6.11);
+  EXPECT_LE(start, 6.0 + 6.11 + 1.0);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].passage_id, 0u);
   EXPECT_DOUBLE_EQ(r[0].start, start + 0.5);
@@ -242,7 +243,7 @@ TEST(FreeDecayMonitor, AConstantOffsetSuchAsGravityChangesNoResult) {
       m.setModel({kF}, {}, {});
       Results& r = offset == 0.0 ? without : with;
       const double w = 2 * M_PI * kF;
-      for (int k = 0; k < 4000; ++k) {  // quiet to 2 s, forced 2..6 s, free decay after
+      for (int k = 0; k < 6000; ++k) {  // quiet to 2 s, forced 2..6 s, free decay after
         const double t = k / kFs;
         double v = 1e-9 * std::sin(7.0 * t);
         if (t >= 2.0 && t < 6.0) v = 0.01 * std::sin(w * t);

@@ -3,12 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "vbi_monitor/core/fem/mode_description.h"
 #include "vbi_monitor/core/io/scenario_loader.h"
+#include "vbi_monitor/core/monitoring/free_decay_monitor.h"
+#include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
 
 namespace vbi {
@@ -173,6 +176,40 @@ TEST(PaperCaseStudy, TrainStandingOnSpanTwoGivesTheStaticDeflection) {
               w_static, w_theory, 100 * (w_static / w_theory - 1), weight);
   // The slab and rail spread the loads and add about 0.1 % of bending stiffness: within 1 %.
   EXPECT_NEAR(w_static, w_theory, 0.01 * std::abs(w_theory));
+}
+
+// The signal-only free-decay detector on the paper's 16-wheel train, as a real sensor without
+// passage events would see it: A2's velocity at 100 Hz into a FreeDecayMonitor that hears no
+// event. Every window it opens starts after the last axle has left (the simulation's LEFT), and
+// it does find the free decay. (It used to open one mid-passage, where the envelope dips
+// between cars.)
+TEST(PaperCaseStudy, SignalOnlyDetectorOpensNoWindowWhileAxlesAreOnTheBridge) {
+  LiveSimulationOptions o;
+  o.sensor_rate = 100.0;
+  o.play_scenario_train = true;
+  LiveSimulation live(loadScenario(kFile), o);
+  const auto& names = live.sensorNames();
+  const auto a2 = std::find(names.begin(), names.end(), "A2") - names.begin();
+  ASSERT_LT(a2, static_cast<long>(names.size()));
+  FreeDecayMonitor m;
+  std::vector<PassageEventRecord> events;
+  std::vector<FreeDecayWindowResult> results;
+  std::vector<double> starts;
+  double left = NAN;
+  while (live.time() < 24.0) {
+    events.clear();
+    live.advance(events);
+    for (const auto& e : events)
+      if (e.type == PassageEventType::kLeft) left = e.time;
+    const long before = m.freeDecaysDetected();
+    m.push(live.time(), live.readSensors()[a2].velocity, results);
+    if (m.freeDecaysDetected() > before) starts.push_back(m.lastFreeDecayStart());
+  }
+  ASSERT_TRUE(std::isfinite(left)) << "the train never left";
+  ASSERT_FALSE(starts.empty()) << "no free decay found";
+  for (double t : starts) EXPECT_GE(t, left) << "a window opened with axles on the bridge";
+  std::printf("[measured] last axle left at %.2f s; the detector found the free decay at %.2f s\n",
+              left, starts.front());
 }
 
 }  // namespace
