@@ -29,6 +29,8 @@ if(VBI_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Eigen is found first: the core's public headers use it, so catkin_package exports it (DEPENDS).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 if(NOT VBI_CORE_ONLY)
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs sensor_msgs geometry_msgs rosgraph_msgs diagnostic_msgs diagnostic_updater
@@ -50,9 +52,9 @@ catkin_package(
   LIBRARIES vbi_monitor_core vbi_monitor_ros
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs rosgraph_msgs diagnostic_msgs
                  diagnostic_updater rosbag topic_tools message_runtime
+  DEPENDS EIGEN3
 )
 endif()
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Spectra CONFIG REQUIRED)
 find_package(yaml-cpp REQUIRED)
 # SuiteSparse 5.x ships neither a CMake config nor a .pc file.
@@ -123,7 +125,8 @@ add_library(vbi_monitor_ros
   src/ros/analysis_node.cpp
   src/ros/bag_recorder_node.cpp
 )
-target_include_directories(vbi_monitor_ros PUBLIC ${catkin_INCLUDE_DIRS})
+# ROS's include paths are not exported by the target: catkin_package passes them on to users.
+target_include_directories(vbi_monitor_ros PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(vbi_monitor_ros PUBLIC vbi_monitor_core ${catkin_LIBRARIES})
 add_dependencies(vbi_monitor_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_options(vbi_monitor_ros PRIVATE -Wall -Wextra)
@@ -132,6 +135,7 @@ foreach(node vbi_simulator vbi_train_scheduler vbi_analysis vbi_recorder)
   # loopback_only.cpp: bind() that keeps the node's servers on 127.0.0.1 when ROS_HOSTNAME is
   # localhost; exported so that the shared libraries' calls reach it.
   add_executable(${node} src/nodes/${node}_node.cpp src/nodes/loopback_only.cpp)
+  target_include_directories(${node} PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(${node} vbi_monitor_ros ${CMAKE_DL_LIBS})
   target_link_options(${node} PRIVATE -Wl,--export-dynamic-symbol=bind)
   target_compile_options(${node} PRIVATE -Wall -Wextra)
@@ -153,11 +157,26 @@ install(TARGETS vbi_monitor_core vbi_monitor_ros vbi_simulate vbi_simulator vbi_
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# Scripts: rosrun vbi_monitor check_bag.py (plot_results.py, soak.sh, load_test.sh) from the
+# install space. plot_results.py imports vbi_plots from its own folder, so the package goes there.
+catkin_install_python(PROGRAMS scripts/check_bag.py scripts/plot_results.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY scripts/vbi_plots DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+  FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+install(PROGRAMS scripts/soak.sh scripts/load_test.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# fleet.launch's default env-loader is $(find vbi_monitor)/scripts/env_loader.sh: roslaunch finds
+# the share folder, not lib/.
+#catkin_lint: ignore_once wrong_bin_install_destination
+install(PROGRAMS scripts/env_loader.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+# The load test's scenario (found with rospack find vbi_monitor).
+install(FILES test/load/eight_sensor_beam.yaml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/load)
 endif()
 
 # ---------------------------------------------------------------------------
 # Core unit tests: plain gtest, no ROS master. One file per concept: test/core/*_test.cpp.
-if(VBI_BUILD_TESTS)
+# Tests and benchmarks follow catkin's CATKIN_ENABLE_TESTING (ON by default); the core-only build
+# has no catkin and goes by VBI_BUILD_TESTS alone.
+if(VBI_BUILD_TESTS AND (CATKIN_ENABLE_TESTING OR VBI_CORE_ONLY))
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE VBI_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/core/*_test.cpp)
@@ -186,19 +205,13 @@ if(VBI_BUILD_TESTS)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/check_layers_test.sh)
 endif()
 
-if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
+if(VBI_BUILD_TESTS AND CATKIN_ENABLE_TESTING AND NOT VBI_CORE_ONLY)
   # rostest suite: each test/ros/*.test starts its own master and runs a test node.
   find_package(rostest REQUIRED)
-  find_package(rosbag REQUIRED)
   catkin_add_executable_with_gtest(vbi_rostest_checks test/ros/checks.cpp EXCLUDE_FROM_ALL)
-  target_include_directories(vbi_rostest_checks PRIVATE ${catkin_INCLUDE_DIRS} ${rosbag_INCLUDE_DIRS})
-  target_link_libraries(vbi_rostest_checks vbi_monitor_ros ${rosbag_LIBRARIES})
+  target_include_directories(vbi_rostest_checks PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(vbi_rostest_checks vbi_monitor_ros ${catkin_LIBRARIES})
   add_dependencies(vbi_rostest_checks ${PROJECT_NAME}_generate_messages_cpp)
-  target_compile_definitions(vbi_rostest_checks PRIVATE
-    VBI_SIMULATE_EXE="$<TARGET_FILE:vbi_simulate>"
-    VBI_SIMULATOR_EXE="$<TARGET_FILE:vbi_simulator>"
-    VBI_SCHEDULER_EXE="$<TARGET_FILE:vbi_train_scheduler>"
-    VBI_RECORDER_EXE="$<TARGET_FILE:vbi_recorder>")
   catkin_add_executable_with_gtest(vbi_rostest_faults test/ros/fault_checks.cpp EXCLUDE_FROM_ALL)
   target_include_directories(vbi_rostest_faults PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(vbi_rostest_faults ${catkin_LIBRARIES})
@@ -209,6 +222,14 @@ if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
     add_rostest(test/ros/${t}.test DEPENDENCIES vbi_rostest_checks)
   endforeach()
   add_rostest(test/ros/faults.test DEPENDENCIES vbi_rostest_faults)
+  # The rostests in the install space too (rostest vbi_monitor end_to_end.test), with their test
+  # programs when the tests target has built them.
+  # (catkin_lint does not know that catkin_add_executable_with_gtest defines these targets.)
+  #catkin_lint: ignore_once undefined_target
+  install(TARGETS vbi_rostest_checks vbi_rostest_faults OPTIONAL
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(DIRECTORY test/ros/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/ros
+    FILES_MATCHING PATTERN "*.test" PATTERN "*.yaml")
   # The replay needs the bag the end-to-end run records.
   # It records a bag whose completeness is checked: run it alone, so the recorder (whose queue
   # ROS fixes at 100 messages) is not starved of CPU by another test.
@@ -227,6 +248,15 @@ if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
     VBI_SOAK_OUT=${CMAKE_BINARY_DIR}/soak_smoke bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/soak.sh
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(soak_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+  # The install space alone: installed into a temporary prefix, fleet.launch comes up from it and
+  # the installed scripts run (rosrun vbi_monitor check_bag.py on the bag it recorded).
+  add_test(NAME install_space COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/install_space_test.sh
+    ${CMAKE_BINARY_DIR})
+  set_tests_properties(install_space PROPERTIES TIMEOUT 120)
+  # catkin_lint: no error and no warning (tests under CATKIN_ENABLE_TESTING, every script installed,
+  # external include paths private, exported dependencies declared).
+  add_test(NAME catkin_lint COMMAND env PATH=/usr/bin:/bin catkin_lint -W1 --strict --quiet
+    ${CMAKE_CURRENT_SOURCE_DIR})
   # The simulator is reachable with rosrun from the devel space.
   add_test(NAME vbi_simulate_rosrun COMMAND bash -c
     "source '${CATKIN_DEVEL_PREFIX}/setup.bash' && rosrun vbi_monitor vbi_simulate --help < /dev/null | grep -q '^usage: vbi_simulate'")
@@ -234,7 +264,7 @@ endif()
 
 # ---------------------------------------------------------------------------
 # Benchmarks (Google Benchmark): speed is measured here, never asserted in tests.
-if(VBI_BUILD_BENCHMARKS AND NOT VBI_CORE_ONLY)
+if(VBI_BUILD_BENCHMARKS AND CATKIN_ENABLE_TESTING AND NOT VBI_CORE_ONLY)
   find_package(benchmark REQUIRED)
   file(GLOB VBI_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
   foreach(src ${VBI_BENCHES})

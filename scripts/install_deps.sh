@@ -8,8 +8,8 @@ PACKAGES=(
   g++ make cmake pkg-config
   # numerics
   libeigen3-dev libsuitesparse-dev libspectra-dev libyaml-cpp-dev
-  # tests and benchmarks
-  libgtest-dev libbenchmark-dev
+  # tests and benchmarks; catkin_lint in the test command
+  libgtest-dev libbenchmark-dev catkin-lint
   # ROS 1 (Debian's own packages)
   catkin ros-message-generation ros-message-runtime
   libroscpp-dev libstd-msgs-dev ros-std-msgs libsensor-msgs-dev libgeometry-msgs-dev

@@ -5,21 +5,32 @@
 # losses are reported. Shows the rate this machine sustains without losing a message, and what
 # happens beyond it.
 #   bash scripts/load_test.sh           (after scripts/build.sh; results in .build/load/)
+#   rosrun vbi_monitor load_test.sh     (installed; results in $ROS_HOME/vbi_load/)
 # VBI_LOAD_BRIDGES (default "1 2 4 5 6"), VBI_LOAD_SECONDS (wall s per run, default 20),
 # VBI_LOAD_RATE (Hz, default 1000; must divide 1000), VBI_LOAD_PORT.
 set -eo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$here"
-# shellcheck source=scripts/ros_env.sh
-source scripts/ros_env.sh
-# shellcheck disable=SC1091
-source .build/devel/setup.bash
+self="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+if [ -f "$self/../.build/devel/setup.bash" ]; then
+  # In a checkout: its hermetic ROS environment and devel space; results under .build/.
+  here="$(cd "$self/.." && pwd)"
+  cd "$here"
+  # shellcheck source=scripts/ros_env.sh
+  source scripts/ros_env.sh
+  # shellcheck disable=SC1091
+  source .build/devel/setup.bash
+  results_dir="$here/.build/load"
+else
+  # Installed (rosrun vbi_monitor load_test.sh): the caller has sourced the install's setup.bash.
+  rospack find vbi_monitor >/dev/null || { echo "load_test: source the setup.bash of the space vbi_monitor is installed in"; exit 2; }
+  export ROS_HOSTNAME="${ROS_HOSTNAME:-localhost}"
+  results_dir="${ROS_HOME:-$HOME/.ros}/vbi_load"
+fi
 bridges_list="${VBI_LOAD_BRIDGES:-1 2 4 5 6}"
 seconds="${VBI_LOAD_SECONDS:-20}"
 rate="${VBI_LOAD_RATE:-1000}"
 port="${VBI_LOAD_PORT:-11441}"
-scenario="$here/test/load/eight_sensor_beam.yaml"
-out="$here/.build/load"
+scenario="$(rospack find vbi_monitor)/test/load/eight_sensor_beam.yaml"
+out="$results_dir"
 mkdir -p "$out"
 export ROS_MASTER_URI="http://localhost:$port"
 results="$out/results.txt"
@@ -51,7 +62,7 @@ run() {
   kill -INT "$core"; wait "$core" || true
   local offered=$((bridges * 8 * 2 * rate))
   echo "== $bridges bridge(s), $((bridges * 8)) sensors at $rate Hz: $offered messages/s offered" | tee -a "$results"
-  /usr/bin/python3 scripts/check_bag.py "$bag" --rate "$rate" --no-results --json "$out/load_$bridges.json" \
+  /usr/bin/python3 "$self/check_bag.py" "$bag" --rate "$rate" --no-results --json "$out/load_$bridges.json" \
     >"$out/check_$bridges.txt" 2>&1 || true
   /usr/bin/python3 - "$out/load_$bridges.json" "$bridges" "$rate" "$seconds" <<'PY' | tee -a "$results"
 import json, sys

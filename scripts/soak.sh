@@ -3,20 +3,31 @@
 # faster than real time and recorded, while the simulator's resident memory is sampled; then
 # the bag is audited (every sample present, no sequence gap, every passage with its result).
 #   bash scripts/soak.sh            (after scripts/build.sh; results in .build/soak/)
+#   rosrun vbi_monitor soak.sh      (installed; results in $ROS_HOME/vbi_soak/)
 # VBI_SOAK_SECONDS (simulated s, default 3600), VBI_SOAK_RTF (default 20), VBI_SOAK_PORT,
 # VBI_SOAK_OUT (output folder). ctest runs a 150 s version of it (soak_smoke).
 set -eo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$here"
-# shellcheck source=scripts/ros_env.sh
-source scripts/ros_env.sh
-# shellcheck disable=SC1091
-source .build/devel/setup.bash
+self="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+if [ -f "$self/../.build/devel/setup.bash" ]; then
+  # In a checkout: its hermetic ROS environment and devel space; results under .build/.
+  here="$(cd "$self/.." && pwd)"
+  cd "$here"
+  # shellcheck source=scripts/ros_env.sh
+  source scripts/ros_env.sh
+  # shellcheck disable=SC1091
+  source .build/devel/setup.bash
+  results_dir="$here/.build/soak"
+else
+  # Installed (rosrun vbi_monitor soak.sh): the caller has sourced the install's setup.bash.
+  rospack find vbi_monitor >/dev/null || { echo "soak: source the setup.bash of the space vbi_monitor is installed in"; exit 2; }
+  export ROS_HOSTNAME="${ROS_HOSTNAME:-localhost}"
+  results_dir="${ROS_HOME:-$HOME/.ros}/vbi_soak"
+fi
 seconds="${VBI_SOAK_SECONDS:-3600}"
 rtf="${VBI_SOAK_RTF:-20}"
 port="${VBI_SOAK_PORT:-11431}"
 rate=200
-out="${VBI_SOAK_OUT:-$here/.build/soak}"
+out="${VBI_SOAK_OUT:-$results_dir}"
 mkdir -p "$out"
 rm -f "$out"/soak.bag "$out"/soak.bag.active "$out"/rss.csv
 export ROS_MASTER_URI="http://localhost:$port"
@@ -72,4 +83,4 @@ print("simulator RSS: first %.0f KiB, after the first quarter %.0f KiB, last %.0
       "trend after the first quarter %+.2f KiB per wall minute (%d samples)"
       % (m[0], m[q], m[-1], max(m), slope * 60.0, n))
 PY
-/usr/bin/python3 scripts/check_bag.py "$out/soak.bag" --rate "$rate" --json "$out/summary.json"
+/usr/bin/python3 "$self/check_bag.py" "$out/soak.bag" --rate "$rate" --json "$out/summary.json"

@@ -26,6 +26,20 @@
 
 namespace {
 
+// The package's executables sit next to this test program, in the devel space and in the install
+// space alike (the rostests are installed with them).
+std::string packageExe(const std::string& name) {
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
+  if (n <= 0) return name;
+  const std::string path(self, static_cast<std::size_t>(n));
+  return path.substr(0, path.rfind('/') + 1) + name;
+}
+#define VBI_SIMULATE_EXE packageExe("vbi_simulate")
+#define VBI_SIMULATOR_EXE packageExe("vbi_simulator")
+#define VBI_SCHEDULER_EXE packageExe("vbi_train_scheduler")
+#define VBI_RECORDER_EXE packageExe("vbi_recorder")
+
 template <class M>
 typename M::ConstPtr waitFor(const std::string& topic, double wall_timeout) {
   typename M::ConstPtr got;
