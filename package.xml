@@ -26,11 +26,23 @@
   <depend>topic_tools</depend>
   <exec_depend>roslaunch</exec_depend>
   <test_depend>rostest</test_depend>
+  <!-- the scripts: rosrun, rosparam (load_test.sh), rosnode (install-space test) -->
+  <exec_depend>rosbash</exec_depend>
+  <exec_depend>rosparam</exec_depend>
+  <test_depend>rosnode</test_depend>
 
+  <!-- Eigen is in the core's public headers (catkin_package DEPENDS EIGEN3) -->
   <depend>eigen</depend>
   <depend>suitesparse</depend>
   <depend>yaml-cpp</depend>
-  <build_depend>libspectra-dev</build_depend>
+  <!-- Spectra (header-only, used inside the core's .cpp files) has no rosdep key: Debian's
+       libspectra-dev, installed by scripts/install_deps.sh (README "Dependencies") -->
+
+  <!-- plot_results.py and its vbi_plots package -->
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>benchmark</test_depend>
