@@ -2,7 +2,8 @@
 # The install space on its own, as `catkin_make install` leaves it: installs the build into a
 # temporary prefix, then, in an environment with nothing but that prefix's setup.bash (no devel
 # space, no checkout on ROS_PACKAGE_PATH), checks that
-#   - rospack finds vbi_monitor in the prefix, with its launch files, config and rostests;
+#   - rospack finds vbi_monitor in the prefix, with its launch files, config and rostests, and
+#     fleet.launch's env-loader sets up the install;
 #   - roslaunch vbi_monitor fleet.launch record:=true brings up both bridges' nodes and their
 #     recorders (stopped after a few seconds of recording);
 #   - rosrun vbi_monitor check_bag.py audits the bag it recorded (the sensor streams are there),
@@ -62,6 +63,12 @@ for s in check_bag.py plot_results.py soak.sh load_test.sh vbi_simulator vbi_sim
   [ -x "$prefix/lib/vbi_monitor/$s" ] || fail "$s not installed (executable) in lib/vbi_monitor"
 done
 [ -f "$prefix/lib/vbi_monitor/vbi_plots/cli.py" ] || fail "vbi_plots not installed next to plot_results.py"
+
+# The env-loader of fleet.launch's machines, as roslaunch runs it on a remote host (a clean
+# environment): it sources the install's setup before it runs the command.
+loaded="$(env -i HOME="$tmp" PATH=/usr/bin:/bin "$share/scripts/env_loader.sh" rospack find vbi_monitor 2>&1)" ||
+  fail "env_loader.sh: $loaded"
+[ "$loaded" = "$share" ] || fail "env_loader.sh does not set up the install (rospack find: '$loaded')"
 
 # The plotting script imports its package (and numpy/matplotlib) from the install.
 run 'rosrun vbi_monitor plot_results.py --help' >"$tmp/plot_help.txt" 2>&1 ||
