@@ -1,0 +1,32 @@
+// The HSLM-A universal trains of EN 1991-2 Annex E (A1..A10), each axle a moving force: the
+// trains a high-speed railway bridge's dynamic check runs over it.
+#pragma once
+
+#include <vector>
+
+#include "vbi_monitor/core/vbi/vehicle_spec.h"
+
+namespace vbi {
+
+/// One HSLM-A train's Annex E parameters.
+struct HslmAParameters {
+  int coaches = 0;                   ///< N, intermediate coaches
+  double coach_length = 0.0;         ///< D, m (the length the resonance speed f D / k names)
+  double bogie_axle_spacing = 0.0;   ///< d, m, the two axles of an articulated bogie
+  double axle_load = 0.0;            ///< P, N
+};
+
+/// Annex E's table for train A<k>, k = 1..10; throws std::invalid_argument otherwise.
+HslmAParameters hslmAParameters(int k);
+
+/// Axle positions, m behind the leading axle, in running order (2N + 14 of them). The layout:
+/// leading power car and end-coach bogie at {0, 3, 14, 17, 20.525, 20.525 + d}; the N + 1
+/// articulated bogies at s0 + iD and s0 + iD + d, i = 0..N, with s0 = 18.7625 + D - d/2; the
+/// trailing end the leading six axles mirrored about the last axle, L = 2 s0 + N D + d.
+std::vector<double> hslmAAxleOffsets(int k);
+
+/// Train A<k> as moving forces of P each, in running order, `gap` the distance from the previous
+/// axle (0 for the first), as a train file's `vehicles` list. Names "A<k>.axle<i>", i from 1.
+std::vector<VehicleSpec> hslmA(int k);
+
+}  // namespace vbi
