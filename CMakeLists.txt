@@ -233,8 +233,9 @@ if(VBI_BUILD_TESTS AND NOT VBI_CORE_ONLY)
 endif()
 
 # ---------------------------------------------------------------------------
-# Benchmarks (Google Benchmark): speed is measured here, never asserted in tests.
-if(VBI_BUILD_BENCHMARKS AND NOT VBI_CORE_ONLY)
+# Benchmarks (Google Benchmark): speed is measured here, never asserted in tests. They need only
+# the core, so a core-only build has them too (not the instrumented ones: timings would mislead).
+if(VBI_BUILD_BENCHMARKS AND NOT VBI_SANITIZE AND NOT VBI_BUILD_FUZZERS)
   find_package(benchmark REQUIRED)
   file(GLOB VBI_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
   foreach(src ${VBI_BENCHES})

@@ -51,12 +51,35 @@ inline double meanStepSeconds(StepCase& c, long steps, int repeats = 3, long war
   return best;
 }
 
+/// Wall time (s) of one BridgeSolver::solveBase() on a fresh reset of the case: the smallest of
+/// `repeats` means over `solves` solves of a fixed random right-hand side (the floor a coupled
+/// step is measured against).
+inline double meanSolveBaseSeconds(StepCase& c, int solves = 200, int repeats = 5) {
+  c.reset();
+  const vbi::BridgeSolver& solver = c.sim().bridgeSolver();
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(c.sim().model().numDofs());
+  double best = 0.0;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < solves; ++i) {
+      Eigen::VectorXd x = solver.solveBase(b);
+      benchmark::DoNotOptimize(x.data());
+      benchmark::ClobberMemory();
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    const double mean = std::chrono::duration<double>(t1 - t0).count() / solves;
+    if (r == 0 || mean < best) best = mean;
+  }
+  return best;
+}
+
 /// Times one VbiSimulation::step() per iteration. Counters: rtf (simulated s per wall s), dofs,
-/// wheels, column solves per step (factor-once mode) and, if baseline_step_seconds > 0,
-/// "<baseline_name>" = baseline step time / this step time.
+/// wheels, column solves per step (factor-once mode), base_solves_per_step (this step time over
+/// the time of one base solve of the same model, measured in the same run right after the steps)
+/// and, if baseline_step_seconds is given, "<baseline_name>" = baseline step time / this step time.
 inline void runStepBenchmark(benchmark::State& state, StepCase& c,
                              const std::function<double()>& baseline_step_seconds = nullptr,
-                             const std::string& baseline_name = "") {
+                             const std::string& baseline_name = "refactor_ratio") {
   using clock = std::chrono::steady_clock;
   c.reset();
   long left = c.stepsPerReset();
@@ -104,6 +127,12 @@ inline void runStepBenchmark(benchmark::State& state, StepCase& c,
   state.counters["restarts"] = static_cast<double>(resets);
   if (c.sim().bridgeSolver().mode() == vbi::CouplingSolver::kFactorOnce) {
     state.counters["col_solves/step"] = static_cast<double>(column_solves) / iters;
+  }
+  if (c.sim().bridgeSolver().symbolicAnalyses() > 0) {
+    state.counters["analyses"] = static_cast<double>(c.sim().bridgeSolver().symbolicAnalyses());
+  }
+  if (iters > 0 && wall > 0.0) {
+    state.counters["base_solves_per_step"] = (wall / iters) / meanSolveBaseSeconds(c);
   }
   if (baseline_step_seconds && iters > 0 && wall > 0.0) {
     const double base = baseline_step_seconds();

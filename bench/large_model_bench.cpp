@@ -86,7 +86,7 @@ double refactorBaseline() {
 
 void BM_LargeStep_FactorOnce(benchmark::State& state) {
   LargeCase c(CouplingSolver::kFactorOnce);
-  vbi_bench::runStepBenchmark(state, c, refactorBaseline, "refactor/factor_once");
+  vbi_bench::runStepBenchmark(state, c, refactorBaseline);
 }
 
 void BM_LargeStep_Refactor(benchmark::State& state) {

@@ -91,8 +91,7 @@ double refactorBaseline(const std::string& name) {
 void BM_Step(benchmark::State& state, const std::string& name, CouplingSolver mode) {
   PaperCase c(name, mode);
   if (mode == CouplingSolver::kFactorOnce) {
-    vbi_bench::runStepBenchmark(state, c, [&] { return refactorBaseline(name); },
-                                "refactor/factor_once");
+    vbi_bench::runStepBenchmark(state, c, [&] { return refactorBaseline(name); });
   } else {
     vbi_bench::runStepBenchmark(state, c);
   }

@@ -41,6 +41,9 @@ class BridgeSolver {
   virtual long columnSolves() const { return 0; }
   /// Block solves made for the columns (each solves several columns at once).
   virtual long blockSolves() const { return 0; }
+  /// Symbolic analyses (orderings) of the coupled matrix made so far (0 for a strategy that
+  /// never factors it).
+  virtual long symbolicAnalyses() const { return 0; }
 };
 
 /// The strategy `mode` for the effective matrix Khat_b (symmetric positive definite).
