@@ -1,22 +1,114 @@
 #include "vbi_monitor/core/fem/sparse_cholesky.h"
 
 #include <Eigen/CholmodSupport>
+#include <cstring>
 #include <stdexcept>
 
 namespace vbi {
 
+namespace {
+/// Eigen's CHOLMOD wrapper with access to its factor, for cholmod_solve2 (same system and
+/// arithmetic as the wrapper's solve, but with workspace kept between calls).
+class Llt : public Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> {
+ public:
+  cholmod_factor* factor() const { return m_cholmodFactor; }
+};
+}  // namespace
+
 struct SparseCholesky::Impl {
-  Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> llt;
+  /// cholmod_solve2's solution and work space, reused while their sizes fit.
+  struct Workspace {
+    cholmod_dense* x = nullptr;
+    cholmod_dense* y = nullptr;
+    cholmod_dense* e = nullptr;
+    void free(cholmod_common& c) {
+      if (x) cholmod_free_dense(&x, &c);
+      if (y) cholmod_free_dense(&y, &c);
+      if (e) cholmod_free_dense(&e, &c);
+    }
+  };
+  Llt llt;
+  Workspace vector_ws, matrix_ws;  // one each, so alternating shapes do not reallocate
+
+  ~Impl() { freeWorkspace(); }
+  void freeWorkspace() {
+    vector_ws.free(llt.cholmod());
+    matrix_ws.free(llt.cholmod());
+  }
+  Eigen::VectorXd work;  // the permuted right-hand side of own solves
+
+  /// True if the factor is a real simplicial LDL^T, solved by ownSolve().
+  bool ownSolvable() const {
+    const cholmod_factor* f = llt.factor();
+    return f && !f->is_super && !f->is_ll && f->xtype == CHOLMOD_REAL && f->itype == CHOLMOD_INT;
+  }
+  /// x = A^-1 b with the simplicial factor P A P^T = L D L^T (L unit lower triangular, stored
+  /// by columns with the diagonal, which holds D, first): the solves CHOLMOD makes, without
+  /// work space allocated per call.
+  void ownSolve(const double* b, double* x) {
+    const cholmod_factor* f = llt.factor();
+    const int n = static_cast<int>(f->n);
+    const int* perm = static_cast<const int*>(f->Perm);
+    const int* lp = static_cast<const int*>(f->p);
+    const int* li = static_cast<const int*>(f->i);
+    const int* lnz = static_cast<const int*>(f->nz);
+    const double* lx = static_cast<const double*>(f->x);
+    work.resize(n);
+    double* y = work.data();
+    for (int k = 0; k < n; ++k) y[k] = b[perm[k]];
+    for (int j = 0; j < n; ++j) {  // L D z = y
+      const double yj = y[j];
+      const int end = lp[j] + lnz[j];
+      for (int p = lp[j] + 1; p < end; ++p) y[li[p]] -= lx[p] * yj;
+      y[j] = yj / lx[lp[j]];
+    }
+    for (int j = n - 1; j >= 0; --j) {  // L^T w = z
+      double yj = y[j];
+      const int end = lp[j] + lnz[j];
+      for (int p = lp[j] + 1; p < end; ++p) yj -= lx[p] * y[li[p]];
+      y[j] = yj;
+    }
+    for (int k = 0; k < n; ++k) x[perm[k]] = y[k];
+  }
+
+  /// Solves A X = B for column-major B (rows x cols at data); returns X (owned by ws).
+  const double* solve(const double* data, Eigen::Index rows, Eigen::Index cols, Workspace& ws) {
+    cholmod_dense b{};
+    b.nrow = static_cast<size_t>(rows);
+    b.ncol = static_cast<size_t>(cols);
+    b.nzmax = b.nrow * b.ncol;
+    b.d = b.nrow;
+    b.x = const_cast<double*>(data);  // read only
+    b.xtype = CHOLMOD_REAL;
+    b.dtype = CHOLMOD_DOUBLE;
+    if (!cholmod_solve2(CHOLMOD_A, llt.factor(), &b, nullptr, &ws.x, nullptr, &ws.y, &ws.e,
+                        &llt.cholmod())) {
+      throw std::runtime_error("CHOLMOD: solve failed");
+    }
+    return static_cast<const double*>(ws.x->x);
+  }
 };
 
-SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {}
+SparseCholesky::SparseCholesky(Kind kind) : impl_(std::make_unique<Impl>()) {
+  if (kind == Kind::kSimplicial) impl_->llt.setMode(Eigen::CholmodLDLt);
+}
 SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
 SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
 void SparseCholesky::compute(const Eigen::SparseMatrix<double>& a) {
+  analyzePattern(a);
+  refactor(a);
+}
+
+void SparseCholesky::analyzePattern(const Eigen::SparseMatrix<double>& a) {
   rows_ = static_cast<int>(a.rows());
-  impl_->llt.compute(a);
+  impl_->freeWorkspace();
+  impl_->llt.analyzePattern(a);
+}
+
+void SparseCholesky::refactor(const Eigen::SparseMatrix<double>& a) {
+  impl_->llt.factorize(a);
   if (impl_->llt.info() != Eigen::Success) {
     throw std::runtime_error(
         "CHOLMOD: matrix is not positive definite (is the structure supported against rigid-body "
@@ -24,19 +116,36 @@ void SparseCholesky::compute(const Eigen::SparseMatrix<double>& a) {
   }
 }
 
-void SparseCholesky::refactor(const Eigen::SparseMatrix<double>& a) {
-  impl_->llt.factorize(a);
-  if (impl_->llt.info() != Eigen::Success) {
-    throw std::runtime_error("CHOLMOD: refactorisation failed (matrix not positive definite)");
-  }
+Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
+  Eigen::VectorXd x(b.size());
+  solveInto(b, x);
+  return x;
 }
 
-Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
-  return impl_->llt.solve(b);
+void SparseCholesky::solveInto(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  x.resize(b.size());
+  if (impl_->ownSolvable()) {
+    impl_->ownSolve(b.data(), x.data());
+    return;
+  }
+  const double* r = impl_->solve(b.data(), b.size(), 1, impl_->vector_ws);
+  std::memcpy(x.data(), r, sizeof(double) * static_cast<size_t>(b.size()));
+}
+
+void SparseCholesky::solveInto(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) const {
+  x.resize(b.rows(), b.cols());
+  if (impl_->ownSolvable()) {
+    for (Eigen::Index c = 0; c < b.cols(); ++c) impl_->ownSolve(&b(0, c), &x(0, c));
+    return;
+  }
+  const double* r = impl_->solve(b.data(), b.rows(), b.cols(), impl_->matrix_ws);
+  std::memcpy(x.data(), r, sizeof(double) * static_cast<size_t>(b.size()));
 }
 
 Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& b) const {
-  return impl_->llt.solve(b);
+  Eigen::MatrixXd x;
+  solveInto(b, x);
+  return x;
 }
 
 }  // namespace vbi

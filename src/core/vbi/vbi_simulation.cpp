@@ -61,16 +61,15 @@ InterpolationRow VbiSimulation::wheelRow(double x) const {
   return model_.interpolate(p);
 }
 
-Eigen::VectorXd VbiSimulation::locateWheels(const MovingVehicle& mv, double t,
-                                            std::vector<InterpolationRow>& rows) const {
+void VbiSimulation::locateWheels(const MovingVehicle& mv, double t,
+                                 std::vector<InterpolationRow>& rows,
+                                 Eigen::Ref<Eigen::VectorXd> irregularity) const {
   const int nw = mv.model.numWheels();
-  Eigen::VectorXd irregularity(nw);
   for (int j = 0; j < nw; ++j) {
     const double x = mv.wheelPosition(j, t);
     rows.push_back(wheelRow(x));
     irregularity[j] = irregularity_.elevation(x);
   }
-  return irregularity;
 }
 
 int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed) {
@@ -115,7 +114,8 @@ void VbiSimulation::restOnRail(MovingVehicle& mv, const VehicleCondensation& res
   // Static equilibrium with the wheels on the rail as it is now: K q = f + L f_c, u_w given.
   const int nw = mv.model.numWheels();
   mv.wheel_rows.clear();
-  const Eigen::VectorXd r = locateWheels(mv, t_, mv.wheel_rows);
+  Eigen::VectorXd r(nw);
+  locateWheels(mv, t_, mv.wheel_rows, r);
   Eigen::VectorXd w(nw);
   for (int j = 0; j < nw; ++j) w[j] = railHeight(mv.wheel_rows[j], d_, r[j]);
   const Eigen::VectorXd& f = mv.external_load;
@@ -145,7 +145,8 @@ void VbiSimulation::placeInStaticEquilibrium(const std::vector<int>& ids) {
     const int nw = rest.numWheels();
     const Eigen::MatrixXd& s = rest.schurComplement();
     const Eigen::VectorXd g = rest.loadTerm(mv.external_load);
-    const Eigen::VectorXd r = locateWheels(mv, t_, rows);
+    Eigen::VectorXd r(nw);
+    locateWheels(mv, t_, rows, r);
     Eigen::VectorXd w0(nw);  // wheel heights on the rail as it is now
     for (int j = 0; j < nw; ++j) w0[j] = railHeight(rows[off + j], d_, r[j]);
     s_all.block(off, off, nw, nw) = s;
@@ -188,68 +189,74 @@ void VbiSimulation::step() {
   const double t1 = t_ + ti.dt();
 
   // Bridge right-hand side from its history (no external load besides the wheels).
-  Eigen::VectorXd hm, hc, hk;
-  ti.history(d_, v_, a_, hm, hc, hk);
-  Eigen::VectorXd rhs_b = model_.massMatrix() * hm + model_.dampingMatrix() * hc;
-  if (alpha != 0.0) rhs_b += model_.stiffnessMatrix() * hk;
+  ti.history(d_, v_, a_, hm_, hc_, hk_);
+  rhs_b_.noalias() = model_.massMatrix() * hm_;
+  rhs_b_.noalias() += model_.dampingMatrix() * hc_;
+  if (alpha != 0.0) rhs_b_.noalias() += model_.stiffnessMatrix() * hk_;
 
   // Vehicles: their step right-hand sides, condensed to the wheels.
   int nw_total = 0;
   for (const auto& mv : vehicles_) nw_total += mv.model.numWheels();
-  std::vector<InterpolationRow> rows;
-  rows.reserve(nw_total);
-  Eigen::MatrixXd s_all = Eigen::MatrixXd::Zero(nw_total, nw_total);
-  Eigen::VectorXd h_all(nw_total), g_all(nw_total), r_all(nw_total);
-  std::vector<Eigen::VectorXd> rhs_v(vehicles_.size());
+  rows_.clear();
+  rows_.reserve(nw_total);
+  s_all_.setZero(nw_total, nw_total);
+  h_all_.resize(nw_total);
+  g_all_.resize(nw_total);
+  r_all_.resize(nw_total);
   int off = 0;
   for (size_t i = 0; i < vehicles_.size(); ++i) {
     MovingVehicle& mv = vehicles_[i];
-    const VehicleCondensation& cond = condensations_[i].step;
+    Condensations& c = condensations_[i];
+    const VehicleCondensation& cond = c.step;
     const int nw = mv.model.numWheels();
     // HHT: the contact force at t_n enters both subsystems with weight -alpha.
     if (alpha != 0.0) {
-      for (int j = 0; j < nw; ++j) mv.wheel_rows[j].scatterAdd(mv.contact_force[j], rhs_b, alpha);
+      for (int j = 0; j < nw; ++j) mv.wheel_rows[j].scatterAdd(mv.contact_force[j], rhs_b_, alpha);
     }
-    Eigen::VectorXd vm, vc, vk;
-    ti.history(mv.q, mv.qd, mv.qdd, vm, vc, vk);
-    Eigen::VectorXd rv = mv.external_load + mv.model.mass() * vm +
-                         mv.model.damping() * vc + mv.model.stiffness() * vk;
-    rv.tail(nw) -= alpha * mv.contact_force;
-    const Eigen::VectorXd g = cond.loadTerm(rv);
+    ti.history(mv.q, mv.qd, mv.qdd, c.hm, c.hc, c.hk);
+    c.rhs = mv.external_load;
+    c.rhs.noalias() += mv.model.mass() * c.hm;
+    c.rhs.noalias() += mv.model.damping() * c.hc;
+    c.rhs.noalias() += mv.model.stiffness() * c.hk;
+    c.rhs.tail(nw) -= alpha * mv.contact_force;
+    cond.loadTermInto(c.rhs, c.g);
     const Eigen::MatrixXd& s = cond.schurComplement();
-    r_all.segment(off, nw) = locateWheels(mv, t1, rows);
-    s_all.block(off, off, nw, nw) = s;
-    g_all.segment(off, nw) = g;
-    h_all.segment(off, nw) = g - s * r_all.segment(off, nw);
-    rhs_v[i] = std::move(rv);
+    locateWheels(mv, t1, rows_, r_all_.segment(off, nw));
+    s_all_.block(off, off, nw, nw) = s;
+    g_all_.segment(off, nw) = c.g;
+    h_all_.segment(off, nw) = c.g;
+    h_all_.segment(off, nw).noalias() -= s * r_all_.segment(off, nw);
     off += nw;
   }
 
-  const Eigen::VectorXd d1 = solver_->solve(rhs_b, rows, s_all, h_all);
-  ti.update(d1, d_, v_, a_);
-  d_ = d1;
+  solver_->solveInto(rhs_b_, rows_, s_all_, h_all_, d1_);
+  ti.update(d1_, d_, v_, a_);
+  d_.swap(d1_);
 
   off = 0;
   for (size_t i = 0; i < vehicles_.size(); ++i) {
     MovingVehicle& mv = vehicles_[i];
-    const VehicleCondensation& cond = condensations_[i].step;
+    Condensations& c = condensations_[i];
+    const VehicleCondensation& cond = c.step;
     const int nw = mv.model.numWheels();
-    Eigen::VectorXd w(nw);
+    c.w.resize(nw);
     for (int j = 0; j < nw; ++j) {
-      mv.wheel_rows[j] = rows[off + j];
-      w[j] = railHeight(rows[off + j], d_, r_all[off + j]);
+      mv.wheel_rows[j] = rows_[off + j];
+      c.w[j] = railHeight(rows_[off + j], d_, r_all_[off + j]);
     }
-    const Eigen::VectorXd q1 = cond.recover(rhs_v[i], w);
-    const Eigen::VectorXd previous_force = mv.contact_force;
-    mv.contact_force = (cond.schurComplement() * w - g_all.segment(off, nw)) / (1.0 + alpha);
-    ti.update(q1, mv.q, mv.qd, mv.qdd);
-    mv.q = q1;
+    cond.recoverInto(c.rhs, c.w, c.q1);
+    c.previous_force = mv.contact_force;
+    mv.contact_force.noalias() = cond.schurComplement() * c.w;
+    mv.contact_force -= g_all_.segment(off, nw);
+    mv.contact_force /= (1.0 + alpha);
+    ti.update(c.q1, mv.q, mv.qd, mv.qdd);
+    mv.q.swap(c.q1);
     for (int j = 0; j < nw; ++j) {
       LiftOffStats& lo = mv.lift_off[j];
       const double f = mv.contact_force[j];
       if (f < 0.0) {
         ++lo.tension_steps;
-        if (previous_force[j] >= 0.0) ++lo.events;
+        if (c.previous_force[j] >= 0.0) ++lo.events;
       }
       lo.min_force = std::min(lo.min_force, f);
     }

@@ -35,27 +35,41 @@ VehicleCondensation::VehicleCondensation(const VehicleModel& v, double a, double
 }
 
 Eigen::VectorXd VehicleCondensation::loadTerm(const Eigen::VectorXd& rhs) const {
-  if (nu_ == 0) return rhs;
-  if (form_ == CondensationForm::kProjected) {
-    return rhs.tail(nw_) - p_.transpose() * rhs.head(nu_);
-  }
-  Eigen::VectorXd g = rhs.tail(nw_);
-  g -= khat_.bottomLeftCorner(nw_, nu_) * kuu_.solve(rhs.head(nu_));
+  Eigen::VectorXd g;
+  loadTermInto(rhs, g);
   return g;
+}
+
+void VehicleCondensation::loadTermInto(const Eigen::VectorXd& rhs, Eigen::VectorXd& g) const {
+  g = rhs.tail(nw_);
+  if (nu_ == 0) return;
+  if (form_ == CondensationForm::kProjected) {
+    g.noalias() -= p_.transpose() * rhs.head(nu_);
+    return;
+  }
+  g -= khat_.bottomLeftCorner(nw_, nu_) * kuu_.solve(rhs.head(nu_));
 }
 
 Eigen::VectorXd VehicleCondensation::recover(const Eigen::VectorXd& rhs,
                                              const Eigen::VectorXd& w) const {
-  Eigen::VectorXd q(nu_ + nw_);
+  Eigen::VectorXd q;
+  recoverInto(rhs, w, q);
+  return q;
+}
+
+void VehicleCondensation::recoverInto(const Eigen::VectorXd& rhs, const Eigen::VectorXd& w,
+                                      Eigen::VectorXd& q) const {
+  q.resize(nu_ + nw_);
   if (nu_ > 0) {
     if (form_ == CondensationForm::kProjected) {
-      q.head(nu_) = kuu_.solve(rhs.head(nu_)) - p_ * w;
+      q.head(nu_) = rhs.head(nu_);
+      kuu_.solveInPlace(q.head(nu_));
+      q.head(nu_).noalias() -= p_ * w;
     } else {
       q.head(nu_) = kuu_.solve(rhs.head(nu_) - khat_.topRightCorner(nu_, nw_) * w);
     }
   }
   q.tail(nw_) = w;
-  return q;
 }
 
 }  // namespace vbi

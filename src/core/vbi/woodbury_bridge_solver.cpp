@@ -1,82 +1,113 @@
 #include "vbi_monitor/core/vbi/woodbury_bridge_solver.h"
 
-#include <iterator>
+#include <algorithm>
 
 namespace vbi {
 
-WoodburyBridgeSolver::WoodburyBridgeSolver(const SparseMatrix& k) : n_(static_cast<int>(k.rows())) {
+WoodburyBridgeSolver::WoodburyBridgeSolver(const SparseMatrix& k)
+    : n_(static_cast<int>(k.rows())),
+      factor_(SparseCholesky::Kind::kSimplicial),
+      slot_of_dof_(static_cast<size_t>(k.rows()), -1) {
   factor_.compute(k);
+  block_rhs_ = Eigen::MatrixXd::Zero(n_, kPrefetchColumns);
 }
 
-const Eigen::VectorXd& WoodburyBridgeSolver::column(int dof) {
-  auto it = columns_.find(dof);
-  if (it == columns_.end()) {
+int WoodburyBridgeSolver::freeSlot() {
+  if (free_slots_.empty()) {
+    // Wheels move forward a node at a time: free the columns no wheel has used for a few steps.
+    for (int slot = 0; slot < static_cast<int>(slot_dof_.size()); ++slot) {
+      if (slot_dof_[slot] >= 0 && step_ - slot_last_used_[slot] > kKeepSteps) {
+        slot_of_dof_[slot_dof_[slot]] = -1;
+        slot_dof_[slot] = -1;
+        free_slots_.push_back(slot);
+        --cached_;
+      }
+    }
+  }
+  if (free_slots_.empty()) {
+    // Grow the pool (its size settles after the first steps with every wheel on the bridge).
+    const int old = static_cast<int>(pool_.cols());
+    const int grown = std::max(2 * old, 4 * kPrefetchColumns);
+    pool_.conservativeResize(n_, grown);
+    slot_dof_.resize(grown, -1);
+    slot_last_used_.resize(grown, 0);
+    for (int slot = grown - 1; slot >= old; --slot) free_slots_.push_back(slot);
+  }
+  const int slot = free_slots_.back();
+  free_slots_.pop_back();
+  return slot;
+}
+
+int WoodburyBridgeSolver::column(int dof) {
+  int slot = slot_of_dof_[dof];
+  if (slot < 0) {
     // Wheels move towards +x and a line's DOFs are numbered along it: a wheel that needs the
     // column of `dof` will soon need those after it. Solving several right-hand sides at once
     // costs a fraction per column of solving them one by one (BLAS-3 in the supernodal solve).
-    std::vector<int> block;
-    for (int d = dof; d < n_ && static_cast<int>(block.size()) < kPrefetchColumns; ++d) {
-      if (!columns_.count(d)) block.push_back(d);
+    // Always kPrefetchColumns right-hand sides (zero ones past the last DOF), so the solve's
+    // work space keeps its size.
+    int block[kPrefetchColumns];
+    int nb = 0;
+    for (int d = dof; d < n_ && nb < kPrefetchColumns; ++d) {
+      if (slot_of_dof_[d] < 0) block[nb++] = d;
     }
-    Eigen::MatrixXd e = Eigen::MatrixXd::Zero(n_, static_cast<Eigen::Index>(block.size()));
-    for (size_t c = 0; c < block.size(); ++c) e(block[c], static_cast<Eigen::Index>(c)) = 1.0;
-    const Eigen::MatrixXd cols = factor_.solve(e);
-    for (size_t c = 0; c < block.size(); ++c) {
+    for (int c = 0; c < nb; ++c) block_rhs_(block[c], c) = 1.0;
+    factor_.solveInto(block_rhs_, block_cols_);
+    for (int c = 0; c < nb; ++c) {
+      block_rhs_(block[c], c) = 0.0;
+      const int s = freeSlot();
+      pool_.col(s) = block_cols_.col(c);
+      slot_dof_[s] = block[c];
+      slot_of_dof_[block[c]] = s;
       // Prefetched columns are kept until used (or for kPrefetchGrace steps).
-      columns_.emplace(block[c], Column{cols.col(static_cast<Eigen::Index>(c)),
-                                        step_ + (c == 0 ? 0 : kPrefetchGrace)});
+      slot_last_used_[s] = step_ + (c == 0 ? 0 : kPrefetchGrace);
+      ++cached_;
     }
-    column_solves_ += static_cast<long>(block.size());
+    column_solves_ += nb;
     ++block_solves_;
-    it = columns_.find(dof);
+    slot = slot_of_dof_[dof];
   }
-  it->second.last_used = step_;  // used now (a prefetched column starts ageing)
-  return it->second.values;
+  slot_last_used_[slot] = step_;  // used now (a prefetched column starts ageing)
+  return slot;
 }
 
-void WoodburyBridgeSolver::evictOldColumns() {
-  // Wheels move forward a node at a time: drop columns no wheel has used for a few steps.
-  if (columns_.size() < 64) return;
-  for (auto it = columns_.begin(); it != columns_.end();) {
-    it = (step_ - it->second.last_used > 4) ? columns_.erase(it) : std::next(it);
-  }
-}
-
-Eigen::VectorXd WoodburyBridgeSolver::solve(const Eigen::VectorXd& b,
-                                            const std::vector<InterpolationRow>& rows,
-                                            const Eigen::MatrixXd& s, const Eigen::VectorXd& h) {
+void WoodburyBridgeSolver::solveInto(const Eigen::VectorXd& b,
+                                     const std::vector<InterpolationRow>& rows,
+                                     const Eigen::MatrixXd& s, const Eigen::VectorXd& h,
+                                     Eigen::VectorXd& d) {
   ++step_;
   const int nw = static_cast<int>(rows.size());
-  // z_j = K^-1 N_j^T = sum_p w_jp col(d_jp) from cached columns (never formed as an
-  // n x n_wheels matrix).
-  Eigen::VectorXd y = factor_.solve(b);
-  if (nw == 0) return y;
-  struct Term {
-    const Eigen::VectorXd* col;
-    double w;
-    int wheel;
-  };
-  std::vector<Term> terms;
-  terms.reserve(4 * nw);
+  rhs_ = b;
+  for (int j = 0; j < nw; ++j) rows[j].scatterAdd(h[j], rhs_);  // b + N^T h
+  terms_.clear();
   for (int j = 0; j < nw; ++j)
     for (int p = 0; p < 4; ++p)
-      if (rows[j].dof[p] >= 0) terms.push_back({&column(rows[j].dof[p]), rows[j].weight[p], j});
-  evictOldColumns();
-  for (const Term& t : terms) y += (t.w * h[t.wheel]) * *t.col;  // y = K^-1 (b + N^T h)
-  Eigen::MatrixXd nz = Eigen::MatrixXd::Zero(nw, nw);  // N K^-1 N^T
-  Eigen::VectorXd ny(nw);                              // N y
-  for (int i = 0; i < nw; ++i) {
-    ny[i] = rows[i].dot(y);
-    for (int p = 0; p < 4; ++p) {
-      const int d = rows[i].dof[p];
-      if (d < 0) continue;
-      for (const Term& t : terms) nz(i, t.wheel) += rows[i].weight[p] * t.w * (*t.col)[d];
-    }
+      if (rows[j].dof[p] >= 0) terms_.push_back({-1, rows[j].dof[p], rows[j].weight[p], j});
+  if (terms_.empty()) {
+    factor_.solveInto(rhs_, d);
+    return;
   }
-  const Eigen::MatrixXd small = Eigen::MatrixXd::Identity(nw, nw) + s * nz;
-  const Eigen::VectorXd c = small.partialPivLu().solve(s * ny);
-  for (const Term& t : terms) y -= (t.w * c[t.wheel]) * *t.col;
-  return y;
+  // Slots after every miss is solved: a miss may grow the pool, never move a cached column.
+  for (Term& t : terms_) t.slot = column(t.dof);
+  // N Z = N K^-1 N^T from the columns at the DOFs under the wheels (n_wheels x n_wheels).
+  nz_.setZero(nw, nw);
+  for (const Term& ti : terms_) {
+    for (const Term& tj : terms_) nz_(ti.wheel, tj.wheel) += ti.w * tj.w * pool_(ti.dof, tj.slot);
+  }
+  // y = K^-1 (b + N^T h); c = (I + S N Z)^-1 S N y; d = K^-1 (b + N^T (h - c)).
+  factor_.solveInto(rhs_, y_);
+  ny_.resize(nw);
+  for (int i = 0; i < nw; ++i) ny_[i] = rows[i].dot(y_);
+  small_.resize(nw, nw);
+  small_.noalias() = s * nz_;
+  small_.diagonal().array() += 1.0;
+  sny_.resize(nw);
+  sny_.noalias() = s * ny_;
+  lu_.compute(small_);
+  c_.resize(nw);
+  c_ = lu_.solve(sny_);
+  for (int j = 0; j < nw; ++j) rows[j].scatterAdd(-c_[j], rhs_);
+  factor_.solveInto(rhs_, d);
 }
 
 }  // namespace vbi

@@ -8,19 +8,35 @@ namespace vbi {
 
 /// Owns one CHOLMOD factor (Eigen's CholmodSupport). The bridge's effective matrix is factored
 /// once per time step size; each solve is one forward and one backward triangular solve.
+/// Solves reuse workspace kept in the object: one object must not be used by two threads at once.
 class SparseCholesky {
  public:
-  SparseCholesky();
+  enum class Kind {
+    kAuto,        ///< CHOLMOD chooses simplicial LDL^T or supernodal LL^T from the fill
+    kSimplicial,  ///< simplicial LDL^T always, solved here: no allocation per solve (CHOLMOD 3's
+                  ///< simplicial solve reallocates work space at every call)
+  };
+  explicit SparseCholesky(Kind kind = Kind::kAuto);
   ~SparseCholesky();
   SparseCholesky(SparseCholesky&&) noexcept;
   SparseCholesky& operator=(SparseCholesky&&) noexcept;
 
   /// Symbolic analysis + numeric factorisation. Throws std::runtime_error if A is not SPD.
   void compute(const Eigen::SparseMatrix<double>& a);
-  /// Numeric refactorisation with the pattern of the last compute() (same sparsity).
+  /// Symbolic analysis (fill-reducing ordering, elimination tree, pattern of the factor) of the
+  /// pattern of A (its values do not matter), for refactor().
+  void analyzePattern(const Eigen::SparseMatrix<double>& a);
+  /// Numeric factorisation on the kept symbolic analysis. A's pattern must be the one analysed
+  /// (entries outside it would be dropped). Throws std::runtime_error if A is not SPD.
   void refactor(const Eigen::SparseMatrix<double>& a);
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  /// x = A^-1 b without a heap allocation once x has the size of b and a first solve has been
+  /// made (CHOLMOD's workspace is kept). x and b may not alias.
+  void solveInto(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
+  /// X = A^-1 B, without a heap allocation once X has B's shape and a solve of that many
+  /// columns has been made.
+  void solveInto(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) const;
   int rows() const { return rows_; }
 
  private:

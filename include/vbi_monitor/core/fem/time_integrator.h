@@ -43,9 +43,12 @@ class TimeIntegrator {
   template <class V>
   void update(const V& d_new, const V& d_old, Eigen::Ref<Eigen::VectorXd> v,
               Eigen::Ref<Eigen::VectorXd> a) const {
-    const Eigen::VectorXd a_new = a0_ * (d_new - d_old) - a2_ * v - a3_ * a;
-    v = v + dt_ * ((1.0 - gamma_) * a + gamma_ * a_new);
-    a = a_new;
+    // Coefficient by coefficient, so a step allocates no temporary.
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      const double a_new = a0_ * (d_new[i] - d_old[i]) - a2_ * v[i] - a3_ * a[i];
+      v[i] = v[i] + dt_ * ((1.0 - gamma_) * a[i] + gamma_ * a_new);
+      a[i] = a_new;
+    }
   }
 
  private:

@@ -14,12 +14,14 @@ namespace vbi {
 
 enum class CouplingSolver {
   /// Factor Khat_b once; the wheels enter through the Woodbury identity
-  /// (K + N^T S N)^-1 = K^-1 - Z (I + S N Z)^-1 S N K^-1, Z = K^-1 N^T, with the columns of K^-1
-  /// at the DOFs under the wheels cached as the wheels move: about one triangular-solve pair a
-  /// step, plus O(n n_wheels) dense work (WoodburyBridgeSolver).
+  /// (K + N^T S N)^-1 = K^-1 - Z (I + S N Z)^-1 S N K^-1, Z = K^-1 N^T. Only the small matrix
+  /// N Z (n_wheels x n_wheels, from columns of K^-1 at the DOFs under the wheels, cached as the
+  /// wheels move) and N y are needed; the correction is one more solve: two triangular-solve
+  /// pairs a step plus the new columns (WoodburyBridgeSolver).
   kFactorOnce,
-  /// Assemble and factor Khat_b + N^T S N at every step, as a finite-element package does for a
-  /// user element: the baseline (RefactoringBridgeSolver).
+  /// Assemble and factor Khat_b + N^T S N numerically at every step on a kept symbolic analysis,
+  /// as a finite-element package does for a user element: the baseline
+  /// (RefactoringBridgeSolver).
   kRefactorEveryStep,
 };
 
@@ -27,10 +29,19 @@ class BridgeSolver {
  public:
   virtual ~BridgeSolver() = default;
 
-  /// rows: one interpolation row per wheel (all dof < 0 for a wheel off the structure);
-  /// s: contact stiffness (n_wheels x n_wheels); h: contact load (n_wheels).
-  virtual Eigen::VectorXd solve(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
-                                const Eigen::MatrixXd& s, const Eigen::VectorXd& h) = 0;
+  /// d = the solution. rows: one interpolation row per wheel (all dof < 0 for a wheel off the
+  /// structure); s: contact stiffness (n_wheels x n_wheels); h: contact load (n_wheels). d must
+  /// not alias b; it is resized to b's size (no heap allocation once it has it, in the
+  /// factor-once strategy, once the wheels' column cache has warmed up).
+  virtual void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
+                         const Eigen::MatrixXd& s, const Eigen::VectorXd& h,
+                         Eigen::VectorXd& d) = 0;
+  Eigen::VectorXd solve(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
+                        const Eigen::MatrixXd& s, const Eigen::VectorXd& h) {
+    Eigen::VectorXd d;
+    solveInto(b, rows, s, h, d);
+    return d;
+  }
   /// One forward/backward solve with the factor of Khat_b alone (the floor of a step's cost).
   virtual Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const = 0;
 

@@ -1,5 +1,8 @@
-// The baseline coupling solver: Khat_b + N^T S N assembled and factored at every step.
+// The baseline coupling solver: Khat_b + N^T S N assembled and factored numerically at every
+// step, on a symbolic analysis kept while the wheels stay within the pattern it was made for.
 #pragma once
+
+#include <vector>
 
 #include "vbi_monitor/core/fem/sparse_cholesky.h"
 #include "vbi_monitor/core/vbi/bridge_solver.h"
@@ -12,15 +15,32 @@ class RefactoringBridgeSolver : public BridgeSolver {
   /// std::runtime_error if it is not SPD).
   explicit RefactoringBridgeSolver(const SparseMatrix& effective_matrix);
 
-  Eigen::VectorXd solve(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
-                        const Eigen::MatrixXd& s, const Eigen::VectorXd& h) override;
+  void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
+                 const Eigen::MatrixXd& s, const Eigen::VectorXd& h, Eigen::VectorXd& d) override;
   Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const override { return factor_.solve(b); }
   CouplingSolver mode() const override { return CouplingSolver::kRefactorEveryStep; }
+  long symbolicAnalyses() const override { return analyses_; }
+
+  /// DOFs after each DOF under a wheel that the analysed pattern also couples: wheels move
+  /// towards +x along DOFs numbered along the line, so the analysis lasts a few elements.
+  static constexpr int kLookaheadDofs = 8;
 
  private:
+  /// Position of entry (row, col) in coupled_'s values, -1 if outside its pattern.
+  long find(int row, int col) const;
+  /// A new symbolic analysis on the pattern of K plus the contact couplings of these wheels
+  /// and of the kLookaheadDofs DOFs after each of theirs.
+  void analyze(const std::vector<InterpolationRow>& rows, const Eigen::MatrixXd& s);
+
   int n_;
-  SparseCholesky factor_;
-  std::vector<Eigen::Triplet<double>> k_triplets_;
+  SparseMatrix k_;
+  SparseCholesky factor_;    // of K alone (solveBase)
+  SparseMatrix coupled_;     // pattern analysed, values of the step's K + N^T S N
+  std::vector<long> k_pos_;  // position of each of k_'s entries in coupled_'s values
+  std::vector<long> contact_pos_;
+  SparseCholesky coupled_factor_;
+  long analyses_ = 0;
+  Eigen::VectorXd rhs_;
 };
 
 }  // namespace vbi

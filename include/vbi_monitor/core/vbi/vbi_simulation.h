@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "vbi_monitor/core/vbi/bridge_solver.h"
@@ -91,17 +92,21 @@ class VbiSimulation {
   void setBridgeState(const Eigen::VectorXd& d, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
 
  private:
-  /// A vehicle's condensations: the time step's and the static one (Khat_v = K).
+  /// A vehicle's condensations: the time step's and the static one (Khat_v = K); and the step's
+  /// work space for it, kept so a step does not allocate.
   struct Condensations {
+    Condensations(VehicleCondensation step_cond, VehicleCondensation rest_cond)
+        : step(std::move(step_cond)), rest(std::move(rest_cond)) {}
     VehicleCondensation step;
     VehicleCondensation rest;
+    Eigen::VectorXd hm, hc, hk, rhs, g, w, q1, previous_force;
   };
 
   InterpolationRow wheelRow(double x) const;
   /// The wheels of mv at time t: their rows (appended to rows) and the rail irregularity under
-  /// them (m).
-  Eigen::VectorXd locateWheels(const MovingVehicle& mv, double t,
-                               std::vector<InterpolationRow>& rows) const;
+  /// them (m, into irregularity, one per wheel).
+  void locateWheels(const MovingVehicle& mv, double t, std::vector<InterpolationRow>& rows,
+                    Eigen::Ref<Eigen::VectorXd> irregularity) const;
   /// Sets a vehicle at rest in static equilibrium on the rail as it is now (wheel rows, body
   /// DOFs, zero rates, contact forces); rest: its static condensation.
   void restOnRail(MovingVehicle& mv, const VehicleCondensation& rest) const;
@@ -118,6 +123,11 @@ class VbiSimulation {
   int next_id_ = 0;
   std::vector<MovingVehicle> vehicles_;
   std::vector<Condensations> condensations_;  // parallel to vehicles_
+  // The step's work space (the bridge's and all wheels'), kept so a step does not allocate.
+  Eigen::VectorXd hm_, hc_, hk_, rhs_b_, d1_;
+  std::vector<InterpolationRow> rows_;
+  Eigen::MatrixXd s_all_;
+  Eigen::VectorXd h_all_, g_all_, r_all_;
 };
 
 }  // namespace vbi

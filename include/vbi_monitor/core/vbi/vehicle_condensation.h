@@ -45,6 +45,11 @@ class VehicleCondensation {
   Eigen::VectorXd loadTerm(const Eigen::VectorXd& rhs) const;
   /// The reduced vehicle DOFs q = [u; w] once the wheel displacements w are known.
   Eigen::VectorXd recover(const Eigen::VectorXd& rhs, const Eigen::VectorXd& wheel_disp) const;
+  /// loadTerm() and recover() into g and q, without a heap allocation once they have their
+  /// sizes (n_wheels; n_body + n_wheels).
+  void loadTermInto(const Eigen::VectorXd& rhs, Eigen::VectorXd& g) const;
+  void recoverInto(const Eigen::VectorXd& rhs, const Eigen::VectorXd& wheel_disp,
+                   Eigen::VectorXd& q) const;
 
  private:
   int nu_, nw_;

@@ -2,7 +2,7 @@
 // low-rank (Woodbury) correction built from cached columns of Khat_b^-1.
 #pragma once
 
-#include <unordered_map>
+#include <vector>
 
 #include "vbi_monitor/core/fem/sparse_cholesky.h"
 #include "vbi_monitor/core/vbi/bridge_solver.h"
@@ -14,32 +14,50 @@ class WoodburyBridgeSolver : public BridgeSolver {
   /// Factors the effective matrix (throws std::runtime_error if it is not SPD).
   explicit WoodburyBridgeSolver(const SparseMatrix& effective_matrix);
 
-  Eigen::VectorXd solve(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
-                        const Eigen::MatrixXd& s, const Eigen::VectorXd& h) override;
+  void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
+                 const Eigen::MatrixXd& s, const Eigen::VectorXd& h, Eigen::VectorXd& d) override;
   Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const override { return factor_.solve(b); }
   CouplingSolver mode() const override { return CouplingSolver::kFactorOnce; }
-  int cachedColumns() const override { return static_cast<int>(columns_.size()); }
+  int cachedColumns() const override { return cached_; }
   long columnSolves() const override { return column_solves_; }
   long blockSolves() const override { return block_solves_; }
 
   static constexpr int kPrefetchColumns = 8;    ///< columns solved together on a cache miss
   static constexpr long kPrefetchGrace = 2000;  ///< steps a prefetched column waits for use
+  static constexpr long kKeepSteps = 4;         ///< steps an unused column is kept
 
  private:
-  /// Column `dof` of Khat_b^-1, from the cache or solved (with the next ones) on a miss.
-  const Eigen::VectorXd& column(int dof);
-  void evictOldColumns();
+  /// Slot (column of pool_) holding column `dof` of Khat_b^-1, solved (with the next ones) on a
+  /// miss.
+  int column(int dof);
+  /// A free slot: frees the columns no wheel used for kKeepSteps steps, grows the pool if none.
+  int freeSlot();
 
   int n_;
   SparseCholesky factor_;
-  struct Column {
-    Eigen::VectorXd values;
-    long last_used = 0;
-  };
-  std::unordered_map<int, Column> columns_;
+  // The column cache: pool_.col(slot) = column slot_dof_[slot] of Khat_b^-1 (-1: free).
+  Eigen::MatrixXd pool_;
+  std::vector<int> slot_of_dof_;  // n_, -1 if not cached
+  std::vector<int> slot_dof_;
+  std::vector<long> slot_last_used_;
+  std::vector<int> free_slots_;
+  int cached_ = 0;
+  Eigen::MatrixXd block_rhs_;  // n_ x kPrefetchColumns, zero between misses
+  Eigen::MatrixXd block_cols_;  // their solutions
   long step_ = 0;
   long column_solves_ = 0;
   long block_solves_ = 0;
+  // Per-step work space, kept so a step does not allocate.
+  struct Term {
+    int slot;
+    int dof;
+    double w;
+    int wheel;
+  };
+  std::vector<Term> terms_;
+  Eigen::VectorXd rhs_, y_, ny_, sny_, c_;
+  Eigen::MatrixXd nz_, small_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
 
 }  // namespace vbi
