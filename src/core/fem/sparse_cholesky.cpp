@@ -35,17 +35,28 @@ struct SparseCholesky::Impl {
     vector_ws.free(llt.cholmod());
     matrix_ws.free(llt.cholmod());
   }
-  Eigen::VectorXd work;  // the permuted right-hand side of own solves
+  // The permuted right-hand sides of own solves: one, and several (kept apart, so alternating
+  // counts do not reallocate).
+  Eigen::VectorXd work_one, work_many;
 
   /// True if the factor is a real simplicial LDL^T, solved by ownSolve().
   bool ownSolvable() const {
     const cholmod_factor* f = llt.factor();
     return f && !f->is_super && !f->is_ll && f->xtype == CHOLMOD_REAL && f->itype == CHOLMOD_INT;
   }
-  /// x = A^-1 b with the simplicial factor P A P^T = L D L^T (L unit lower triangular, stored
-  /// by columns with the diagonal, which holds D, first): the solves CHOLMOD makes, without
-  /// work space allocated per call.
-  void ownSolve(const double* b, double* x) {
+  /// X = A^-1 B for nc right-hand sides (column-major, leading dimension n) with the simplicial
+  /// factor P A P^T = L D L^T (L unit lower triangular, stored by columns with the diagonal,
+  /// which holds D, first): CHOLMOD's solves, without work space allocated per call. The
+  /// right-hand sides are interleaved so each entry of L is loaded once for all of them.
+  void ownSolve(const double* b, double* x, int nc) {
+    // A compile-time count for the common cases, so the inner loops unroll.
+    if (nc == 1) return ownSolveN<1>(b, x, 1);
+    if (nc == 8) return ownSolveN<8>(b, x, 8);
+    ownSolveN<0>(b, x, nc);
+  }
+  template <int kFixed>
+  void ownSolveN(const double* b, double* x, int nc_runtime) {
+    const int nc = kFixed > 0 ? kFixed : nc_runtime;
     const cholmod_factor* f = llt.factor();
     const int n = static_cast<int>(f->n);
     const int* perm = static_cast<const int*>(f->Perm);
@@ -53,22 +64,30 @@ struct SparseCholesky::Impl {
     const int* li = static_cast<const int*>(f->i);
     const int* lnz = static_cast<const int*>(f->nz);
     const double* lx = static_cast<const double*>(f->x);
-    work.resize(n);
-    double* y = work.data();
-    for (int k = 0; k < n; ++k) y[k] = b[perm[k]];
+    Eigen::VectorXd& work = nc == 1 ? work_one : work_many;
+    work.resize(static_cast<Eigen::Index>(n) * nc);
+    double* y = work.data();  // y[k * nc + c]
+    for (int c = 0; c < nc; ++c)
+      for (int k = 0; k < n; ++k) y[k * nc + c] = b[static_cast<size_t>(c) * n + perm[k]];
     for (int j = 0; j < n; ++j) {  // L D z = y
-      const double yj = y[j];
+      double* yj = y + j * nc;
       const int end = lp[j] + lnz[j];
-      for (int p = lp[j] + 1; p < end; ++p) y[li[p]] -= lx[p] * yj;
-      y[j] = yj / lx[lp[j]];
+      for (int p = lp[j] + 1; p < end; ++p) {
+        double* yi = y + li[p] * nc;
+        for (int c = 0; c < nc; ++c) yi[c] -= lx[p] * yj[c];
+      }
+      for (int c = 0; c < nc; ++c) yj[c] /= lx[lp[j]];
     }
     for (int j = n - 1; j >= 0; --j) {  // L^T w = z
-      double yj = y[j];
+      double* yj = y + j * nc;
       const int end = lp[j] + lnz[j];
-      for (int p = lp[j] + 1; p < end; ++p) yj -= lx[p] * y[li[p]];
-      y[j] = yj;
+      for (int p = lp[j] + 1; p < end; ++p) {
+        const double* yi = y + li[p] * nc;
+        for (int c = 0; c < nc; ++c) yj[c] -= lx[p] * yi[c];
+      }
     }
-    for (int k = 0; k < n; ++k) x[perm[k]] = y[k];
+    for (int c = 0; c < nc; ++c)
+      for (int k = 0; k < n; ++k) x[static_cast<size_t>(c) * n + perm[k]] = y[k * nc + c];
   }
 
   /// Solves A X = B for column-major B (rows x cols at data); returns X (owned by ws).
@@ -125,7 +144,7 @@ Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
 void SparseCholesky::solveInto(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
   x.resize(b.size());
   if (impl_->ownSolvable()) {
-    impl_->ownSolve(b.data(), x.data());
+    impl_->ownSolve(b.data(), x.data(), 1);
     return;
   }
   const double* r = impl_->solve(b.data(), b.size(), 1, impl_->vector_ws);
@@ -135,7 +154,7 @@ void SparseCholesky::solveInto(const Eigen::VectorXd& b, Eigen::VectorXd& x) con
 void SparseCholesky::solveInto(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) const {
   x.resize(b.rows(), b.cols());
   if (impl_->ownSolvable()) {
-    for (Eigen::Index c = 0; c < b.cols(); ++c) impl_->ownSolve(&b(0, c), &x(0, c));
+    impl_->ownSolve(b.data(), x.data(), static_cast<int>(b.cols()));
     return;
   }
   const double* r = impl_->solve(b.data(), b.rows(), b.cols(), impl_->matrix_ws);
