@@ -28,12 +28,12 @@
 #define VBI_NO_MALLOC_COUNT 1
 #endif
 
+#if !defined(VBI_NO_MALLOC_COUNT) && defined(__GLIBC__)
 namespace {
 std::atomic<long> g_allocations{0};
 std::atomic<bool> g_counting{false};
 }  // namespace
 
-#if !defined(VBI_NO_MALLOC_COUNT) && defined(__GLIBC__)
 extern "C" {
 void* __libc_malloc(size_t);
 void* __libc_calloc(size_t, size_t);
@@ -63,6 +63,7 @@ Scenario shipped(const std::string& name) {
   return loadScenario(std::string(VBI_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml");
 }
 
+#ifdef VBI_MALLOC_COUNTED
 long allocationsDuring(const std::function<void()>& f) {
   g_allocations = 0;
   g_counting = true;
@@ -70,6 +71,7 @@ long allocationsDuring(const std::function<void()>& f) {
   g_counting = false;
   return g_allocations.load();
 }
+#endif
 
 TEST(StepCost, TheCounterSeesAllocations) {
 #ifndef VBI_MALLOC_COUNTED
