@@ -1,22 +1,198 @@
 #include "vbi_monitor/core/fem/sparse_cholesky.h"
 
 #include <Eigen/CholmodSupport>
+#include <cstring>
 #include <stdexcept>
 
 namespace vbi {
 
+namespace {
+/// Eigen's CHOLMOD wrapper with access to its factor, for cholmod_solve2 (same system and
+/// arithmetic as the wrapper's solve, but with workspace kept between calls).
+class Llt : public Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> {
+ public:
+  cholmod_factor* factor() const { return m_cholmodFactor; }
+};
+}  // namespace
+
 struct SparseCholesky::Impl {
-  Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> llt;
+  /// cholmod_solve2's solution and work space, reused while their sizes fit.
+  struct Workspace {
+    cholmod_dense* x = nullptr;
+    cholmod_dense* y = nullptr;
+    cholmod_dense* e = nullptr;
+    void free(cholmod_common& c) {
+      if (x) cholmod_free_dense(&x, &c);
+      if (y) cholmod_free_dense(&y, &c);
+      if (e) cholmod_free_dense(&e, &c);
+    }
+  };
+  Llt llt;
+  Workspace vector_ws, matrix_ws;  // one each, so alternating shapes do not reallocate
+
+  ~Impl() { freeWorkspace(); }
+  void freeWorkspace() {
+    vector_ws.free(llt.cholmod());
+    matrix_ws.free(llt.cholmod());
+  }
+  // The permuted right-hand sides of own solves: one, and several (kept apart, so alternating
+  // counts do not reallocate).
+  Eigen::VectorXd work_one, work_many;
+
+  /// True if the factor is a real simplicial LDL^T, solved by ownSolve().
+  bool ownSolvable() const {
+    const cholmod_factor* f = llt.factor();
+    return f && !f->is_super && !f->is_ll && f->xtype == CHOLMOD_REAL && f->itype == CHOLMOD_INT;
+  }
+  /// X = A^-1 B for nc right-hand sides (column-major, leading dimension n) with the simplicial
+  /// factor P A P^T = L D L^T (L unit lower triangular, stored by columns with the diagonal,
+  /// which holds D, first): CHOLMOD's solves, without work space allocated per call. The
+  /// right-hand sides are interleaved so each entry of L is loaded once for all of them.
+  void ownSolve(const double* b, double* x, int nc) {
+    // A compile-time count for the common cases, so the inner loops unroll.
+    if (nc == 1) return ownSolveOne(b, x);
+    if (nc == 8) return ownSolveN<8>(b, x, 8);
+    ownSolveN<0>(b, x, nc);
+  }
+  /// One right-hand side. Columns j and j + 1 with the same pattern below j + 1 (consecutive
+  /// columns of a band, mostly) are eliminated in one pass over their rows, as CHOLMOD does.
+  void ownSolveOne(const double* b, double* x) {
+    const cholmod_factor* f = llt.factor();
+    const int n = static_cast<int>(f->n);
+    const int* perm = static_cast<const int*>(f->Perm);
+    const int* lp = static_cast<const int*>(f->p);
+    const int* li = static_cast<const int*>(f->i);
+    const int* lnz = static_cast<const int*>(f->nz);
+    const double* lx = static_cast<const double*>(f->x);
+    work_one.resize(n);
+    double* y = work_one.data();
+    auto paired = [&](int j) {
+      return j + 1 < n && lnz[j + 1] == lnz[j] - 1 && lnz[j] > 1 && li[lp[j] + 1] == j + 1;
+    };
+    for (int k = 0; k < n; ++k) y[k] = b[perm[k]];
+    for (int j = 0; j < n;) {  // L D z = y
+      if (paired(j)) {
+        const double y0 = y[j];
+        const double y1 = y[j + 1] - lx[lp[j] + 1] * y0;
+        const int len = lnz[j + 1] - 1;
+        const int* rows = li + lp[j + 1] + 1;
+        const double* l0 = lx + lp[j] + 2;
+        const double* l1 = lx + lp[j + 1] + 1;
+        for (int q = 0; q < len; ++q) y[rows[q]] -= l0[q] * y0 + l1[q] * y1;
+        y[j] = y0 / lx[lp[j]];
+        y[j + 1] = y1 / lx[lp[j + 1]];
+        j += 2;
+      } else {
+        const double yj = y[j];
+        const int end = lp[j] + lnz[j];
+        for (int p = lp[j] + 1; p < end; ++p) y[li[p]] -= lx[p] * yj;
+        y[j] = yj / lx[lp[j]];
+        j += 1;
+      }
+    }
+    // L^T w = z, from the last column: the same pairs (a pair's first column j is paired(j)).
+    for (int j = n - 1; j >= 0;) {
+      if (j >= 1 && paired(j - 1)) {
+        const int j0 = j - 1;
+        const int len = lnz[j] - 1;
+        const int* rows = li + lp[j] + 1;
+        const double* l0 = lx + lp[j0] + 2;
+        const double* l1 = lx + lp[j] + 1;
+        double s0 = 0.0, s1 = 0.0;
+        for (int q = 0; q < len; ++q) {
+          const double yi = y[rows[q]];
+          s0 += l0[q] * yi;
+          s1 += l1[q] * yi;
+        }
+        const double y1 = y[j] - s1;
+        y[j] = y1;
+        y[j0] = y[j0] - s0 - lx[lp[j0] + 1] * y1;
+        j -= 2;
+      } else {
+        double yj = y[j];
+        const int end = lp[j] + lnz[j];
+        for (int p = lp[j] + 1; p < end; ++p) yj -= lx[p] * y[li[p]];
+        y[j] = yj;
+        j -= 1;
+      }
+    }
+    for (int k = 0; k < n; ++k) x[perm[k]] = y[k];
+  }
+
+  template <int kFixed>
+  void ownSolveN(const double* b, double* x, int nc_runtime) {
+    const int nc = kFixed > 0 ? kFixed : nc_runtime;
+    const cholmod_factor* f = llt.factor();
+    const int n = static_cast<int>(f->n);
+    const int* perm = static_cast<const int*>(f->Perm);
+    const int* lp = static_cast<const int*>(f->p);
+    const int* li = static_cast<const int*>(f->i);
+    const int* lnz = static_cast<const int*>(f->nz);
+    const double* lx = static_cast<const double*>(f->x);
+    Eigen::VectorXd& work = nc == 1 ? work_one : work_many;
+    work.resize(static_cast<Eigen::Index>(n) * nc);
+    double* y = work.data();  // y[k * nc + c]
+    for (int c = 0; c < nc; ++c)
+      for (int k = 0; k < n; ++k) y[k * nc + c] = b[static_cast<size_t>(c) * n + perm[k]];
+    for (int j = 0; j < n; ++j) {  // L D z = y
+      double* yj = y + j * nc;
+      const int end = lp[j] + lnz[j];
+      for (int p = lp[j] + 1; p < end; ++p) {
+        double* yi = y + li[p] * nc;
+        for (int c = 0; c < nc; ++c) yi[c] -= lx[p] * yj[c];
+      }
+      for (int c = 0; c < nc; ++c) yj[c] /= lx[lp[j]];
+    }
+    for (int j = n - 1; j >= 0; --j) {  // L^T w = z
+      double* yj = y + j * nc;
+      const int end = lp[j] + lnz[j];
+      for (int p = lp[j] + 1; p < end; ++p) {
+        const double* yi = y + li[p] * nc;
+        for (int c = 0; c < nc; ++c) yj[c] -= lx[p] * yi[c];
+      }
+    }
+    for (int c = 0; c < nc; ++c)
+      for (int k = 0; k < n; ++k) x[static_cast<size_t>(c) * n + perm[k]] = y[k * nc + c];
+  }
+
+  /// Solves A X = B for column-major B (rows x cols at data); returns X (owned by ws).
+  const double* solve(const double* data, Eigen::Index rows, Eigen::Index cols, Workspace& ws) {
+    cholmod_dense b{};
+    b.nrow = static_cast<size_t>(rows);
+    b.ncol = static_cast<size_t>(cols);
+    b.nzmax = b.nrow * b.ncol;
+    b.d = b.nrow;
+    b.x = const_cast<double*>(data);  // read only
+    b.xtype = CHOLMOD_REAL;
+    b.dtype = CHOLMOD_DOUBLE;
+    if (!cholmod_solve2(CHOLMOD_A, llt.factor(), &b, nullptr, &ws.x, nullptr, &ws.y, &ws.e,
+                        &llt.cholmod())) {
+      throw std::runtime_error("CHOLMOD: solve failed");
+    }
+    return static_cast<const double*>(ws.x->x);
+  }
 };
 
-SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {}
+SparseCholesky::SparseCholesky(Kind kind) : impl_(std::make_unique<Impl>()) {
+  if (kind == Kind::kSimplicial) impl_->llt.setMode(Eigen::CholmodLDLt);
+}
 SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
 SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
 void SparseCholesky::compute(const Eigen::SparseMatrix<double>& a) {
+  analyzePattern(a);
+  refactor(a);
+}
+
+void SparseCholesky::analyzePattern(const Eigen::SparseMatrix<double>& a) {
   rows_ = static_cast<int>(a.rows());
-  impl_->llt.compute(a);
+  impl_->freeWorkspace();
+  impl_->llt.analyzePattern(a);
+}
+
+void SparseCholesky::refactor(const Eigen::SparseMatrix<double>& a) {
+  impl_->llt.factorize(a);
   if (impl_->llt.info() != Eigen::Success) {
     throw std::runtime_error(
         "CHOLMOD: matrix is not positive definite (is the structure supported against rigid-body "
@@ -24,19 +200,36 @@ void SparseCholesky::compute(const Eigen::SparseMatrix<double>& a) {
   }
 }
 
-void SparseCholesky::refactor(const Eigen::SparseMatrix<double>& a) {
-  impl_->llt.factorize(a);
-  if (impl_->llt.info() != Eigen::Success) {
-    throw std::runtime_error("CHOLMOD: refactorisation failed (matrix not positive definite)");
-  }
+Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
+  Eigen::VectorXd x(b.size());
+  solveInto(b, x);
+  return x;
 }
 
-Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
-  return impl_->llt.solve(b);
+void SparseCholesky::solveInto(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  x.resize(b.size());
+  if (impl_->ownSolvable()) {
+    impl_->ownSolve(b.data(), x.data(), 1);
+    return;
+  }
+  const double* r = impl_->solve(b.data(), b.size(), 1, impl_->vector_ws);
+  std::memcpy(x.data(), r, sizeof(double) * static_cast<size_t>(b.size()));
+}
+
+void SparseCholesky::solveInto(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) const {
+  x.resize(b.rows(), b.cols());
+  if (impl_->ownSolvable()) {
+    impl_->ownSolve(b.data(), x.data(), static_cast<int>(b.cols()));
+    return;
+  }
+  const double* r = impl_->solve(b.data(), b.rows(), b.cols(), impl_->matrix_ws);
+  std::memcpy(x.data(), r, sizeof(double) * static_cast<size_t>(b.size()));
 }
 
 Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& b) const {
-  return impl_->llt.solve(b);
+  Eigen::MatrixXd x;
+  solveInto(b, x);
+  return x;
 }
 
 }  // namespace vbi
