@@ -4,7 +4,7 @@ EN 1991-2 Annex E, each axle a moving force.
 
 The layout is the one of the core's vbi::hslmAAxleOffsets (include/vbi_monitor/core/vbi/
 hslm_train.h); the gtest HslmTrainLibrary.FilesEqualTheTrainsBuiltInCode checks that every
-file gives the same axle positions and loads. Usage: generate_hslm_trains.py [REPOSITORY_ROOT]
+file gives the same axle positions and loads. Usage: /usr/bin/python3 scripts/generate_hslm_trains.py [REPOSITORY_ROOT]
 """
 import os
 import sys
