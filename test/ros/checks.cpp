@@ -694,7 +694,10 @@ TEST(Services, ResetInterruptsEveryPassageAndBringsTheBridgeToRest) {
   reset.request.reason = "test";
   ASSERT_TRUE(ros::service::call("/svc_sim/simulator/reset", reset));
   EXPECT_GE(reset.response.interrupted, 2u);  // (101 from the test before, if it ran, too)
-  ASSERT_TRUE(spinUntil([&] { return log.find(202, E::INTERRUPTED) != nullptr; }, 10.0));
+  // (Both: the events of one reset arrive in no promised order.)
+  ASSERT_TRUE(spinUntil([&] {
+    return log.find(202, E::INTERRUPTED) != nullptr && log.find(201, E::INTERRUPTED) != nullptr;
+  }, 10.0));
   ASSERT_NE(log.find(201, E::INTERRUPTED), nullptr);
   EXPECT_EQ(log.find(201, E::INTERRUPTED)->detail, "reset asked: test");
   EXPECT_EQ(log.find(202, E::INTERRUPTED)->header.stamp, reset.response.stamp);
