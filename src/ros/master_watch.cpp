@@ -41,6 +41,7 @@ bool MasterWatch::check() {
       ROS_WARN("%s: the ROS master at %s is unreachable; publishing goes on to the subscribers "
                "already connected", label_.c_str(), ros::master::getURI().c_str());
     }
+    unknown_rounds_ = 0;
     return true;
   }
   XmlRpc::XmlRpcValue args, result, payload;
@@ -50,6 +51,7 @@ bool MasterWatch::check() {
   const std::string own = ros::XMLRPCManager::instance()->getServerURI();
   if (known && payload.getType() == XmlRpc::XmlRpcValue::TypeString &&
       static_cast<std::string>(payload) == own) {
+    unknown_rounds_ = 0;
     if (!reachable_.exchange(true)) {
       ROS_INFO("%s: the ROS master is reachable again", label_.c_str());
     }
@@ -59,6 +61,18 @@ bool MasterWatch::check() {
   // sets isShuttingDown() before it unregisters and ok() false only after, so ok() alone
   // mistook a node's own shutdown for a restarted master (exit status 3 instead of its own).
   if (!ros::ok() || ros::isShuttingDown()) return false;
+  // A master killed between the two calls fails the lookup too: only a master that still
+  // answers, and does not know the node in two rounds in a row, has restarted.
+  if (!ros::master::check()) {
+    if (reachable_.exchange(false)) {
+      ++outages_;
+      ROS_WARN("%s: the ROS master at %s is unreachable; publishing goes on to the subscribers "
+               "already connected", label_.c_str(), ros::master::getURI().c_str());
+    }
+    unknown_rounds_ = 0;
+    return true;
+  }
+  if (++unknown_rounds_ < 2) return true;
   reachable_ = true;
   restarted_ = true;
   ROS_ERROR("%s: the ROS master at %s no longer knows this node (it restarted): stopping with "

@@ -37,6 +37,7 @@ class MasterWatch {
   double period_s_;
   std::atomic<bool> restarted_{false}, reachable_{true};
   std::atomic<long> outages_{0};
+  int unknown_rounds_ = 0;  ///< consecutive rounds in which a reachable master did not know it
   std::mutex m_;
   std::condition_variable cv_;
   bool stop_ = false;
