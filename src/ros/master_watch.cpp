@@ -33,17 +33,20 @@ void MasterWatch::loop() {
   }
 }
 
+bool MasterWatch::masterAway() {
+  if (ros::master::check()) return false;
+  if (reachable_.exchange(false)) {
+    ++outages_;
+    ROS_WARN("%s: the ROS master at %s is unreachable; publishing goes on to the subscribers "
+             "already connected", label_.c_str(), ros::master::getURI().c_str());
+  }
+  unknown_rounds_ = 0;
+  return true;
+}
+
 bool MasterWatch::check() {
   // Neither call waits for the master: an absent one fails at once.
-  if (!ros::master::check()) {
-    if (reachable_.exchange(false)) {
-      ++outages_;
-      ROS_WARN("%s: the ROS master at %s is unreachable; publishing goes on to the subscribers "
-               "already connected", label_.c_str(), ros::master::getURI().c_str());
-    }
-    unknown_rounds_ = 0;
-    return true;
-  }
+  if (masterAway()) return true;
   XmlRpc::XmlRpcValue args, result, payload;
   args[0] = ros::this_node::getName();
   args[1] = ros::this_node::getName();
@@ -63,15 +66,7 @@ bool MasterWatch::check() {
   if (!ros::ok() || ros::isShuttingDown()) return false;
   // A master killed between the two calls fails the lookup too: only a master that still
   // answers, and does not know the node in two rounds in a row, has restarted.
-  if (!ros::master::check()) {
-    if (reachable_.exchange(false)) {
-      ++outages_;
-      ROS_WARN("%s: the ROS master at %s is unreachable; publishing goes on to the subscribers "
-               "already connected", label_.c_str(), ros::master::getURI().c_str());
-    }
-    unknown_rounds_ = 0;
-    return true;
-  }
+  if (masterAway()) return true;
   if (++unknown_rounds_ < 2) return true;
   reachable_ = true;
   restarted_ = true;

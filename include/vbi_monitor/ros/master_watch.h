@@ -32,6 +32,7 @@ class MasterWatch {
  private:
   void loop();
   bool check();  ///< one round trip; false once the node must stop
+  bool masterAway();  ///< the master does not answer (an outage counted and logged once)
 
   std::string label_;
   double period_s_;
