@@ -84,6 +84,7 @@ add_library(vbi_monitor_core
   src/core/vbi/hslm_train.cpp
   src/core/vbi/modal_moving_load.cpp
   src/core/fem/time_integrator.cpp
+  src/core/fem/history_load.cpp
   src/core/fem/sparse_cholesky.cpp
   src/core/vbi/vehicle_condensation.cpp
   src/core/vbi/bridge_solver.cpp

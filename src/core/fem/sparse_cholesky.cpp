@@ -1,6 +1,7 @@
 #include "vbi_monitor/core/fem/sparse_cholesky.h"
 
 #include <Eigen/CholmodSupport>
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -52,7 +53,12 @@ struct SparseCholesky::Impl {
     // A compile-time count for the common cases, so the inner loops unroll.
     if (nc == 1) return ownSolveOne(b, x);
     if (nc == 8) return ownSolveN<8>(b, x, 8);
-    ownSolveN<0>(b, x, nc);
+    // Wider blocks in slices of kMaxBlock columns.
+    for (int c0 = 0; c0 < nc; c0 += kMaxBlock) {
+      const int m = std::min(kMaxBlock, nc - c0);
+      const size_t n = llt.factor()->n;
+      ownSolveN<0>(b + c0 * n, x + c0 * n, m);
+    }
   }
   /// One right-hand side. Columns j and j + 1 with the same pattern below j + 1 (consecutive
   /// columns of a band, mostly) are eliminated in one pass over their rows, as CHOLMOD does.
@@ -119,9 +125,11 @@ struct SparseCholesky::Impl {
     for (int k = 0; k < n; ++k) x[perm[k]] = y[k];
   }
 
+  static constexpr int kMaxBlock = 64;  ///< right-hand sides solved together at most
   template <int kFixed>
   void ownSolveN(const double* b, double* x, int nc_runtime) {
     const int nc = kFixed > 0 ? kFixed : nc_runtime;
+    constexpr int kLocal = kFixed > 0 ? kFixed : kMaxBlock;
     const cholmod_factor* f = llt.factor();
     const int n = static_cast<int>(f->n);
     const int* perm = static_cast<const int*>(f->Perm);
@@ -134,22 +142,38 @@ struct SparseCholesky::Impl {
     double* y = work.data();  // y[k * nc + c]
     for (int c = 0; c < nc; ++c)
       for (int k = 0; k < n; ++k) y[k * nc + c] = b[static_cast<size_t>(c) * n + perm[k]];
+    // Columns of A^-1 (unit right-hand sides) are sparse in the forward solve: only the
+    // elimination-tree ancestors of their DOFs fill in. A column of L whose right-hand-side
+    // entries are all zero changes nothing and is skipped (exactly: it would subtract zeros).
     for (int j = 0; j < n; ++j) {  // L D z = y
       double* yj = y + j * nc;
+      bool zero = true;
+      for (int c = 0; c < nc; ++c) zero = zero && yj[c] == 0.0;
+      if (zero) continue;
+      // The right-hand sides of column j in a local copy: the compiler then knows the rows
+      // updated do not alias it and vectorises over the right-hand sides (same operations,
+      // same bits).
+      double t[kLocal];
+      for (int c = 0; c < nc; ++c) t[c] = yj[c];
       const int end = lp[j] + lnz[j];
       for (int p = lp[j] + 1; p < end; ++p) {
         double* yi = y + li[p] * nc;
-        for (int c = 0; c < nc; ++c) yi[c] -= lx[p] * yj[c];
+        const double l = lx[p];
+        for (int c = 0; c < nc; ++c) yi[c] -= l * t[c];
       }
-      for (int c = 0; c < nc; ++c) yj[c] /= lx[lp[j]];
+      for (int c = 0; c < nc; ++c) yj[c] = t[c] / lx[lp[j]];
     }
     for (int j = n - 1; j >= 0; --j) {  // L^T w = z
       double* yj = y + j * nc;
+      double t[kLocal];
+      for (int c = 0; c < nc; ++c) t[c] = yj[c];
       const int end = lp[j] + lnz[j];
       for (int p = lp[j] + 1; p < end; ++p) {
         const double* yi = y + li[p] * nc;
-        for (int c = 0; c < nc; ++c) yj[c] -= lx[p] * yi[c];
+        const double l = lx[p];
+        for (int c = 0; c < nc; ++c) t[c] -= l * yi[c];
       }
+      for (int c = 0; c < nc; ++c) yj[c] = t[c];
     }
     for (int c = 0; c < nc; ++c)
       for (int k = 0; k < n; ++k) x[static_cast<size_t>(c) * n + perm[k]] = y[k * nc + c];

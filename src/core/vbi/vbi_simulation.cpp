@@ -39,6 +39,7 @@ VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
     throw std::invalid_argument("gravity must be finite and >= 0");
   }
   solver_ = makeBridgeSolver(effectiveMatrix(model_, integrator_), solver);
+  history_load_ = HistoryLoad(model_.massMatrix(), model_.dampingMatrix(), model_.stiffnessMatrix());
   const int n = model_.numDofs();
   d_ = Eigen::VectorXd::Zero(n);
   v_ = d_;
@@ -190,9 +191,7 @@ void VbiSimulation::step() {
 
   // Bridge right-hand side from its history (no external load besides the wheels).
   ti.history(d_, v_, a_, hm_, hc_, hk_);
-  rhs_b_.noalias() = model_.massMatrix() * hm_;
-  rhs_b_.noalias() += model_.dampingMatrix() * hc_;
-  if (alpha != 0.0) rhs_b_.noalias() += model_.stiffnessMatrix() * hk_;
+  history_load_.evaluate(hm_, hc_, hk_, alpha != 0.0, rhs_b_);
 
   // Vehicles: their step right-hand sides, condensed to the wheels.
   int nw_total = 0;

@@ -79,34 +79,53 @@ void WoodburyBridgeSolver::solveInto(const Eigen::VectorXd& b,
   const int nw = static_cast<int>(rows.size());
   rhs_ = b;
   for (int j = 0; j < nw; ++j) rows[j].scatterAdd(h[j], rhs_);  // b + N^T h
+  // Only the wheels with contact stiffness enter the correction: a moving force (a zero row and
+  // column of S) has c = 0 exactly, so it needs no columns (an HSLM train of forces: none).
+  active_.clear();
+  for (int j = 0; j < nw; ++j) {
+    if (s.row(j).cwiseAbs().maxCoeff() > 0.0 || s.col(j).cwiseAbs().maxCoeff() > 0.0) {
+      active_.push_back(j);
+    }
+  }
+  const int na = static_cast<int>(active_.size());
   terms_.clear();
-  for (int j = 0; j < nw; ++j)
+  for (int a = 0; a < na; ++a) {
+    const InterpolationRow& row = rows[active_[a]];
     for (int p = 0; p < 4; ++p)
-      if (rows[j].dof[p] >= 0) terms_.push_back({-1, rows[j].dof[p], rows[j].weight[p], j});
+      if (row.dof[p] >= 0) terms_.push_back({-1, row.dof[p], row.weight[p], a});
+  }
   if (terms_.empty()) {
     factor_.solveInto(rhs_, d);
     return;
   }
+  // S of the active wheels (S itself when all are: the common case, no copy).
+  const bool all_active = na == nw;
+  if (!all_active) {
+    s_active_.resize(na, na);
+    for (int a = 0; a < na; ++a)
+      for (int c = 0; c < na; ++c) s_active_(a, c) = s(active_[a], active_[c]);
+  }
+  const Eigen::MatrixXd& sa = all_active ? s : s_active_;
   // Slots after every miss is solved: a miss may grow the pool, never move a cached column.
   for (Term& t : terms_) t.slot = column(t.dof);
   // N Z = N K^-1 N^T from the columns at the DOFs under the wheels (n_wheels x n_wheels).
-  nz_.setZero(nw, nw);
+  nz_.setZero(na, na);
   for (const Term& ti : terms_) {
     for (const Term& tj : terms_) nz_(ti.wheel, tj.wheel) += ti.w * tj.w * pool_(ti.dof, tj.slot);
   }
   // y = K^-1 (b + N^T h); c = (I + S N Z)^-1 S N y; d = K^-1 (b + N^T (h - c)).
   factor_.solveInto(rhs_, y_);
-  ny_.resize(nw);
-  for (int i = 0; i < nw; ++i) ny_[i] = rows[i].dot(y_);
-  small_.resize(nw, nw);
-  small_.noalias() = s * nz_;
+  ny_.resize(na);
+  for (int a = 0; a < na; ++a) ny_[a] = rows[active_[a]].dot(y_);
+  small_.resize(na, na);
+  small_.noalias() = sa * nz_;
   small_.diagonal().array() += 1.0;
-  sny_.resize(nw);
-  sny_.noalias() = s * ny_;
+  sny_.resize(na);
+  sny_.noalias() = sa * ny_;
   lu_.compute(small_);
-  c_.resize(nw);
+  c_.resize(na);
   c_ = lu_.solve(sny_);
-  for (int j = 0; j < nw; ++j) rows[j].scatterAdd(-c_[j], rhs_);
+  for (int a = 0; a < na; ++a) rows[active_[a]].scatterAdd(-c_[a], rhs_);
   factor_.solveInto(rhs_, d);
 }
 

@@ -87,5 +87,29 @@ TEST(BridgeSolver, BothStrategiesMatchADenseSolveWithWheels) {
   EXPECT_LT((refactoring->solveBase(b) - base).norm(), 1e-12 * base.norm());
 }
 
+TEST(BridgeSolver, MovingForcesNeedNoColumnsAndMixedTrainsStayExact) {
+  std::mt19937 rng(11);
+  const int n = 40;
+  const SparseMatrix k = randomSpd(n, rng);
+  WoodburyBridgeSolver woodbury(k);
+  // Three wheels: 0 and 2 moving forces (zero rows and columns of S), 1 with stiffness.
+  std::vector<InterpolationRow> rows;
+  for (int i = 0; i < 3; ++i) rows.push_back(randomRow(n, false, rng));
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(n), h = Eigen::VectorXd::Random(3);
+  // Forces only: one solve of b + N^T h, no column of K^-1.
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(3, 3);
+  const Eigen::VectorXd forces = denseSolve(k, rows, zero, b, h);
+  EXPECT_LT((woodbury.solve(b, rows, zero, h) - forces).norm(), 1e-12 * forces.norm());
+  EXPECT_EQ(woodbury.columnSolves(), 0);
+  // One wheel with contact stiffness among the forces: only its DOFs' columns, and the dense
+  // solve of the coupled system.
+  Eigen::MatrixXd s = zero;
+  s(1, 1) = 7.5;
+  const Eigen::VectorXd mixed = denseSolve(k, rows, s, b, h);
+  EXPECT_LT((woodbury.solve(b, rows, s, h) - mixed).norm(), 1e-12 * mixed.norm());
+  EXPECT_GT(woodbury.columnSolves(), 0);
+  EXPECT_GT((mixed - forces).norm(), 1e-6 * forces.norm());  // the stiffness mattered
+}
+
 }  // namespace
 }  // namespace vbi

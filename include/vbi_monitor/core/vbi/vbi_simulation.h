@@ -10,6 +10,7 @@
 
 #include "vbi_monitor/core/vbi/bridge_solver.h"
 #include "vbi_monitor/core/vbi/rail_irregularity.h"
+#include "vbi_monitor/core/fem/history_load.h"
 #include "vbi_monitor/core/fem/structural_model.h"
 #include "vbi_monitor/core/fem/time_integrator.h"
 #include "vbi_monitor/core/vbi/vehicle_condensation.h"
@@ -117,6 +118,7 @@ class VbiSimulation {
   double gravity_;
   RailIrregularity irregularity_;
   std::unique_ptr<BridgeSolver> solver_;
+  HistoryLoad history_load_;  // M h_m + C h_c + K h_k of the step
   Eigen::VectorXd d_, v_, a_;
   double t_ = 0.0;
   long steps_ = 0;

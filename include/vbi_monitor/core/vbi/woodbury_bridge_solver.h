@@ -52,9 +52,11 @@ class WoodburyBridgeSolver : public BridgeSolver {
     int slot;
     int dof;
     double w;
-    int wheel;
+    int wheel;  // index into active_
   };
   std::vector<Term> terms_;
+  std::vector<int> active_;  // wheels with contact stiffness (Term::wheel indexes this)
+  Eigen::MatrixXd s_active_;
   Eigen::VectorXd rhs_, y_, ny_, sny_, c_;
   Eigen::MatrixXd nz_, small_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
