@@ -4,7 +4,10 @@
 //   - time per coupled step in factor-once mode, with the refactor/factor-once ratio against a
 //     refactor-every-step baseline timed once in the same process;
 //   - time per coupled step in refactor-every-step mode (a fixed number of iterations: slow);
-//   - time of one triangular-solve pair with the bridge factor (BridgeSolver::solveBase).
+//   - time of one triangular-solve pair with the bridge factor (BridgeSolver::solveBase);
+//   - the same viaduct under EN 1991-2's HSLM-A1 train (50 axles, 397.5 m) at 400 km/h, its
+//     axles as moving forces and, separately, as sprung axles (each axle load as a wheel mass
+//     on a primary suspension under its share of the car body), factor-once mode.
 // The train starts with every wheel on the bridge and is restarted (outside the timing) before
 // its leading wheel reaches the last bearing.
 #include <benchmark/benchmark.h>
@@ -16,6 +19,8 @@
 #include "bench_common.h"
 #include "large_model.h"
 #include "vbi_monitor/core/fem/time_integrator.h"
+#include "vbi_monitor/core/vbi/hslm_train.h"
+#include "vbi_monitor/core/vbi/vehicle_library.h"
 
 namespace {
 
@@ -42,7 +47,12 @@ class LargeCase : public vbi_bench::StepCase {
     train_length_ = (kCars - 1) * vbi_bench::kCarLength + last;
     x_front_ = lm_.bridge_start + kMargin + train_length_;
     const double travel = (lm_.bridge_end - kMargin) - x_front_;
-    steps_ = static_cast<long>(std::floor(travel / (kSpeed * kDt))) - kWarmupSteps;
+    // Factor-once: warm up until the train has run its own length (see HslmCase).
+    warmup_ = kWarmupSteps;
+    if (mode == CouplingSolver::kFactorOnce) {
+      warmup_ += static_cast<long>(std::ceil(train_length_ / (kSpeed * kDt)));
+    }
+    steps_ = static_cast<long>(std::floor(travel / (kSpeed * kDt))) - warmup_;
   }
 
   void reset() override {
@@ -54,7 +64,7 @@ class LargeCase : public vbi_bench::StepCase {
       sim_->addVehicle(vbi::makeRailwayCar(vbi_bench::highSpeedCar()),
                        x_front_ - i * vbi_bench::kCarLength, kSpeed);
     }
-    for (long i = 0; i < kWarmupSteps; ++i) sim_->step();
+    for (long i = 0; i < warmup_; ++i) sim_->step();
   }
   vbi::VbiSimulation& sim() override { return *sim_; }
   long stepsPerReset() const override { return steps_; }
@@ -72,6 +82,7 @@ class LargeCase : public vbi_bench::StepCase {
   const vbi_bench::LargeModel& lm_;
   std::unique_ptr<vbi::VbiSimulation> sim_;
   double train_length_ = 0.0, x_front_ = 0.0;
+  long warmup_ = 0;
   long steps_ = 0;
 };
 
@@ -99,10 +110,76 @@ void BM_LargeSolveBase(benchmark::State& state) {
   vbi_bench::runSolveBaseBenchmark(state, c);
 }
 
+// HSLM-A1 at 400 km/h. A sprung axle: a 2000 kg wheelset under the rest of the axle load's mass
+// on a primary suspension of 1.2 MN/m and 30 kN s/m (body bounce about 1.4 Hz): parameters of a
+// high-speed coach's axle, chosen for the benchmark, not from EN 1991-2 (which has forces only).
+constexpr double kHslmSpeed = 400.0 / 3.6;  // m/s
+constexpr double kSprungWheelMass = 2000.0;  // kg
+constexpr double kSprungStiffness = 1.2e6;   // N/m
+constexpr double kSprungDamping = 3.0e4;     // N s/m
+
+class HslmCase : public vbi_bench::StepCase {
+ public:
+  explicit HslmCase(bool sprung)
+      : sprung_(sprung), lm_(largeModel()), offsets_(vbi::hslmAAxleOffsets(1)) {
+    load_ = vbi::hslmAParameters(1).axle_load;
+    const double length = offsets_.back();
+    x_front_ = lm_.bridge_start + kMargin + length;
+    const double travel = (lm_.bridge_end - kMargin) - x_front_;
+    // Warm-up: the train runs its own length first, so every column of K^-1 under it was solved
+    // for the wheel in front, as in a passage from the approach; the timing is of that steady
+    // state (a train set down on the bridge solves each wheel's columns itself at first).
+    warmup_ = kWarmupSteps + static_cast<long>(std::ceil(length / (kHslmSpeed * kDt)));
+    steps_ = static_cast<long>(std::floor(travel / (kHslmSpeed * kDt))) - warmup_;
+  }
+  void reset() override {
+    sim_.reset();
+    sim_ = std::make_unique<vbi::VbiSimulation>(lm_.model, lm_.rail_line,
+                                                vbi::TimeIntegrator::hhtAlpha(kDt, -0.05),
+                                                CouplingSolver::kFactorOnce, kGravity);
+    for (double o : offsets_) {
+      const double body = load_ / kGravity - kSprungWheelMass;
+      sim_->addVehicle(sprung_ ? vbi::makeSprungMass(body, kSprungWheelMass, kSprungStiffness,
+                                                     kSprungDamping)
+                               : vbi::makeMovingForce(load_),
+                       x_front_ - o, kHslmSpeed);
+    }
+    for (long i = 0; i < warmup_; ++i) sim_->step();
+  }
+  vbi::VbiSimulation& sim() override { return *sim_; }
+  long stepsPerReset() const override { return steps_; }
+  bool allWheelsOnBridge() override {
+    for (const auto& v : sim_->vehicles()) {
+      const double x = v.wheelPosition(0, sim_->time());
+      if (x < lm_.bridge_start || x > lm_.bridge_end) return false;
+    }
+    return true;
+  }
+
+ private:
+  bool sprung_;
+  const vbi_bench::LargeModel& lm_;
+  std::vector<double> offsets_;
+  double load_ = 0.0, x_front_ = 0.0;
+  long warmup_ = 0;
+  long steps_ = 0;
+  std::unique_ptr<vbi::VbiSimulation> sim_;
+};
+
+void BM_HslmA1Step(benchmark::State& state, bool sprung) {
+  HslmCase c(sprung);
+  vbi_bench::runStepBenchmark(state, c);
+}
+
 }  // namespace
 
 BENCHMARK(BM_LargeStep_FactorOnce)->UseRealTime()->MinTime(2.0)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LargeStep_Refactor)->UseRealTime()->Iterations(300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LargeSolveBase)->UseRealTime()->MinTime(1.0)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_CAPTURE(BM_HslmA1Step, forces, false)
+    ->UseRealTime()->MinTime(2.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_HslmA1Step, sprung, true)
+    ->UseRealTime()->MinTime(2.0)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -2,7 +2,7 @@
 // loaded with vbi::loadScenario and built by vbi::ScenarioRunner, at dt = 1 ms:
 //   - time per coupled step, VbiSimulation::step(), in factor-once and refactor-every-step mode;
 //   - time of one triangular-solve pair with the bridge factor, BridgeSolver::solveBase().
-// The vehicles start with every wheel on the beam, take a few warm-up steps, and are restarted
+// The vehicles start with every wheel on the beam, take warm-up steps, and are restarted
 // (outside the timing) before the leading wheel reaches the far support.
 #include <benchmark/benchmark.h>
 
@@ -49,12 +49,19 @@ class PaperCase : public vbi_bench::StepCase {
     scenario_.train->first_axle_x = x_begin_ + scenario_.train->length() + kMargin;
     const double speed = scenario_.train->speed;
     const double travel = (x_end_ - kMargin) - scenario_.train->first_axle_x;
-    steps_ = static_cast<long>(std::floor(travel / (speed * kDt))) - kWarmupSteps;
+    // Factor-once: warm up until the train has run its own length, so every column of K^-1
+    // under it was solved for the wheel in front, as in a passage from the approach (a train
+    // set down on the bridge solves each wheel's columns itself at first).
+    warmup_ = kWarmupSteps;
+    if (mode == CouplingSolver::kFactorOnce) {
+      warmup_ += static_cast<long>(std::ceil(scenario_.train->length() / (speed * kDt)));
+    }
+    steps_ = static_cast<long>(std::floor(travel / (speed * kDt))) - warmup_;
   }
 
   void reset() override {
     runner_ = std::make_unique<vbi::ScenarioRunner>(scenario_, kDt);
-    for (long i = 0; i < kWarmupSteps; ++i) runner_->simulation().step();
+    for (long i = 0; i < warmup_; ++i) runner_->simulation().step();
   }
   vbi::VbiSimulation& sim() override { return runner_->simulation(); }
   long stepsPerReset() const override { return steps_; }
@@ -72,6 +79,7 @@ class PaperCase : public vbi_bench::StepCase {
   vbi::Scenario scenario_;
   std::unique_ptr<vbi::ScenarioRunner> runner_;
   double x_begin_ = 0.0, x_end_ = 0.0;
+  long warmup_ = 0;
   long steps_ = 0;
 };
 

@@ -4,34 +4,49 @@
 
 namespace vbi {
 
-WoodburyBridgeSolver::WoodburyBridgeSolver(const SparseMatrix& k)
+WoodburyBridgeSolver::WoodburyBridgeSolver(const SparseMatrix& k, std::size_t cache_budget_bytes)
     : n_(static_cast<int>(k.rows())),
+      cache_budget_bytes_(cache_budget_bytes),
       factor_(SparseCholesky::Kind::kSimplicial),
       slot_of_dof_(static_cast<size_t>(k.rows()), -1) {
   factor_.compute(k);
   block_rhs_ = Eigen::MatrixXd::Zero(n_, kPrefetchColumns);
 }
 
+std::size_t WoodburyBridgeSolver::cacheBytes() const {
+  return chunks_.size() * sizeof(double) * static_cast<std::size_t>(n_) * kChunkColumns;
+}
+
 int WoodburyBridgeSolver::freeSlot() {
+  const int slots = static_cast<int>(slot_dof_.size());
+  auto release = [&](int slot) {
+    slot_of_dof_[slot_dof_[slot]] = -1;
+    slot_dof_[slot] = -1;
+    free_slots_.push_back(slot);
+    --cached_;
+  };
   if (free_slots_.empty()) {
-    // Wheels move forward a node at a time: free the columns no wheel has used for a few steps.
-    for (int slot = 0; slot < static_cast<int>(slot_dof_.size()); ++slot) {
-      if (slot_dof_[slot] >= 0 && step_ - slot_last_used_[slot] > kKeepSteps) {
-        slot_of_dof_[slot_dof_[slot]] = -1;
-        slot_dof_[slot] = -1;
-        free_slots_.push_back(slot);
-        --cached_;
-      }
+    // Trains run towards +x and the rail's DOFs are numbered along it: a column behind every
+    // wheel is not needed again by this train. The others are kept for the wheels that follow,
+    // so each column is solved once per train, not once per wheel.
+    for (int slot = 0; slot < slots; ++slot) {
+      if (slot_dof_[slot] >= 0 && slot_dof_[slot] < rear_dof_) release(slot);
+    }
+  }
+  if (free_slots_.empty() && cacheBytes() + chunkBytes() > cache_budget_bytes_) {
+    // Over the memory budget (a long train on a long bridge): free the columns no wheel has
+    // used for a few steps, to be solved again when the next wheel comes.
+    for (int slot = 0; slot < slots; ++slot) {
+      if (slot_dof_[slot] >= 0 && step_ - slot_last_used_[slot] > kKeepSteps) release(slot);
     }
   }
   if (free_slots_.empty()) {
-    // Grow the pool (its size settles after the first steps with every wheel on the bridge).
-    const int old = static_cast<int>(pool_.cols());
-    const int grown = std::max(2 * old, 4 * kPrefetchColumns);
-    pool_.conservativeResize(n_, grown);
+    // Grow the pool by a chunk (no column moves; its size settles once every wheel is on).
+    chunks_.emplace_back(n_, kChunkColumns);
+    const int grown = slots + kChunkColumns;
     slot_dof_.resize(grown, -1);
     slot_last_used_.resize(grown, 0);
-    for (int slot = grown - 1; slot >= old; --slot) free_slots_.push_back(slot);
+    for (int slot = grown - 1; slot >= slots; --slot) free_slots_.push_back(slot);
   }
   const int slot = free_slots_.back();
   free_slots_.pop_back();
@@ -43,9 +58,9 @@ int WoodburyBridgeSolver::column(int dof) {
   if (slot < 0) {
     // Wheels move towards +x and a line's DOFs are numbered along it: a wheel that needs the
     // column of `dof` will soon need those after it. Solving several right-hand sides at once
-    // costs a fraction per column of solving them one by one (BLAS-3 in the supernodal solve).
-    // Always kPrefetchColumns right-hand sides (zero ones past the last DOF), so the solve's
-    // work space keeps its size.
+    // costs a fraction per column of solving them one by one (each entry of the factor is read
+    // once for all). Always kPrefetchColumns right-hand sides (zero ones past the last DOF), so
+    // the solve's work space keeps its size.
     int block[kPrefetchColumns];
     int nb = 0;
     for (int d = dof; d < n_ && nb < kPrefetchColumns; ++d) {
@@ -56,7 +71,7 @@ int WoodburyBridgeSolver::column(int dof) {
     for (int c = 0; c < nb; ++c) {
       block_rhs_(block[c], c) = 0.0;
       const int s = freeSlot();
-      pool_.col(s) = block_cols_.col(c);
+      std::copy_n(block_cols_.col(c).data(), n_, columnData(s));
       slot_dof_[s] = block[c];
       slot_of_dof_[block[c]] = s;
       // Prefetched columns are kept until used (or for kPrefetchGrace steps).
@@ -98,6 +113,8 @@ void WoodburyBridgeSolver::solveInto(const Eigen::VectorXd& b,
     factor_.solveInto(rhs_, d);
     return;
   }
+  rear_dof_ = n_;
+  for (const Term& t : terms_) rear_dof_ = std::min(rear_dof_, t.dof);
   // S of the active wheels (S itself when all are: the common case, no copy).
   const bool all_active = na == nw;
   if (!all_active) {
@@ -109,9 +126,24 @@ void WoodburyBridgeSolver::solveInto(const Eigen::VectorXd& b,
   // Slots after every miss is solved: a miss may grow the pool, never move a cached column.
   for (Term& t : terms_) t.slot = column(t.dof);
   // N Z = N K^-1 N^T from the columns at the DOFs under the wheels (n_wheels x n_wheels).
-  nz_.setZero(na, na);
-  for (const Term& ti : terms_) {
-    for (const Term& tj : terms_) nz_(ti.wheel, tj.wheel) += ti.w * tj.w * pool_(ti.dof, tj.slot);
+  // Wheel by wheel pair (a wheel's terms are consecutive), so the few columns of one pair are
+  // read together; each entry's sum is taken in the order of a plain loop over the terms.
+  nz_.resize(na, na);
+  term_begin_.assign(static_cast<size_t>(na) + 1, static_cast<int>(terms_.size()));
+  for (int q = static_cast<int>(terms_.size()) - 1; q >= 0; --q) term_begin_[terms_[q].wheel] = q;
+  for (int a = na - 1; a >= 0; --a) term_begin_[a] = std::min(term_begin_[a], term_begin_[a + 1]);
+  for (int a = 0; a < na; ++a) {
+    for (int b2 = 0; b2 < na; ++b2) {
+      double acc = 0.0;
+      for (int qi = term_begin_[a]; qi < term_begin_[a + 1]; ++qi) {
+        const Term& ti = terms_[qi];
+        for (int qj = term_begin_[b2]; qj < term_begin_[b2 + 1]; ++qj) {
+          const Term& tj = terms_[qj];
+          acc += ti.w * tj.w * columnData(tj.slot)[ti.dof];
+        }
+      }
+      nz_(a, b2) = acc;
+    }
   }
   // y = K^-1 (b + N^T h); c = (I + S N Z)^-1 S N y; d = K^-1 (b + N^T (h - c)).
   factor_.solveInto(rhs_, y_);

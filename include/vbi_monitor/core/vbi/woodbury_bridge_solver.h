@@ -2,6 +2,7 @@
 // low-rank (Woodbury) correction built from cached columns of Khat_b^-1.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "vbi_monitor/core/fem/sparse_cholesky.h"
@@ -12,7 +13,10 @@ namespace vbi {
 class WoodburyBridgeSolver : public BridgeSolver {
  public:
   /// Factors the effective matrix (throws std::runtime_error if it is not SPD).
-  explicit WoodburyBridgeSolver(const SparseMatrix& effective_matrix);
+  /// Columns of Khat_b^-1 are kept for every wheel still to pass while they fit in
+  /// cache_budget_bytes; beyond it, only those used in the last few steps.
+  explicit WoodburyBridgeSolver(const SparseMatrix& effective_matrix,
+                                std::size_t cache_budget_bytes = kDefaultCacheBudgetBytes);
 
   void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
                  const Eigen::MatrixXd& s, const Eigen::VectorXd& h, Eigen::VectorXd& d) override;
@@ -22,21 +26,32 @@ class WoodburyBridgeSolver : public BridgeSolver {
   long columnSolves() const override { return column_solves_; }
   long blockSolves() const override { return block_solves_; }
 
+  /// Memory the column cache may take before it frees columns wheels still need: 512 MiB (the
+  /// viaduct under four cars needs about 45 MB, under HSLM-A1's 50 axles about 220 MB).
+  static constexpr std::size_t kDefaultCacheBudgetBytes = std::size_t{512} << 20;
+  std::size_t cacheBytes() const;  ///< memory of the column cache now
+  static constexpr int kChunkColumns = 64;      ///< the cache grows by this many columns
   static constexpr int kPrefetchColumns = 8;    ///< columns solved together on a cache miss
   static constexpr long kPrefetchGrace = 2000;  ///< steps a prefetched column waits for use
   static constexpr long kKeepSteps = 4;         ///< steps an unused column is kept
 
  private:
-  /// Slot (column of pool_) holding column `dof` of Khat_b^-1, solved (with the next ones) on a
+  /// Slot (of the column cache) holding column `dof` of Khat_b^-1, solved (with the next ones) on a
   /// miss.
   int column(int dof);
   /// A free slot: frees the columns no wheel used for kKeepSteps steps, grows the pool if none.
   int freeSlot();
 
+  double* columnData(int slot) { return chunks_[slot / kChunkColumns].col(slot % kChunkColumns).data(); }
+  std::size_t chunkBytes() const { return sizeof(double) * static_cast<std::size_t>(n_) * kChunkColumns; }
+
   int n_;
+  std::size_t cache_budget_bytes_;
   SparseCholesky factor_;
-  // The column cache: pool_.col(slot) = column slot_dof_[slot] of Khat_b^-1 (-1: free).
-  Eigen::MatrixXd pool_;
+  // The column cache, in chunks so that growing it moves no column: columnData(slot) = column
+  // slot_dof_[slot] of Khat_b^-1 (-1: free).
+  std::vector<Eigen::MatrixXd> chunks_;
+  int rear_dof_ = 0;  // the smallest DOF under a wheel in this step
   std::vector<int> slot_of_dof_;  // n_, -1 if not cached
   std::vector<int> slot_dof_;
   std::vector<long> slot_last_used_;
@@ -55,7 +70,8 @@ class WoodburyBridgeSolver : public BridgeSolver {
     int wheel;  // index into active_
   };
   std::vector<Term> terms_;
-  std::vector<int> active_;  // wheels with contact stiffness (Term::wheel indexes this)
+  std::vector<int> active_;
+  std::vector<int> term_begin_;  // terms_ of active wheel a: [term_begin_[a], term_begin_[a + 1])  // wheels with contact stiffness (Term::wheel indexes this)
   Eigen::MatrixXd s_active_;
   Eigen::VectorXd rhs_, y_, ny_, sny_, c_;
   Eigen::MatrixXd nz_, small_;
