@@ -1,5 +1,6 @@
 #include "vbi_monitor/core/vbi/vbi_simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -108,7 +109,32 @@ int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed
   restOnRail(mv, cond.rest);
   vehicles_.push_back(std::move(mv));
   condensations_.push_back(std::move(cond));
+  reserveColumnsForVehicles();
   return vehicles_.back().id;
+}
+
+void VbiSimulation::reserveColumnsForVehicles() {
+  // The factor-once cache keeps the columns of K^-1 from the rearmost wheel forward: two DOFs
+  // per rail node between the outermost wheels, plus each wheel's element and a prefetch block
+  // ahead of it. Sized here, when a vehicle comes, so that no step allocates.
+  if (vehicles_.empty()) return;
+  double x_min = 0.0, x_max = 0.0;
+  int wheels = 0;
+  bool first = true;
+  for (const auto& v : vehicles_) {
+    for (int j = 0; j < v.model.numWheels(); ++j, ++wheels) {
+      const double x = v.wheelPosition(j, t_);
+      x_min = first ? x : std::min(x_min, x);
+      x_max = first ? x : std::max(x_max, x);
+      first = false;
+    }
+  }
+  const std::vector<double>& nodes = model_.lines()[rail_line_].node_x;
+  const auto lo = std::lower_bound(nodes.begin(), nodes.end(), x_min);
+  const auto hi = std::upper_bound(nodes.begin(), nodes.end(), x_max);
+  const long spanned = std::max(0L, static_cast<long>(hi - lo));
+  solver_->reserveColumns(static_cast<int>(std::min<long>(2 * spanned + 12L * wheels + 16,
+                                                          model_.numDofs())));
 }
 
 void VbiSimulation::restOnRail(MovingVehicle& mv, const VehicleCondensation& rest) const {

@@ -17,6 +17,26 @@ std::size_t WoodburyBridgeSolver::cacheBytes() const {
   return chunks_.size() * sizeof(double) * static_cast<std::size_t>(n_) * kChunkColumns;
 }
 
+void WoodburyBridgeSolver::addChunk() {
+  const int slots = static_cast<int>(slot_dof_.size());
+  chunks_.emplace_back(n_, kChunkColumns);
+  const int grown = slots + kChunkColumns;
+  slot_dof_.resize(grown, -1);
+  slot_last_used_.resize(grown, 0);
+  // Free slots are taken from the back: the new chunk's first slot first.
+  std::vector<int> fresh;
+  for (int slot = grown - 1; slot >= slots; --slot) fresh.push_back(slot);
+  free_slots_.reserve(static_cast<size_t>(grown));  // releasing a slot then never allocates
+  free_slots_.insert(free_slots_.begin(), fresh.begin(), fresh.end());
+}
+
+void WoodburyBridgeSolver::reserveColumns(int columns) {
+  while (static_cast<long>(chunks_.size()) * kChunkColumns < columns &&
+         cacheBytes() + chunkBytes() <= cache_budget_bytes_) {
+    addChunk();
+  }
+}
+
 int WoodburyBridgeSolver::freeSlot() {
   const int slots = static_cast<int>(slot_dof_.size());
   auto release = [&](int slot) {
@@ -40,14 +60,7 @@ int WoodburyBridgeSolver::freeSlot() {
       if (slot_dof_[slot] >= 0 && step_ - slot_last_used_[slot] > kKeepSteps) release(slot);
     }
   }
-  if (free_slots_.empty()) {
-    // Grow the pool by a chunk (no column moves; its size settles once every wheel is on).
-    chunks_.emplace_back(n_, kChunkColumns);
-    const int grown = slots + kChunkColumns;
-    slot_dof_.resize(grown, -1);
-    slot_last_used_.resize(grown, 0);
-    for (int slot = grown - 1; slot >= slots; --slot) free_slots_.push_back(slot);
-  }
+  if (free_slots_.empty()) addChunk();  // no column moves
   const int slot = free_slots_.back();
   free_slots_.pop_back();
   return slot;

@@ -14,7 +14,10 @@
 
 #include "vbi_monitor/core/io/scenario_loader.h"
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
+#include "vbi_monitor/core/fem/time_integrator.h"
 #include "vbi_monitor/core/vbi/refactoring_bridge_solver.h"
+#include "vbi_monitor/core/vbi/vehicle_library.h"
+#include "vbi_monitor/core/vbi/woodbury_bridge_solver.h"
 
 // Heap allocations are counted by interposing malloc and its kin (every allocation of the
 // process goes through them: operator new, Eigen's aligned_malloc, CHOLMOD's SuiteSparse_malloc)
@@ -103,6 +106,27 @@ TEST(StepCost, FactorOnceStepsAllocateNothingOnceWarmedUp) {
     EXPECT_EQ(allocations, 0) << name << ": heap allocations in 300 steps";
   }
 #endif
+}
+
+TEST(StepCost, EachColumnIsSolvedOncePerTrainNotOncePerWheel) {
+  // A 40 m beam of 160 elements (321 nodes, 640 free DOFs once pinned at both ends) crossed by
+  // a train of eight moving masses 3 m apart: the wheels that follow reuse the columns of K^-1
+  // that the leading wheel needed. Solving per wheel would take about eight times as many.
+  StructuralModel model;
+  const int line = model.addLine("beam", 0.0, 40.0, 160, BeamSection{2.0e10, 1.0, 2000.0});
+  model.addSupport({line, 0.0}, SupportType::kPinned);
+  model.addSupport({line, 40.0}, SupportType::kPinned);
+  model.assemble();
+  VbiSimulation sim(model, line, TimeIntegrator::hhtAlpha(1e-3, -0.05), CouplingSolver::kFactorOnce,
+                    9.81);
+  const int wheels = 8;
+  for (int i = 0; i < wheels; ++i) sim.addVehicle(makeMovingMass(5000.0), -3.0 * i, 40.0);
+  while (sim.anyWheelOnRail() || sim.time() < 0.5) sim.step();
+  const long solved = sim.bridgeSolver().columnSolves();
+  const int dofs = model.numDofs();
+  EXPECT_GE(solved, dofs - 8) << "every DOF under the rail was needed once";
+  EXPECT_LE(solved, dofs + 8 * WoodburyBridgeSolver::kPrefetchColumns)
+      << "columns solved again for the wheels that follow";
 }
 
 TEST(StepCost, RefactorBaselineKeepsItsSymbolicAnalysis) {

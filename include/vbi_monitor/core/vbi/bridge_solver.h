@@ -42,6 +42,9 @@ class BridgeSolver {
     solveInto(b, rows, s, h, d);
     return d;
   }
+  /// Makes room for `columns` cached columns of Khat_b^-1 now, so steps do not allocate when the
+  /// wheels reach them (a strategy without a cache ignores it).
+  virtual void reserveColumns(int /*columns*/) {}
   /// One forward/backward solve with the factor of Khat_b alone (the floor of a step's cost).
   virtual Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const = 0;
 

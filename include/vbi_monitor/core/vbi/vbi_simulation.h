@@ -111,6 +111,8 @@ class VbiSimulation {
   /// Sets a vehicle at rest in static equilibrium on the rail as it is now (wheel rows, body
   /// DOFs, zero rates, contact forces); rest: its static condensation.
   void restOnRail(MovingVehicle& mv, const VehicleCondensation& rest) const;
+  /// Sizes the coupling solver's column cache for the vehicles now on the model.
+  void reserveColumnsForVehicles();
 
   StructuralModel model_;
   int rail_line_;

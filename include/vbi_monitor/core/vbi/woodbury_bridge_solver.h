@@ -22,6 +22,8 @@ class WoodburyBridgeSolver : public BridgeSolver {
                  const Eigen::MatrixXd& s, const Eigen::VectorXd& h, Eigen::VectorXd& d) override;
   Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const override { return factor_.solve(b); }
   CouplingSolver mode() const override { return CouplingSolver::kFactorOnce; }
+  /// Grows the cache to `columns` (in whole chunks, within the memory budget).
+  void reserveColumns(int columns) override;
   int cachedColumns() const override { return cached_; }
   long columnSolves() const override { return column_solves_; }
   long blockSolves() const override { return block_solves_; }
@@ -43,6 +45,7 @@ class WoodburyBridgeSolver : public BridgeSolver {
   int freeSlot();
 
   double* columnData(int slot) { return chunks_[slot / kChunkColumns].col(slot % kChunkColumns).data(); }
+  void addChunk();
   std::size_t chunkBytes() const { return sizeof(double) * static_cast<std::size_t>(n_) * kChunkColumns; }
 
   int n_;
