@@ -78,6 +78,7 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 add_library(vbi_monitor_core
   src/core/fem/beam_element.cpp
   src/core/fem/structural_model.cpp
+  src/core/fem/hexahedral_element.cpp
   src/core/vbi/vehicle_model.cpp
   src/core/vbi/vehicle_library.cpp
   src/core/vbi/vehicle_spec.cpp
@@ -99,6 +100,7 @@ add_library(vbi_monitor_core
   src/core/io/config_error.cpp
   src/core/monitoring/scenario_runner.cpp
   src/core/io/csv_writer.cpp
+  src/core/io/vtk_writer.cpp
   src/core/io/yaml_reader.cpp
   src/core/signal/butterworth.cpp
   src/core/signal/spectrum.cpp
