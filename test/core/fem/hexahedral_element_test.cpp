@@ -293,8 +293,10 @@ TEST(HexahedralElement, IncompatibleModesLeaveConstantStrainAlone) {
   const IsotropicMaterial mat{2.0e11, 0.3, 7850.0};
   Eigen::Matrix<double, 24, 1> u;
   for (int a = 0; a < 8; ++a) u.segment<3>(3 * a) = linearField(x.row(a).transpose());
-  const auto fi = hexahedronStiffness(x, mat, HexFormulation::kIncompatibleModes) * u;
-  const auto fc = hexahedronStiffness(x, mat, HexFormulation::kFullIntegration) * u;
+  const Eigen::Matrix<double, 24, 1> fi =
+      hexahedronStiffness(x, mat, HexFormulation::kIncompatibleModes) * u;
+  const Eigen::Matrix<double, 24, 1> fc =
+      hexahedronStiffness(x, mat, HexFormulation::kFullIntegration) * u;
   EXPECT_LT((fi - fc).norm(), 1e-10 * fc.norm());
 }
 
