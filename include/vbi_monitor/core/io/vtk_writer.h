@@ -31,8 +31,9 @@ struct VtkPointScalars {
   Eigen::VectorXd values;
 };
 
-/// Writes `mesh` and the fields to `path`. Throws std::invalid_argument for a cell index out of
-/// range, a field whose row count is not the number of points, or an empty / duplicate field name;
+/// Writes `mesh` and the fields to `path`; the first vector and the first scalar field are the
+/// active ones. Throws std::invalid_argument for a cell index out of range, a field whose row
+/// count is not the number of points, an empty or duplicate field name, or a non-finite value;
 /// std::runtime_error naming the file if it cannot be written.
 void writeVtu(const std::string& path, const VtkMesh& mesh,
               const std::vector<VtkPointVectors>& vectors = {},
