@@ -17,7 +17,7 @@ namespace {
 
 // nu = 0: the 3D beam then has no lateral contraction to restrain at a clamp or support, so
 // Euler-Bernoulli is the exact slender limit with no plane-stress / plane-strain question.
-const IsotropicMaterial kConcrete{30.0e9, 0.0, 2500.0};
+const IsotropicMaterial kBeamMaterial{30.0e9, 0.0, 2500.0};
 
 HexNodes unitCube() {
   HexNodes x;
@@ -163,9 +163,10 @@ struct BeamResult {
   double frequency_ratio;
 };
 
-BeamResult cantilever(HexFormulation formulation, const char* name) {
+BeamResult cantilever(HexFormulation formulation, const char* name,
+                      const IsotropicMaterial& material = kBeamMaterial) {
   BeamMesh mesh(kLength, kWidth, kDepth, kAlong, kAcross, kThrough);
-  mesh.assemble(kConcrete, formulation);
+  mesh.assemble(material, formulation);
   std::vector<bool> fixed(mesh.dofs(), false);
   for (int kz = 0; kz <= mesh.nz; ++kz) {
     for (int j = 0; j <= mesh.ny; ++j) {
@@ -183,23 +184,24 @@ BeamResult cantilever(HexFormulation formulation, const char* name) {
     }
   }
   const Eigen::VectorXd u = mesh.solve(fixed, Eigen::VectorXd::Zero(mesh.dofs()), f);
-  const double ei = kConcrete.youngs_modulus * mesh.secondMoment();
+  const double ei = material.youngs_modulus * mesh.secondMoment();
   const double eb_tip = -p * std::pow(kLength, 3) / (3.0 * ei);
   Eigen::VectorXd mode;
   const double f1 = mesh.firstFrequency(fixed, &mode);
   EXPECT_GT(BeamMesh::verticalShare(mode), 0.9) << name << ": first mode is not vertical";
   const double beta = 1.8751040687;  // first root of cos(x) cosh(x) = -1
   const double eb_f1 = beta * beta / (kLength * kLength) *
-                       std::sqrt(ei / mesh.massPerLength(kConcrete)) / (2.0 * M_PI);
+                       std::sqrt(ei / mesh.massPerLength(material)) / (2.0 * M_PI);
   BeamResult r{mesh.meanUz(u, mesh.nx) / eb_tip, f1 / eb_f1};
   std::printf("[measured] cantilever %s: tip deflection FE/EB %.4f, first frequency %.4f Hz, "
               "FE/EB %.4f\n", name, r.deflection_ratio, f1, r.frequency_ratio);
   return r;
 }
 
-BeamResult simplySupported(HexFormulation formulation, const char* name) {
+BeamResult simplySupported(HexFormulation formulation, const char* name,
+                           const IsotropicMaterial& material = kBeamMaterial) {
   BeamMesh mesh(kLength, kWidth, kDepth, kAlong, kAcross, kThrough);
-  mesh.assemble(kConcrete, formulation);
+  mesh.assemble(material, formulation);
   std::vector<bool> fixed(mesh.dofs(), false);
   for (int end : {0, mesh.nx}) {
     for (int kz = 0; kz <= mesh.nz; ++kz) {
@@ -214,14 +216,14 @@ BeamResult simplySupported(HexFormulation formulation, const char* name) {
   for (int i = 2; i < mesh.dofs(); i += 3) accel(i) = -g;
   const Eigen::VectorXd f = mesh.m * accel;
   const Eigen::VectorXd u = mesh.solve(fixed, Eigen::VectorXd::Zero(mesh.dofs()), f);
-  const double ei = kConcrete.youngs_modulus * mesh.secondMoment();
-  const double q = mesh.massPerLength(kConcrete) * g;
+  const double ei = material.youngs_modulus * mesh.secondMoment();
+  const double q = mesh.massPerLength(material) * g;
   const double eb_mid = -5.0 * q * std::pow(kLength, 4) / (384.0 * ei);
   Eigen::VectorXd mode;
   const double f1 = mesh.firstFrequency(fixed, &mode);
   EXPECT_GT(BeamMesh::verticalShare(mode), 0.9) << name << ": first mode is not vertical";
   const double eb_f1 = M_PI / (2.0 * kLength * kLength) *
-                       std::sqrt(ei / mesh.massPerLength(kConcrete));
+                       std::sqrt(ei / mesh.massPerLength(material));
   BeamResult r{mesh.meanUz(u, mesh.nx / 2) / eb_mid, f1 / eb_f1};
   std::printf("[measured] simply supported %s: midspan deflection FE/EB %.4f, first frequency "
               "%.4f Hz, FE/EB %.4f\n", name, r.deflection_ratio, f1, r.frequency_ratio);
@@ -351,6 +353,18 @@ TEST(HexahedralElement, SimplySupportedBeamMatchesEulerBernoulli) {
   EXPECT_NEAR(r.frequency_ratio, 1.0, 0.02);
 }
 
+// nu = 0.2 (concrete, as the bridge): the clamp now restrains the lateral contraction, a little
+// stiffer than beam theory, still well within 2 %.
+TEST(HexahedralElement, BeamsWithPoissonRatioOfConcreteStayWithinTwoPercent) {
+  const IsotropicMaterial concrete{30.0e9, 0.2, 2500.0};
+  for (const BeamResult& r :
+       {cantilever(HexFormulation::kIncompatibleModes, "C3D8I nu 0.2", concrete),
+        simplySupported(HexFormulation::kIncompatibleModes, "C3D8I nu 0.2", concrete)}) {
+    EXPECT_NEAR(r.deflection_ratio, 1.0, 0.02);
+    EXPECT_NEAR(r.frequency_ratio, 1.0, 0.02);
+  }
+}
+
 // The same meshes with the plain trilinear element: shear locking makes them far too stiff.
 TEST(HexahedralElement, FullIntegrationLocksInBending) {
   const BeamResult c = cantilever(HexFormulation::kFullIntegration, "C3D8");
@@ -374,7 +388,7 @@ TEST(HexahedralElement, RejectsBadMaterialAndInvertedElements) {
   inverted.bottomRows<4>() = x.topRows<4>();
   for (auto formulation : {HexFormulation::kIncompatibleModes, HexFormulation::kFullIntegration}) {
     try {
-      hexahedronStiffness(inverted, kConcrete, formulation);
+      hexahedronStiffness(inverted, kBeamMaterial, formulation);
       ADD_FAILURE() << "an inverted element was accepted";
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find("Jacobian"), std::string::npos) << e.what();
@@ -392,7 +406,7 @@ TEST(HexahedralElement, RejectsBadMaterialAndInvertedElements) {
   // One node pulled through the opposite face inverts the corner's Gauss point only.
   HexNodes pulled = x;
   pulled.row(6) << -0.9, -0.9, -0.9;
-  EXPECT_THROW(hexahedronStiffness(pulled, kConcrete, HexFormulation::kFullIntegration),
+  EXPECT_THROW(hexahedronStiffness(pulled, kBeamMaterial, HexFormulation::kFullIntegration),
                std::invalid_argument);
 }
 
