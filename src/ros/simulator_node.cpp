@@ -390,6 +390,10 @@ void SimulatorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
   }
   stat.add("real-time factor requested", p_.real_time_factor);
   stat.add("real-time factor achieved", pacer_.achievedFactor());
+  if (!run_wall_start_.isZero()) {
+    const double wall = (ros::WallTime::now() - run_wall_start_).toSec();
+    stat.add("real-time factor over the run", wall > 0.0 ? (live_->time() - run_sim_start_) / wall : 0.0);
+  }
   stat.add("step time mean (us)", 1e6 * live_->stepTimeMean());
   stat.add("lag behind wall clock (s)", pacer_.lag());
   stat.add("max lag (s)", pacer_.maxLag());
@@ -561,6 +565,8 @@ void SimulatorNode::run() {
   }
   publishSamples();  // the state at t = 0
   pacer_.start(live_->time());
+  run_wall_start_ = ros::WallTime::now();
+  run_sim_start_ = live_->time();
   holding_ = false;
   writeCheckpoint();
   std::vector<vbi::PassageEventRecord> events;
@@ -597,6 +603,8 @@ void SimulatorNode::run() {
     updater_.update();
   }
   updater_.force_update();
+  const double run_wall = (ros::WallTime::now() - run_wall_start_).toSec();
+  const double run_sim = live_->time() - run_sim_start_;
   // A clean stop: nothing to resume. (Not waited for if the master is away: deleteParam does
   // not wait, and a write still pending would only be a checkpoint of this finished run.)
   if (checkpoint_writer_->stop(1.0)) pnh_.deleteParam(kCheckpointKey);
@@ -605,8 +613,12 @@ void SimulatorNode::run() {
     // slow subscribers (what a process holds when it exits is lost, and unseen).
     ros::WallDuration(p_.linger).sleep();
   }
-  ROS_INFO("vbi_simulator: stopped at t = %.4f s after %ld steps (dt %.6g s)", live_->time(),
-           live_->stepCount(), live_->dt());
+  // The factor over the whole run (diagnostics show it over the last second): what
+  // real_time_factor 0 (as fast as possible) achieves on this machine.
+  ROS_INFO("vbi_simulator: stopped at t = %.4f s after %ld steps (dt %.6g s); %.4g s simulated in "
+           "%.4g s of wall time, real-time factor %.3g over the run (requested %g)",
+           live_->time(), live_->stepCount(), live_->dt(), run_sim, run_wall,
+           run_wall > 0.0 ? run_sim / run_wall : 0.0, p_.real_time_factor);
 }
 
 }  // namespace vbi_ros

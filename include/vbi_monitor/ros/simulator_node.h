@@ -95,6 +95,8 @@ class SimulatorNode {
   bool sim_time_ = false;
   ros::Time origin_;    ///< stamp of simulated time 0 (kept by a resumed run)
   std::unique_ptr<vbi::LiveSimulation> live_;
+  ros::WallTime run_wall_start_;  // when the paced run began (zero before)
+  double run_sim_start_ = 0.0;    // s, simulated time then
   vbi::RealTimePacer pacer_{0.0};
 
   ros::CallbackQueue passage_queue_;  ///< passages, served a bounded number per step
