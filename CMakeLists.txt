@@ -71,6 +71,7 @@ find_package(yaml-cpp REQUIRED)
 # SuiteSparse 5.x ships neither a CMake config nor a .pc file.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 
 # ---------------------------------------------------------------------------
 # The ROS-free core: numerics, vehicles, VBI coupling, integrators, solvers,
@@ -85,6 +86,7 @@ add_library(vbi_monitor_core
   src/core/vbi/modal_moving_load.cpp
   src/core/fem/time_integrator.cpp
   src/core/fem/sparse_cholesky.cpp
+  src/core/fem/sparse_lu.cpp
   src/core/vbi/vehicle_condensation.cpp
   src/core/vbi/bridge_solver.cpp
   src/core/vbi/woodbury_bridge_solver.cpp
@@ -117,13 +119,15 @@ add_library(vbi_monitor_core
 )
 target_include_directories(vbi_monitor_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-# Only Eigen appears in the core's public headers. Spectra and CHOLMOD are used inside .cpp files
-# (sparse_cholesky.h hides CHOLMOD behind a pimpl), and yaml-cpp only by core/io's readers, whose
-# headers (yaml_reader.h, vehicle_spec_reader.h) sit next to them in src/core/io and are not
-# installed: ConfigError and Range, which callers need, are in the yaml-free config_error.h.
+# Only Eigen appears in the core's public headers. Spectra, CHOLMOD and UMFPACK are used inside
+# .cpp files (sparse_cholesky.h and sparse_lu.h hide them behind a pimpl), and yaml-cpp only by
+# core/io's readers, whose headers (yaml_reader.h, vehicle_spec_reader.h) sit next to them in
+# src/core/io and are not installed: ConfigError and Range, which callers need, are in the
+# yaml-free config_error.h.
 target_include_directories(vbi_monitor_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(vbi_monitor_core PUBLIC Eigen3::Eigen)
-target_link_libraries(vbi_monitor_core PRIVATE Spectra::Spectra yaml-cpp ${CHOLMOD_LIBRARY})
+target_link_libraries(vbi_monitor_core PRIVATE Spectra::Spectra yaml-cpp ${CHOLMOD_LIBRARY}
+                      ${UMFPACK_LIBRARY})
 target_compile_options(vbi_monitor_core PRIVATE -Wall -Wextra)
 set_target_properties(vbi_monitor_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -71,10 +71,11 @@ int WoodburyBridgeSolver::column(int dof) {
   return slot;
 }
 
-void WoodburyBridgeSolver::solveInto(const Eigen::VectorXd& b,
+void WoodburyBridgeSolver::solveWith(const Eigen::VectorXd& b,
                                      const std::vector<InterpolationRow>& rows,
-                                     const Eigen::MatrixXd& s, const Eigen::VectorXd& h,
-                                     Eigen::VectorXd& d) {
+                                     const Eigen::MatrixXd& s,
+                                     const std::vector<InterpolationRow>* v_rows,
+                                     const Eigen::VectorXd& h, Eigen::VectorXd& d) {
   ++step_;
   const int nw = static_cast<int>(rows.size());
   rhs_ = b;
@@ -89,15 +90,24 @@ void WoodburyBridgeSolver::solveInto(const Eigen::VectorXd& b,
   }
   // Slots after every miss is solved: a miss may grow the pool, never move a cached column.
   for (Term& t : terms_) t.slot = column(t.dof);
-  // N Z = N K^-1 N^T from the columns at the DOFs under the wheels (n_wheels x n_wheels).
-  nz_.setZero(nw, nw);
-  for (const Term& ti : terms_) {
+  // N Z = N K^-1 N^T from the columns at the DOFs under the wheels (n_wheels x n_wheels); in
+  // the general form V Z (m x n_wheels), read from the same columns at V's DOFs.
+  const std::vector<InterpolationRow>& vr = v_rows ? *v_rows : rows;
+  const int nv = static_cast<int>(vr.size());
+  if (v_rows) {
+    v_terms_.clear();
+    for (int k = 0; k < nv; ++k)
+      for (int p = 0; p < 4; ++p)
+        if (vr[k].dof[p] >= 0) v_terms_.push_back({-1, vr[k].dof[p], vr[k].weight[p], k});
+  }
+  nz_.setZero(nv, nw);
+  for (const Term& ti : v_rows ? v_terms_ : terms_) {
     for (const Term& tj : terms_) nz_(ti.wheel, tj.wheel) += ti.w * tj.w * pool_(ti.dof, tj.slot);
   }
   // y = K^-1 (b + N^T h); c = (I + S N Z)^-1 S N y; d = K^-1 (b + N^T (h - c)).
   factor_.solveInto(rhs_, y_);
-  ny_.resize(nw);
-  for (int i = 0; i < nw; ++i) ny_[i] = rows[i].dot(y_);
+  ny_.resize(nv);
+  for (int i = 0; i < nv; ++i) ny_[i] = vr[i].dot(y_);
   small_.resize(nw, nw);
   small_.noalias() = s * nz_;
   small_.diagonal().array() += 1.0;

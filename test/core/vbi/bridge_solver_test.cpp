@@ -87,5 +87,66 @@ TEST(BridgeSolver, BothStrategiesMatchADenseSolveWithWheels) {
   EXPECT_LT((refactoring->solveBase(b) - base).norm(), 1e-12 * base.norm());
 }
 
+/// A dense matrix of the rows: n_rows x n.
+Eigen::MatrixXd denseRows(const std::vector<InterpolationRow>& rows, int n) {
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(static_cast<int>(rows.size()), n);
+  for (size_t i = 0; i < rows.size(); ++i)
+    for (int p = 0; p < 4; ++p)
+      if (rows[i].dof[p] >= 0) m(static_cast<int>(i), rows[i].dof[p]) += rows[i].weight[p];
+  return m;
+}
+
+TEST(BridgeSolver, BothStrategiesMatchADenseSolveWithASecondRowSet) {
+  // The general form (K + N^T S V) d = b + N^T h of the consistent contact kinematics: V holds,
+  // per wheel, N and two more rows at the same DOFs (its derivatives along the rail), S is
+  // n_wheels x 3 n_wheels and the contact term is not symmetric.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int n = 40;
+  const SparseMatrix k = randomSpd(n, rng);
+  auto woodbury = makeBridgeSolver(k, CouplingSolver::kFactorOnce);
+  auto refactoring = makeBridgeSolver(k, CouplingSolver::kRefactorEveryStep);
+  for (int step = 0; step < 5; ++step) {
+    const int nw = 3;
+    std::vector<InterpolationRow> rows, v_rows;
+    for (int i = 0; i < nw; ++i) rows.push_back(randomRow(n, i == 1, rng));
+    v_rows = rows;
+    for (int copy = 0; copy < 2; ++copy)
+      for (int i = 0; i < nw; ++i) {
+        InterpolationRow r = rows[i];
+        for (int p = 0; p < 4; ++p) r.weight[p] = u(rng);
+        v_rows.push_back(r);
+      }
+    const Eigen::MatrixXd g = Eigen::MatrixXd::Random(nw, nw);
+    Eigen::MatrixXd s(nw, 3 * nw);
+    s << 5.0 * (g * g.transpose() + Eigen::MatrixXd::Identity(nw, nw)),
+        Eigen::MatrixXd::Random(nw, 2 * nw);
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(n), h = Eigen::VectorXd::Random(nw);
+    const Eigen::MatrixXd nmat = denseRows(rows, n), vmat = denseRows(v_rows, n);
+    const Eigen::MatrixXd a = Eigen::MatrixXd(k) + nmat.transpose() * s * vmat;
+    ASSERT_GT((a - a.transpose()).norm(), 1e-3 * a.norm()) << "the test needs a non-symmetric A";
+    const Eigen::VectorXd expect = a.fullPivLu().solve(b + nmat.transpose() * h);
+    const double scale = expect.norm();
+    EXPECT_LT((woodbury->solve(b, rows, s, v_rows, h) - expect).norm(), 1e-12 * scale) << step;
+    EXPECT_LT((refactoring->solve(b, rows, s, v_rows, h) - expect).norm(), 1e-12 * scale)
+        << step;
+    // V = N gives the symmetric form: bit for bit in the factor-once strategy (the same
+    // gathers), to rounding in the refactor baseline (LU instead of Cholesky).
+    const Eigen::MatrixXd s_sym = s.leftCols(nw);
+    const Eigen::VectorXd sym = woodbury->solve(b, rows, s_sym, h);
+    EXPECT_EQ(woodbury->solve(b, rows, s_sym, rows, h), sym) << step;
+    EXPECT_LT((refactoring->solve(b, rows, s_sym, rows, h) - sym).norm(), 1e-12 * sym.norm());
+  }
+  // The symmetric form again after the general one: the refactor baseline analyses anew for
+  // its Cholesky factor.
+  const long before = refactoring->symbolicAnalyses();
+  std::vector<InterpolationRow> rows{randomRow(n, false, rng)};
+  const Eigen::MatrixXd s = Eigen::MatrixXd::Constant(1, 1, 3.0);
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(n), h = Eigen::VectorXd::Random(1);
+  EXPECT_LT((refactoring->solve(b, rows, s, h) - denseSolve(k, rows, s, b, h)).norm(),
+            1e-12 * b.norm());
+  EXPECT_GT(refactoring->symbolicAnalyses(), before);
+}
+
 }  // namespace
 }  // namespace vbi

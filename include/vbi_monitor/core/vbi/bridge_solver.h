@@ -14,14 +14,16 @@ namespace vbi {
 
 enum class CouplingSolver {
   /// Factor Khat_b once; the wheels enter through the Woodbury identity
-  /// (K + N^T S N)^-1 = K^-1 - Z (I + S N Z)^-1 S N K^-1, Z = K^-1 N^T. Only the small matrix
+  /// (K + N^T S N)^-1 = K^-1 - Z (I + S N Z)^-1 S N K^-1, Z = K^-1 N^T (and the same with V
+  /// for the second N in the general form K + N^T S V). Only the small matrix
   /// N Z (n_wheels x n_wheels, from columns of K^-1 at the DOFs under the wheels, cached as the
   /// wheels move) and N y are needed; the correction is one more solve: two triangular-solve
   /// pairs a step plus the new columns (WoodburyBridgeSolver).
   kFactorOnce,
   /// Assemble and factor Khat_b + N^T S N numerically at every step on a kept symbolic analysis,
   /// as a finite-element package does for a user element: the baseline
-  /// (RefactoringBridgeSolver).
+  /// (RefactoringBridgeSolver). Cholesky (CHOLMOD) for the symmetric form, LU (UMFPACK) for
+  /// the general one, Khat_b + N^T S V.
   kRefactorEveryStep,
 };
 
@@ -36,10 +38,26 @@ class BridgeSolver {
   virtual void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
                          const Eigen::MatrixXd& s, const Eigen::VectorXd& h,
                          Eigen::VectorXd& d) = 0;
+  /// The general form (Khat_b + N^T S V) d = b + N^T h with a second row set V (v_rows, m rows;
+  /// s: n_wheels x m) that need not be N, so the contact term need not be symmetric: the
+  /// consistent contact kinematics put N, dN/dx and d2N/dx2 in V. V's rows may sit at any DOFs;
+  /// in the VBI they sit at the DOFs of N's rows (a wheel's shape functions and their
+  /// derivatives live on the same element), so V K^-1 N^T reads the same columns of K^-1 as
+  /// N K^-1 N^T. With v_rows = rows and a symmetric s this is the form above (to rounding).
+  virtual void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
+                         const Eigen::MatrixXd& s, const std::vector<InterpolationRow>& v_rows,
+                         const Eigen::VectorXd& h, Eigen::VectorXd& d) = 0;
   Eigen::VectorXd solve(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
                         const Eigen::MatrixXd& s, const Eigen::VectorXd& h) {
     Eigen::VectorXd d;
     solveInto(b, rows, s, h, d);
+    return d;
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
+                        const Eigen::MatrixXd& s, const std::vector<InterpolationRow>& v_rows,
+                        const Eigen::VectorXd& h) {
+    Eigen::VectorXd d;
+    solveInto(b, rows, s, v_rows, h, d);
     return d;
   }
   /// One forward/backward solve with the factor of Khat_b alone (the floor of a step's cost).

@@ -15,7 +15,14 @@ class WoodburyBridgeSolver : public BridgeSolver {
   explicit WoodburyBridgeSolver(const SparseMatrix& effective_matrix);
 
   void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
-                 const Eigen::MatrixXd& s, const Eigen::VectorXd& h, Eigen::VectorXd& d) override;
+                 const Eigen::MatrixXd& s, const Eigen::VectorXd& h, Eigen::VectorXd& d) override {
+    solveWith(b, rows, s, nullptr, h, d);
+  }
+  void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
+                 const Eigen::MatrixXd& s, const std::vector<InterpolationRow>& v_rows,
+                 const Eigen::VectorXd& h, Eigen::VectorXd& d) override {
+    solveWith(b, rows, s, &v_rows, h, d);
+  }
   Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const override { return factor_.solve(b); }
   CouplingSolver mode() const override { return CouplingSolver::kFactorOnce; }
   int cachedColumns() const override { return cached_; }
@@ -27,6 +34,10 @@ class WoodburyBridgeSolver : public BridgeSolver {
   static constexpr long kKeepSteps = 4;         ///< steps an unused column is kept
 
  private:
+  /// The step (K + N^T S V) d = b + N^T h; V = N if v_rows is null.
+  void solveWith(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
+                 const Eigen::MatrixXd& s, const std::vector<InterpolationRow>* v_rows,
+                 const Eigen::VectorXd& h, Eigen::VectorXd& d);
   /// Slot (column of pool_) holding column `dof` of Khat_b^-1, solved (with the next ones) on a
   /// miss.
   int column(int dof);
@@ -55,6 +66,7 @@ class WoodburyBridgeSolver : public BridgeSolver {
     int wheel;
   };
   std::vector<Term> terms_;
+  std::vector<Term> v_terms_;  // of V's rows (wheel = row of V), when V is not N
   Eigen::VectorXd rhs_, y_, ny_, sny_, c_;
   Eigen::MatrixXd nz_, small_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
