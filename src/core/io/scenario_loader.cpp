@@ -100,12 +100,24 @@ void parseIntegrator(const YamlMap& top, Scenario& s) {
   const std::string type = in.choice("type", {"newmark", "hht_alpha"}, "hht_alpha");
   s.integrator = type == "newmark" ? IntegratorType::kNewmark : IntegratorType::kHhtAlpha;
   if (s.integrator == IntegratorType::kNewmark) {
-    in.requireOnly({"type", "beta", "gamma"});
+    in.requireOnly({"type", "beta", "gamma", "contact_kinematics"});
     s.newmark_gamma = in.number("gamma", 0.5, Range::closed(0.5, 1.0));
     s.newmark_beta = in.number("beta", 0.25, Range{0.25 * s.newmark_gamma, 1.0, true, true});
   } else {
-    in.requireOnly({"type", "alpha"});
+    in.requireOnly({"type", "alpha", "contact_kinematics"});
     s.hht_alpha = in.number("alpha", -0.05, Range::closed(-1.0 / 3.0, 0.0));
+  }
+  // The Newmark differences of the wheels are not offered: under Newmark average acceleration
+  // they diverge for a wheel carrying mass, and `auto` already takes them wherever they are
+  // stable.
+  const std::string kinematics = in.choice("contact_kinematics", {"auto", "consistent"}, "auto");
+  if (kinematics == "consistent") {
+    if (s.integrator != IntegratorType::kNewmark) {
+      in.fail("contact_kinematics",
+              "'consistent' needs type newmark (HHT-alpha keeps the Newmark differences of the "
+              "wheels' displacements); use auto");
+    }
+    s.contact_kinematics = ContactKinematics::kConsistent;
   }
 }
 

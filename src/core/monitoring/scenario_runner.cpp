@@ -22,7 +22,8 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
   const int rail = *model.findLine(scenario_.rail_line);
   sim_ = std::make_unique<VbiSimulation>(std::move(model), rail, scenario_.makeIntegrator(),
                                          scenario_.solver, scenario_.gravity,
-                                         scenario_.buildIrregularity());
+                                         scenario_.buildIrregularity(),
+                                         scenario_.contact_kinematics);
   if (scenario_.train) {
     const auto& t = *scenario_.train;
     const auto offsets = t.vehicleOffsets();

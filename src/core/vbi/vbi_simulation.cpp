@@ -17,6 +17,12 @@ SparseMatrix effectiveMatrix(const StructuralModel& m, const TimeIntegrator& ti)
   return k;
 }
 
+bool onStructure(const InterpolationRow& row) {
+  for (int d : row.dof)
+    if (d >= 0) return true;
+  return false;
+}
+
 /// Height (m) of the rail under a wheel: the structure's displacement d at the wheel's row plus
 /// the rail irregularity there.
 double railHeight(const InterpolationRow& row, const Eigen::VectorXd& d, double irregularity) {
@@ -24,16 +30,33 @@ double railHeight(const InterpolationRow& row, const Eigen::VectorXd& d, double 
 }
 }  // namespace
 
+const char* contactKinematicsName(ContactKinematics k) {
+  switch (k) {
+    case ContactKinematics::kAuto: return "auto";
+    case ContactKinematics::kNewmarkDifferences: return "newmark_differences";
+    case ContactKinematics::kConsistent: return "consistent";
+  }
+  return "unknown";
+}
+
 VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
                              const TimeIntegrator& integrator, CouplingSolver solver,
-                             double gravity, RailIrregularity irregularity)
+                             double gravity, RailIrregularity irregularity,
+                             ContactKinematics kinematics)
     : model_(std::move(model)),
       rail_line_(rail_line),
       integrator_(integrator),
+      kinematics_(kinematics),
       gravity_(gravity),
       irregularity_(std::move(irregularity)) {
   if (rail_line < 0 || rail_line >= static_cast<int>(model_.lines().size())) {
     throw std::invalid_argument("rail line index out of range");
+  }
+  if (kinematics == ContactKinematics::kConsistent && integrator_.alpha() != 0.0) {
+    std::ostringstream os;
+    os << "contact kinematics 'consistent' need Newmark (alpha = 0), not HHT-alpha (alpha "
+       << integrator_.alpha() << "): use 'auto' or 'newmark_differences'";
+    throw std::invalid_argument(os.str());
   }
   if (!std::isfinite(gravity) || gravity < 0.0) {
     throw std::invalid_argument("gravity must be finite and >= 0");
@@ -55,10 +78,10 @@ void VbiSimulation::setBridgeState(const Eigen::VectorXd& d, const Eigen::Vector
   a_ = a;
 }
 
-InterpolationRow VbiSimulation::wheelRow(double x) const {
+InterpolationRow VbiSimulation::wheelRow(double x, int derivative) const {
   const LinePoint p{rail_line_, x};
   if (!model_.contains(p)) return InterpolationRow{};
-  return model_.interpolate(p);
+  return model_.interpolate(p, derivative);
 }
 
 void VbiSimulation::locateWheels(const MovingVehicle& mv, double t,
@@ -80,18 +103,16 @@ int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed
   }
   if (!std::isfinite(x_front)) throw std::invalid_argument("vehicle position must be finite");
   vehicle.finalize();
-  // The wheels' velocities and accelerations follow from the Newmark differences of their
-  // constrained displacements; without algorithmic damping (alpha = 0, gamma = 1/2) the errors
-  // of a wheel that carries mass alternate at the Nyquist frequency and grow without bound.
+  // With the Newmark differences of the constrained wheel displacements as the wheels' rates,
+  // the errors of a wheel that carries mass alternate at the Nyquist frequency and grow without
+  // bound unless the scheme damps them (alpha < 0 or gamma > 1/2): such a wheel gets the
+  // consistent kinematics under Newmark average acceleration.
   const int nw_new = vehicle.numWheels();
   const bool dissipative = integrator_.alpha() < 0.0 || integrator_.gamma() > 0.5;
-  if (!dissipative && vehicle.mass().bottomRightCorner(nw_new, nw_new).norm() > 0.0) {
-    throw std::invalid_argument(
-        "vehicle '" + vehicle.typeName() +
-        "' has mass on a wheel in rigid contact (a wheel mass, or a rigid suspension), which "
-        "Newmark average acceleration (gamma = 1/2) cannot integrate stably: use HHT-alpha "
-        "(alpha -0.05, the default) or Newmark with gamma > 1/2");
-  }
+  const bool wheel_mass = vehicle.mass().bottomRightCorner(nw_new, nw_new).norm() > 0.0;
+  const bool consistent =
+      kinematics_ == ContactKinematics::kConsistent ||
+      (kinematics_ == ContactKinematics::kAuto && !dissipative && wheel_mass);
   Condensations cond{VehicleCondensation(vehicle, integrator_),
                      VehicleCondensation(vehicle, 0.0, 0.0, 1.0, CondensationForm::kDirect)};
 
@@ -103,6 +124,7 @@ int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed
   mv.wheel_offsets = vehicle.wheelOffsets();
   mv.external_load = vehicle.externalLoad(gravity_);
   mv.lift_off.assign(vehicle.numWheels(), LiftOffStats{});
+  mv.consistent_kinematics = consistent;
   mv.model = std::move(vehicle);
   restOnRail(mv, cond.rest);
   vehicles_.push_back(std::move(mv));
@@ -195,15 +217,21 @@ void VbiSimulation::step() {
   if (alpha != 0.0) rhs_b_.noalias() += model_.stiffnessMatrix() * hk_;
 
   // Vehicles: their step right-hand sides, condensed to the wheels.
-  int nw_total = 0;
-  for (const auto& mv : vehicles_) nw_total += mv.model.numWheels();
+  int nw_total = 0, nw_consistent = 0;
+  for (const auto& mv : vehicles_) {
+    nw_total += mv.model.numWheels();
+    if (mv.consistent_kinematics) nw_consistent += mv.model.numWheels();
+  }
   rows_.clear();
   rows_.reserve(nw_total);
-  s_all_.setZero(nw_total, nw_total);
+  rows_dx_.clear();
+  rows_dxx_.clear();
+  // Columns of s_all_: one per row of V = [N (all wheels); N' ; N'' (consistent ones)].
+  s_all_.setZero(nw_total, nw_total + 2 * nw_consistent);
   h_all_.resize(nw_total);
   g_all_.resize(nw_total);
   r_all_.resize(nw_total);
-  int off = 0;
+  int off = 0, off_consistent = 0;
   for (size_t i = 0; i < vehicles_.size(); ++i) {
     MovingVehicle& mv = vehicles_[i];
     Condensations& c = condensations_[i];
@@ -226,14 +254,27 @@ void VbiSimulation::step() {
     g_all_.segment(off, nw) = c.g;
     h_all_.segment(off, nw) = c.g;
     h_all_.segment(off, nw).noalias() -= s * r_all_.segment(off, nw);
+    if (mv.consistent_kinematics) {
+      addConsistentContact(mv, c, t1, off, nw_total + off_consistent,
+                           nw_total + nw_consistent + off_consistent);
+      off_consistent += nw;
+    }
     off += nw;
   }
 
-  solver_->solveInto(rhs_b_, rows_, s_all_, h_all_, d1_);
+  if (nw_consistent == 0) {
+    solver_->solveInto(rhs_b_, rows_, s_all_, h_all_, d1_);
+  } else {
+    v_rows_.assign(rows_.begin(), rows_.end());
+    v_rows_.insert(v_rows_.end(), rows_dx_.begin(), rows_dx_.end());
+    v_rows_.insert(v_rows_.end(), rows_dxx_.begin(), rows_dxx_.end());
+    solver_->solveInto(rhs_b_, rows_, s_all_, v_rows_, h_all_, d1_);
+  }
   ti.update(d1_, d_, v_, a_);
   d_.swap(d1_);
 
   off = 0;
+  off_consistent = 0;
   for (size_t i = 0; i < vehicles_.size(); ++i) {
     MovingVehicle& mv = vehicles_[i];
     Condensations& c = condensations_[i];
@@ -244,13 +285,46 @@ void VbiSimulation::step() {
       mv.wheel_rows[j] = rows_[off + j];
       c.w[j] = railHeight(rows_[off + j], d_, r_all_[off + j]);
     }
+    const int nu = cond.numBodyDofs();
+    if (mv.consistent_kinematics) {
+      // The wheels' rates from the bridge's new ones, and their differences from the Newmark
+      // differences of w, which the condensed right-hand side assumed.
+      const double speed = mv.speed;
+      c.wd.resize(nw);
+      c.wdd.resize(nw);
+      c.da.resize(nw);
+      c.dv.resize(nw);
+      for (int j = 0; j < nw; ++j) {
+        const InterpolationRow& n = rows_[off + j];
+        const InterpolationRow& nx = rows_dx_[off_consistent + j];
+        const InterpolationRow& nxx = rows_dxx_[off_consistent + j];
+        c.wd[j] = n.dot(v_) + speed * nx.dot(d_) + c.rail_rate1[j];
+        c.wdd[j] = n.dot(a_) + 2.0 * speed * nx.dot(v_) + speed * speed * nxx.dot(d_) +
+                   c.rail_accel1[j] + c.jump[j] / ti.dt();
+        c.dv[j] = c.wd[j] - ti.dampingCoefficient() * c.w[j] + c.hc[nu + j];
+        c.da[j] = c.wdd[j] - ti.massCoefficient() * c.w[j] + c.hm[nu + j];
+      }
+      if (nu > 0) {
+        c.rhs.head(nu).noalias() -= cond.bodyWheelMass() * c.da;
+        c.rhs.head(nu).noalias() -= cond.bodyWheelDamping() * c.dv;
+      }
+    }
     cond.recoverInto(c.rhs, c.w, c.q1);
     c.previous_force = mv.contact_force;
     mv.contact_force.noalias() = cond.schurComplement() * c.w;
     mv.contact_force -= g_all_.segment(off, nw);
+    if (mv.consistent_kinematics) {
+      mv.contact_force.noalias() += cond.condensedMass() * c.da;
+      mv.contact_force.noalias() += cond.condensedDamping() * c.dv;
+    }
     mv.contact_force /= (1.0 + alpha);
     ti.update(c.q1, mv.q, mv.qd, mv.qdd);
     mv.q.swap(c.q1);
+    if (mv.consistent_kinematics) {
+      mv.qd.tail(nw) = c.wd;
+      mv.qdd.tail(nw) = c.wdd;
+      off_consistent += nw;
+    }
     for (int j = 0; j < nw; ++j) {
       LiftOffStats& lo = mv.lift_off[j];
       const double f = mv.contact_force[j];
@@ -264,6 +338,73 @@ void VbiSimulation::step() {
   }
   t_ = t1;
   ++steps_;
+}
+
+void VbiSimulation::addConsistentContact(const MovingVehicle& mv, Condensations& c, double t1,
+                                         int off, int col_dx, int col_dxx) {
+  // f_c = S w - g + S_M da + S_C dv with da = w'' - (a0 w - hM_w), dv = w' - (a1 w - hC_w):
+  // with w = N d + r, d' = a1 d - hC_b, d'' = a0 d - hM_b (the bridge's Newmark rates),
+  //   dv = v N' d + [-N hC_b + r' - a1 r + hC_w],
+  //   da = (2 v a1 N' + v^2 N'') d + [-N hM_b - 2 v N' hC_b + r'' - a0 r + hM_w],
+  // so f_c = [S N + v (S_C + 2 a1 S_M) N' + v^2 S_M N''] d + (known terms).
+  const TimeIntegrator& ti = integrator_;
+  const VehicleCondensation& cond = c.step;
+  const int nw = cond.numWheels();
+  const int nu = cond.numBodyDofs();
+  const double v = mv.speed;
+  const double a0 = ti.massCoefficient(), a1 = ti.dampingCoefficient();
+  const int first = static_cast<int>(rows_dx_.size());
+  c.jump.setZero(nw);
+  for (int j = 0; j < nw; ++j) {
+    const double x = mv.wheelPosition(j, t1);
+    rows_dx_.push_back(wheelRow(x, 1));
+    rows_dxx_.push_back(wheelRow(x, 2));
+    // A wheel stepping onto or off the structure meets a kink of its path where the
+    // structure's end has a slope: its velocity jumps by the structure's share there,
+    // N d' + v N' d (taken at t_n; O(dt) off), an impulse that the consistent rates, smooth
+    // within the step, do not hold. It enters the wheel's acceleration as jump / dt, which
+    // the trapezoidal rule turns into that impulse over this step and the next, and reaches
+    // the structure through the wheels coupled to this one (a bar's pitch).
+    const bool on1 = onStructure(rows_[off + j]), on0 = onStructure(mv.wheel_rows[j]);
+    if (on1 != on0) {
+      const BeamLine& line = model_.lines()[rail_line_];
+      const double x_end = on1 ? line.xStart() : line.xEnd();
+      const double share =
+          wheelRow(x_end, 0).dot(v_) + v * wheelRow(x_end, 1).dot(d_);
+      c.jump[j] = on1 ? share : -share;
+    }
+  }
+  // The irregularity r(x(t)), x' = v: r' = v r_x, r'' = v^2 r_xx, by central differences over
+  // the table's spacing (the profile is linear between its samples). Not the Newmark
+  // differences of r: undamped, their Nyquist root resonates with the sampling of the table and
+  // grows linearly (the case study's contact forces reached 200 x the weight in 2 s).
+  c.rail_rate1.setZero(nw);
+  c.rail_accel1.setZero(nw);
+  if (!irregularity_.isSmooth()) {
+    const double h = irregularity_.dx();
+    for (int j = 0; j < nw; ++j) {
+      const double x = mv.wheelPosition(j, t1);
+      const double rm = irregularity_.elevation(x - h), rp = irregularity_.elevation(x + h);
+      c.rail_rate1[j] = v * (rp - rm) / (2.0 * h);
+      c.rail_accel1[j] = v * v * (rp - 2.0 * r_all_[off + j] + rm) / (h * h);
+    }
+  }
+  c.dv.resize(nw);
+  c.da.resize(nw);
+  for (int j = 0; j < nw; ++j) {
+    const InterpolationRow& n = rows_[off + j];
+    const InterpolationRow& nx = rows_dx_[first + j];
+    const double r1 = r_all_[off + j];
+    c.dv[j] = -n.dot(hc_) + c.rail_rate1[j] - a1 * r1 + c.hc[nu + j];
+    c.da[j] = -n.dot(hm_) - 2.0 * v * nx.dot(hc_) + c.rail_accel1[j] - a0 * r1 + c.hm[nu + j] +
+              c.jump[j] / ti.dt();
+  }
+  const Eigen::MatrixXd& sm = cond.condensedMass();
+  const Eigen::MatrixXd& sc = cond.condensedDamping();
+  h_all_.segment(off, nw).noalias() -= sm * c.da;
+  h_all_.segment(off, nw).noalias() -= sc * c.dv;
+  s_all_.block(off, col_dx, nw, nw) = v * sc + (2.0 * v * a1) * sm;
+  s_all_.block(off, col_dxx, nw, nw) = (v * v) * sm;
 }
 
 }  // namespace vbi

@@ -16,6 +16,10 @@ VehicleCondensation::VehicleCondensation(const VehicleModel& v, double a, double
       form_(form),
       khat_(a * v.mass() + b * v.damping() + c * v.stiffness()) {
   const Eigen::MatrixXd kww = khat_.bottomRightCorner(nw_, nw_);
+  mass_uw_ = v.mass().topRightCorner(nu_, nw_);
+  damping_uw_ = v.damping().topRightCorner(nu_, nw_);
+  sm_ = v.mass().bottomRightCorner(nw_, nw_);
+  sc_ = v.damping().bottomRightCorner(nw_, nw_);
   if (nu_ == 0) {
     kuu_.compute(Eigen::MatrixXd(0, 0));  // an empty but computed factor (copyable, no UB)
     p_.resize(0, nw_);
@@ -31,6 +35,8 @@ VehicleCondensation::VehicleCondensation(const VehicleModel& v, double a, double
   }
   p_ = kuu_.solve(khat_.topRightCorner(nu_, nw_));
   s_ = kww - khat_.bottomLeftCorner(nw_, nu_) * p_;
+  sm_ -= p_.transpose() * mass_uw_;
+  sc_ -= p_.transpose() * damping_uw_;
   if (form_ == CondensationForm::kProjected) s_ = 0.5 * (s_ + s_.transpose()).eval();
 }
 

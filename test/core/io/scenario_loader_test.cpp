@@ -114,20 +114,40 @@ TEST(ScenarioLoader, VehicleWithoutWheelsIsRejected) {
               {"train.vehicles[0].type", "'hovercraft'", "moving_force"});
 }
 
-TEST(ScenarioLoader, UndampedNewmarkWithAWheelCarryingMassIsRejected) {
-  const Scenario s = parseScenario(replaced("time: {dt: 0.001, duration: auto}",
-                                            "time: {dt: 0.001, duration: auto}\n"
-                                            "integrator: {type: newmark}"),
-                                   "bad.yaml");
-  try {
-    ScenarioRunner r(s);
-    FAIL() << "accepted";
-  } catch (const ConfigError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("bad.yaml: train.vehicles[0] with integrator 'newmark'"), std::string::npos)
-        << msg;
-    EXPECT_NE(msg.find("use HHT-alpha"), std::string::npos) << msg;
-  }
+TEST(ScenarioLoader, UndampedNewmarkGivesAWheelCarryingMassTheConsistentKinematics) {
+  // The scenario's vehicle is the paper's rigid sprung mass: its mass sits on the wheel.
+  const std::string newmark = replaced("time: {dt: 0.001, duration: auto}",
+                                       "time: {dt: 0.001, duration: auto}\n"
+                                       "integrator: {type: newmark}");
+  const Scenario s = parseScenario(newmark, "ok.yaml");
+  EXPECT_EQ(s.contact_kinematics, ContactKinematics::kAuto);
+  ScenarioRunner r(s);
+  EXPECT_TRUE(r.simulation().vehicles().at(0).consistent_kinematics);
+  // HHT-alpha (the default) keeps the Newmark differences.
+  EXPECT_FALSE(ScenarioRunner(parseScenario(kValid, "ok.yaml"))
+                   .simulation().vehicles().at(0).consistent_kinematics);
+  // Asked for with Newmark gamma > 1/2, where auto would keep the Newmark differences.
+  const Scenario damped = parseScenario(
+      replaced("time: {dt: 0.001, duration: auto}",
+               "time: {dt: 0.001, duration: auto}\n"
+               "integrator: {type: newmark, gamma: 0.6, beta: 0.3025, "
+               "contact_kinematics: consistent}"),
+      "ok.yaml");
+  EXPECT_EQ(damped.contact_kinematics, ContactKinematics::kConsistent);
+  EXPECT_TRUE(ScenarioRunner(damped).simulation().vehicles().at(0).consistent_kinematics);
+}
+
+TEST(ScenarioLoader, ContactKinematicsWordsAreChecked) {
+  expectError(replaced("time: {dt: 0.001, duration: auto}",
+                       "time: {dt: 0.001, duration: auto}\n"
+                       "integrator: {type: hht_alpha, contact_kinematics: consistent}"),
+              {"integrator.contact_kinematics", "needs type newmark"});
+  expectError(replaced("time: {dt: 0.001, duration: auto}",
+                       "time: {dt: 0.001, duration: auto}\n"
+                       "integrator: {type: newmark, contact_kinematics: newmark_differences}"),
+              {"integrator.contact_kinematics", "'newmark_differences'", "auto, consistent"});
+  EXPECT_STREQ(contactKinematicsName(ContactKinematics::kConsistent), "consistent");
+  EXPECT_STREQ(contactKinematicsName(ContactKinematics::kAuto), "auto");
 }
 
 TEST(ScenarioLoader, IntegratorWordRoundTripsThroughItsEnum) {

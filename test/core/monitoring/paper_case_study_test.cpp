@@ -212,5 +212,57 @@ TEST(PaperCaseStudy, SignalOnlyDetectorOpensNoWindowWhileAxlesAreOnTheBridge) {
               left, starts.front());
 }
 
+TEST(PaperCaseStudy, NewmarkAverageAccelerationAgreesWithHhtAlpha) {
+  // The case study's 16 wheels of 675 kg each on the irregular rail, under Newmark (1/4, 1/2)
+  // with the consistent contact kinematics, against the shipped HHT-alpha (-0.05) run: the
+  // first 4 s, the train onto span 2 (midspan_1 and A2 loaded). Compared after 0.2 s: the
+  // train starts at rest on the sloped irregular rail, and under HHT-alpha the Newmark
+  // differences of the wheels meet that velocity jump at the first step and ring (16.8 kN at
+  // 8 ms, damped by 0.905 a step), which the consistent kinematics do not.
+  Scenario s = loadScenario(kFile);
+  const double duration = 4.0;
+  std::vector<std::vector<double>> rows[2];
+  std::vector<std::string> columns;
+  for (int m = 0; m < 2; ++m) {
+    s.integrator = m == 0 ? IntegratorType::kNewmark : IntegratorType::kHhtAlpha;
+    ScenarioRunner runner(s, 0.0, duration);
+    for (const MovingVehicle& mv : runner.simulation().vehicles())
+      EXPECT_EQ(mv.consistent_kinematics, m == 0);
+    columns = runner.columnNames();
+    runner.run([&](const std::vector<double>& row) { rows[m].push_back(row); });
+  }
+  ASSERT_EQ(rows[0].size(), rows[1].size());
+  // Per column kind: the largest difference relative to the HHT run's peak of that kind.
+  const size_t k_start = static_cast<size_t>(std::lround(0.2 / s.dt));
+  auto worst = [&](const std::string& suffix) {
+    double peak = 0.0, diff = 0.0;
+    for (size_t c = 1; c < columns.size(); ++c) {
+      if (columns[c].size() < suffix.size() ||
+          columns[c].compare(columns[c].size() - suffix.size(), suffix.size(), suffix) != 0)
+        continue;
+      for (size_t k = k_start; k < rows[1].size(); ++k) {
+        peak = std::max(peak, std::abs(rows[1][k][c]));
+        diff = std::max(diff, std::abs(rows[0][k][c] - rows[1][k][c]));
+      }
+    }
+    return std::make_pair(diff / peak, peak);
+  };
+  const auto w = worst(".displacement"), v = worst(".velocity"), a = worst(".acceleration"),
+             f = worst(".contact_force");
+  std::printf("[measured] case study, Newmark vs HHT from 0.2 to %.0f s, of the peak: displacement "
+              "%.2e (peak %.3e m), velocity %.2e, acceleration %.2e (peak %.3e m/s^2), contact "
+              "force %.2e (peak %.3e N)\n",
+              duration, w.first, w.second, v.first, a.first, a.second, f.first, f.second);
+  EXPECT_GT(w.second, 1e-4) << "the train must load the girders";
+  // Displacements and velocities: the 1e-3 of the peak of the Newmark vs HHT checks on the
+  // beams (measured 3.6e-6, 4.8e-4). Girder accelerations and contact forces hold the wheels'
+  // and the track's high frequencies (the rail on its pads, the wheels on the rail), which
+  // HHT-alpha damps and Newmark does not: 20% and 5% of the peak (measured 5.9e-2, 2.1e-2).
+  EXPECT_LT(w.first, 1e-3);
+  EXPECT_LT(v.first, 1e-3);
+  EXPECT_LT(a.first, 0.2);
+  EXPECT_LT(f.first, 5e-2);
+}
+
 }  // namespace
 }  // namespace vbi

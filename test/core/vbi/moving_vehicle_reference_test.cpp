@@ -288,13 +288,14 @@ constexpr double kDt = 1e-3;       // FE step (s)
 constexpr double kRk4Step = 5e-5;  // reference step (s): omega_12 h = 0.22 on the 25 m beam
 constexpr int kManyModes = 12;
 
-// The FE integrator. Vehicles whose inertia sits on a wheel in rigid contact (moving mass,
-// rigid suspension, wheel mass > 0) use HHT-alpha with alpha = -0.05 (the paper's ABAQUS
-// default): with Newmark average acceleration the displacement-level contact constraint makes
-// the wheel acceleration grow at the Nyquist frequency, so the core refuses that combination
-// (vbi_simulation_test.cpp, NewmarkAverageAccelerationRefusesAWheelCarryingMass). HHT's algorithmic damping
-// is third order in omega dt: 1.5e-7 of critical at mode 1 (omega dt = 0.03), 1e-4 at mode 3,
-// so it changes nothing measurable here (Newmark vs HHT: 1.5e-4 of the peak).
+// The FE integrator: HHT-alpha with alpha = -0.05 (the paper's ABAQUS default) and Newmark
+// average acceleration, both for every vehicle. Under Newmark a wheel carrying inertia in rigid
+// contact (moving mass, rigid suspension, wheel mass > 0) takes the consistent contact
+// kinematics, w'' = N d'' + 2 v N' d' + v^2 N'' d (the Newmark differences of w would grow at
+// the Nyquist frequency: vbi_simulation_test.cpp,
+// NewmarkDifferencesOfTheWheelDivergeUnderAverageAcceleration). HHT's algorithmic damping is
+// third order in omega dt: 1.5e-7 of critical at mode 1 (omega dt = 0.03), 1e-4 at mode 3, so
+// it changes nothing measurable here (Newmark vs HHT: 1.5e-4 of the peak).
 enum class Scheme { kNewmark, kHht };
 
 struct Histories {
@@ -374,19 +375,45 @@ TEST(ModalReference, ManyModeSolutionIsConvergedForTheRigidBar) {
   EXPECT_LT(after.rel(), 2.5e-3);
 }
 
+const char* schemeName(Scheme s) { return s == Scheme::kHht ? "HHT" : "Newmark"; }
+
+/// The largest difference between the two schemes' FE histories, relative to their peak.
+double schemeDifference(const Histories& newmark, const Histories& hht) {
+  return compare(newmark.fe, hht.fe).rel();
+}
+
+// Newmark vs HHT on the same FE model: both second order, they differ by the period error and
+// HHT's damping of the higher modes' free vibration (measured 1.5e-4 on the finite suspension):
+// 1e-3 of the peak, the bound of vbi_simulation_test's NewmarkAndHhtAlphaAgreeOnDisplacement.
+constexpr double kSchemeTolerance = 1e-3;
+
 TEST(MovingMass, MidspanDisplacementMatchesModalReferences) {
-  // Yang & Wu's beam with the 5.75 t mass (the paper's "equivalent moving mass").
-  const Histories h = run(kSprungMassBeam, 100, makeMovingMass(5750.0), refMovingMass(5750.0),
-                          25.0 / kSpeed, Scheme::kHht);
-  expectMatches("moving mass (HHT)", h, 2e-3, 3e-2);
+  // Yang & Wu's beam with the 5.75 t mass (the paper's "equivalent moving mass"), both schemes.
+  Histories h[2];
+  for (Scheme s : {Scheme::kNewmark, Scheme::kHht}) {
+    h[s == Scheme::kHht] = run(kSprungMassBeam, 100, makeMovingMass(5750.0),
+                               refMovingMass(5750.0), 25.0 / kSpeed, s);
+    expectMatches(s == Scheme::kHht ? "moving mass (HHT)" : "moving mass (Newmark)",
+                  h[s == Scheme::kHht], 2e-3, 3e-2);
+  }
+  const double d = schemeDifference(h[0], h[1]);
+  std::printf("[measured] moving mass: Newmark vs HHT %.2e of peak\n", d);
+  EXPECT_LT(d, kSchemeTolerance);
 }
 
 TEST(SprungMass, RigidSuspensionCaseMatchesModalReferences) {
   // The paper's section 3.1 case: kv infinite, Mw = 0 (an equivalent moving mass).
-  const Histories h =
-      run(kSprungMassBeam, 100, makeSprungMass(5750.0, 0.0, VehicleModel::kRigid, 0.0),
-          refMovingMass(5750.0), 25.0 / kSpeed, Scheme::kHht);
-  expectMatches("sprung mass, rigid (HHT)", h, 2e-3, 3e-2);
+  Histories h[2];
+  for (Scheme s : {Scheme::kNewmark, Scheme::kHht}) {
+    h[s == Scheme::kHht] =
+        run(kSprungMassBeam, 100, makeSprungMass(5750.0, 0.0, VehicleModel::kRigid, 0.0),
+            refMovingMass(5750.0), 25.0 / kSpeed, s);
+    expectMatches(s == Scheme::kHht ? "sprung mass, rigid (HHT)" : "sprung mass, rigid (Newmark)",
+                  h[s == Scheme::kHht], 2e-3, 3e-2);
+  }
+  const double d = schemeDifference(h[0], h[1]);
+  std::printf("[measured] sprung mass, rigid: Newmark vs HHT %.2e of peak\n", d);
+  EXPECT_LT(d, kSchemeTolerance);
 }
 
 TEST(SprungMass, FiniteSuspensionMatchesModalReferences) {
@@ -402,10 +429,20 @@ TEST(SprungMass, FiniteSuspensionMatchesModalReferences) {
 }
 
 TEST(SprungMass, FiniteSuspensionWithWheelMassMatchesModalReferences) {
-  // A 1 t wheel under the suspended body: the wheel's convective inertia terms.
-  const Histories h = run(kSprungMassBeam, 100, makeSprungMass(5750.0, 1000.0, 1.595e6, 0.0),
-                          refSprungMass(5750.0, 1000.0, 1.595e6), 25.0 / kSpeed, Scheme::kHht);
-  expectMatches("sprung mass with 1 t wheel (HHT)", h, 2e-3, 3e-2);
+  // A 1 t wheel under the suspended body: the wheel's convective inertia terms, which the
+  // consistent kinematics under Newmark write out explicitly.
+  Histories h[2];
+  for (Scheme s : {Scheme::kNewmark, Scheme::kHht}) {
+    h[s == Scheme::kHht] =
+        run(kSprungMassBeam, 100, makeSprungMass(5750.0, 1000.0, 1.595e6, 0.0),
+            refSprungMass(5750.0, 1000.0, 1.595e6), 25.0 / kSpeed, s);
+    expectMatches(s == Scheme::kHht ? "sprung mass with 1 t wheel (HHT)"
+                                    : "sprung mass with 1 t wheel (Newmark)",
+                  h[s == Scheme::kHht], 2e-3, 3e-2);
+  }
+  const double d = schemeDifference(h[0], h[1]);
+  std::printf("[measured] sprung mass with 1 t wheel: Newmark vs HHT %.2e of peak\n", d);
+  EXPECT_LT(d, kSchemeTolerance);
 }
 
 TEST(SprungMass, DampedSuspensionMatchesModalReferences) {
@@ -422,29 +459,41 @@ TEST(SprungMass, DampedSuspensionMatchesModalReferences) {
 TEST(RigidBar, MidspanDisplacementMatchesModalReferences) {
   // Section 3.2 of the paper: 60 elements, front wheel enters at t = 0, the rear wheel starts
   // 17.5 m behind on rigid ground; compared until the rear wheel leaves (47.5 m of travel).
-  const Histories h = run(
-      kRigidBarBeam, 60, makeSuspendedRigidBar(540e3, 1.38e7, 0.0, 17.5, VehicleModel::kRigid, 0.0),
-      refRigidBar(540e3, 1.38e7, 17.5), 47.5 / kSpeed, Scheme::kHht);
+  // Both schemes: under Newmark the rigid bar's wheels carry its mass (consistent kinematics).
   const int k_entry = static_cast<int>(17.5 / kSpeed / kDt);
-  const Comparison before = compare(h.fe, h.many, 0, k_entry);
-  const Comparison after = compare(h.fe, h.many, k_entry);
-  const Comparison first = compare(h.fe, h.first);
-  std::printf(
-      "[measured] rigid bar (HHT): peak %.4e m; FE vs %d modes %.2e before the rear "
-      "wheel enters, %.2e after; FE vs 1 mode %.2e of peak\n",
-      before.peak, kManyModes, before.rel(), after.rel(), first.rel());
-  // The peak is about the static midspan deflection under the bar's weight (0.09 m).
-  EXPECT_GT(before.peak, 0.08);
-  // Before the entry: same budget as the single-wheel cases, 2e-3 (measured ~1e-4: the first
-  // mode dominates and the beam is stiff relative to the step).
-  EXPECT_LT(before.rel(), 2e-3);
-  // After the entry both sides resolve the impulse approximately: the FE spreads it over one
-  // HHT step, the reference truncates its modal series (above: ~1e-3). 1% of the peak
-  // (measured ~2e-3); without the impulse in the reference the difference would be 4.4%.
+  Histories h[2];
+  for (Scheme s : {Scheme::kNewmark, Scheme::kHht}) {
+    Histories& hs = h[s == Scheme::kHht];
+    hs = run(kRigidBarBeam, 60,
+             makeSuspendedRigidBar(540e3, 1.38e7, 0.0, 17.5, VehicleModel::kRigid, 0.0),
+             refRigidBar(540e3, 1.38e7, 17.5), 47.5 / kSpeed, s);
+    const Comparison before = compare(hs.fe, hs.many, 0, k_entry);
+    const Comparison after = compare(hs.fe, hs.many, k_entry);
+    const Comparison first = compare(hs.fe, hs.first);
+    std::printf(
+        "[measured] rigid bar (%s): peak %.4e m; FE vs %d modes %.2e before the rear "
+        "wheel enters, %.2e after; FE vs 1 mode %.2e of peak\n",
+        schemeName(s), before.peak, kManyModes, before.rel(), after.rel(), first.rel());
+    // The peak is about the static midspan deflection under the bar's weight (0.09 m).
+    EXPECT_GT(before.peak, 0.08) << schemeName(s);
+    // Before the entry: same budget as the single-wheel cases, 2e-3 (measured ~1e-4: the first
+    // mode dominates and the beam is stiff relative to the step).
+    EXPECT_LT(before.rel(), 2e-3) << schemeName(s);
+    // After the entry both sides resolve the impulse approximately: the FE spreads it over one
+    // step, the reference truncates its modal series (above: ~1e-3). 1% of the peak (measured
+    // ~2e-3); without the impulse in the reference the difference would be 4.4%.
+    EXPECT_LT(after.rel(), 1e-2) << schemeName(s);
+    // The first-mode approximation misses the higher modes and most of the impulse's effect
+    // (measured 2.8%): the brief's 5%.
+    EXPECT_LT(first.rel(), 5e-2) << schemeName(s);
+  }
+  const Comparison before = compare(h[0].fe, h[1].fe, 0, k_entry);
+  const Comparison after = compare(h[0].fe, h[1].fe, k_entry);
+  std::printf("[measured] rigid bar: Newmark vs HHT %.2e of peak before the rear wheel enters, "
+              "%.2e after\n", before.rel(), after.rel());
+  EXPECT_LT(before.rel(), kSchemeTolerance);
+  // After the entry impulse the schemes differ as each differs from the reference: 1%.
   EXPECT_LT(after.rel(), 1e-2);
-  // The first-mode approximation misses the higher modes and most of the impulse's effect
-  // (measured 2.8%): the brief's 5%.
-  EXPECT_LT(first.rel(), 5e-2);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vbi_monitor/core/fem/eigen_analysis.h"
@@ -150,7 +151,9 @@ TEST(VbiSimulation, DampedBeamFreeVibrationDecaysAtTheRayleighRatio) {
 
 TEST(VbiSimulation, FactorOnceAndRefactorEveryStepAgreeForRailwayCar) {
   // A 4-wheelset car crossing the whole beam (entering and leaving, so wheels sit on the
-  // structure, on both supports and on rigid ground), HHT-alpha, with an irregularity.
+  // structure, on both supports and on rigid ground), with an irregularity; HHT-alpha, and
+  // Newmark average acceleration (consistent kinematics: the non-symmetric form, Woodbury with
+  // a second row set against UMFPACK's LU).
   const double dt = 1e-3;
   const VehicleModel car = makeRailwayCar(passengerCar());
   const double wheelbase = 17.5 + 2.5;
@@ -162,11 +165,17 @@ TEST(VbiSimulation, FactorOnceAndRefactorEveryStepAgreeForRailwayCar) {
   so.dx = 0.05;
   so.components = 200;
   const RailIrregularity irr = RailIrregularity::fromSpectrum(so);
-  for (const VehicleModel& v :
-       {car, makeSuspendedCar(40000.0, 2.0e6, 2400.0, {0.0, 2.5, 17.5, 20.0}, 1.0e6, 3.0e4)}) {
-    const History once = simulate(simplySupported(kStiffBeam, 60), TimeIntegrator::hhtAlpha(dt),
+  const std::vector<std::pair<TimeIntegrator, VehicleModel>> cases{
+      {TimeIntegrator::hhtAlpha(dt), car},
+      {TimeIntegrator::hhtAlpha(dt), makeSuspendedCar(40000.0, 2.0e6, 2400.0,
+                                                      {0.0, 2.5, 17.5, 20.0}, 1.0e6, 3.0e4)},
+      {TimeIntegrator::newmark(dt), car},
+      {TimeIntegrator::newmark(dt), makeSuspendedCar(40000.0, 2.0e6, 2400.0,
+                                                     {0.0, 2.5, 17.5, 20.0}, 1.0e6, 3.0e4)}};
+  for (const auto& [ti, v] : cases) {
+    const History once = simulate(simplySupported(kStiffBeam, 60), ti,
                                   CouplingSolver::kFactorOnce, v, -1.0, kSpeed, n, irr);
-    const History refac = simulate(simplySupported(kStiffBeam, 60), TimeIntegrator::hhtAlpha(dt),
+    const History refac = simulate(simplySupported(kStiffBeam, 60), ti,
                                    CouplingSolver::kRefactorEveryStep, v, -1.0, kSpeed, n, irr);
     const double rel = maxAbsDiff(once.w, refac.w) / peakAbs(refac.w);
     double fmax = 0.0, fdiff = 0.0;
@@ -176,14 +185,14 @@ TEST(VbiSimulation, FactorOnceAndRefactorEveryStepAgreeForRailwayCar) {
         fdiff = std::max(fdiff, std::abs(once.contact[k][j] - refac.contact[k][j]));
       }
     std::printf(
-        "[measured] %s: factor-once vs refactor: displacement %.2e, contact force %.2e "
+        "[measured] %s, %s: factor-once vs refactor: displacement %.2e, contact force %.2e "
         "(relative to peak)\n",
-        v.typeName().c_str(), rel, fdiff / fmax);
+        v.typeName().c_str(), ti.describe().c_str(), rel, fdiff / fmax);
     // Woodbury vs a fresh factorisation: the same linear system solved two ways, so only
     // rounding differs, and the stable scheme does not amplify it (measured ~1e-10):
     // 1e-9 relative, the brief's bound.
-    EXPECT_LT(rel, 1e-9) << v.typeName();
-    EXPECT_LT(fdiff, 1e-9 * fmax) << v.typeName();
+    EXPECT_LT(rel, 1e-9) << v.typeName() << " " << ti.describe();
+    EXPECT_LT(fdiff, 1e-9 * fmax) << v.typeName() << " " << ti.describe();
     EXPECT_GT(peakAbs(refac.w), 5e-4) << "the car must load the beam";
   }
 }
@@ -311,14 +320,14 @@ TEST(VbiSimulation, ContactForcesBalanceWeightPlusInertiaAtEveryStep) {
   const VehicleModel sprung = makeSprungMass(5750.0, 800.0, 1.595e6, 2e4);
   std::vector<Item> items{{car, verticalMasses(car, &p, 0, 0)},
                           {sprung, verticalMasses(sprung, nullptr, 5750.0, 800.0)}};
-  for (double alpha : {0.0, -0.05}) {
+  // Newmark with gamma 0.6 and HHT-alpha (Newmark differences of the wheels), and Newmark
+  // average acceleration (consistent kinematics for these wheels carrying mass).
+  for (const TimeIntegrator& ti :
+       {TimeIntegrator::newmark(dt, 0.3025, 0.6), TimeIntegrator::hhtAlpha(dt, -0.05),
+        TimeIntegrator::newmark(dt)}) {
+    const double alpha = ti.alpha();
     for (const Item& it : items) {
       auto model = simplySupported(kStiffBeam, 60);
-      const TimeIntegrator ti =
-          // Newmark with gamma 0.6: wheels carrying mass need algorithmic damping (see the
-          // refusal test at the end of this file).
-          alpha == 0.0 ? TimeIntegrator::newmark(dt, 0.3025, 0.6)
-                       : TimeIntegrator::hhtAlpha(dt, alpha);
       VbiSimulation sim(model, 0, ti, CouplingSolver::kFactorOnce, kG, irr);
       sim.addVehicle(it.v, -2.0, kSpeed);
       const double weight = it.m.sum() * kG;
@@ -336,15 +345,15 @@ TEST(VbiSimulation, ContactForcesBalanceWeightPlusInertiaAtEveryStep) {
         prev = sum;
       }
       std::printf(
-          "[measured] %s, alpha %.2f: worst imbalance %.2e of weight (inertia up to "
+          "[measured] %s, %s: worst imbalance %.2e of weight (inertia up to "
           "%.2e of weight)\n",
-          it.v.typeName().c_str(), alpha, worst, max_inertia);
+          it.v.typeName().c_str(), ti.describe().c_str(), worst, max_inertia);
       // An algebraic identity of the discrete equations, so rounding only: f_c = S w - g
       // cancels S w ~ a0 M w (a0 = 4e6 s^-2) against g, losing ~3 digits, i.e. ~1e-11
-      // relative (measured 1e-11..7e-11); 1e-6 is the brief's bound. (Under Newmark the
-      // wheelsets' inertia reaches 1.5 x the weight here, a symptom of the instability
-      // documented at the end of this file; the identity holds regardless.)
-      EXPECT_LT(worst, 1e-6) << it.v.typeName() << " alpha " << alpha;
+      // relative (measured 1e-11..7e-11); 1e-6 is the brief's bound. With the consistent
+      // kinematics it holds with the wheels' accelerations w'' = N d'' + 2 v N' d' + v^2 N'' d
+      // + r'' that the condensed contact used.
+      EXPECT_LT(worst, 1e-6) << it.v.typeName() << " " << ti.describe();
       EXPECT_GT(max_inertia, 1e-3) << "the test must exercise the inertia term";
     }
   }
@@ -574,9 +583,10 @@ TEST(LiftOff, PaperSprungMassCaseHasNoTension) {
 // ---------------------------------------------------------------------------------------------
 // Stability with inertia on a wheel in rigid contact.
 
-double maxContactRatio(const TimeIntegrator& ti, double mass) {
+double maxContactRatio(const TimeIntegrator& ti, double mass,
+                       ContactKinematics kinematics = ContactKinematics::kAuto) {
   auto model = simplySupported(kRigidBarBeam, 60);
-  VbiSimulation sim(model, 0, ti, CouplingSolver::kFactorOnce, kG);
+  VbiSimulation sim(model, 0, ti, CouplingSolver::kFactorOnce, kG, {}, kinematics);
   sim.addVehicle(makeMovingMass(mass), 0.0, kSpeed);
   double worst = 0.0;
   for (int k = 0; k < stepsFor(kRigidBarBeam.l, kSpeed, ti.dt()); ++k) {
@@ -597,35 +607,133 @@ TEST(VbiSimulation, HhtAlphaStaysBoundedWithHeavyWheelInertia) {
   }
 }
 
-// Known limitation: with Newmark average acceleration (gamma = 1/2, no algorithmic damping) the
-// wheel's velocity and acceleration are obtained from the Newmark differences of its
-// constrained displacement w = N(x(t)) d + r, a constraint that moves with the wheel. Their
-// errors alternate in sign at the Nyquist frequency, undamped, and grow (the contact force of
-// a 180 t mass reached 3.8e5 x its weight within one crossing at dt = 1e-3, 1e20 x at 5e-4;
-// the paper's rigid bar diverged to ~250 m). Such a vehicle is therefore refused with that
-// integrator, with a message saying what to use instead.
-TEST(VbiSimulation, NewmarkAverageAccelerationRefusesAWheelCarryingMass) {
-  StructuralModel model;
-  const int l = model.addLine("beam", 0.0, 30.0, 30, {2.943e9, 8.65, 36000.0});
-  model.addSupport({l, 0.0}, SupportType::kPinned);
-  model.addSupport({l, 30.0}, SupportType::kRoller);
-  model.assemble();
-  VbiSimulation sim(model, l, TimeIntegrator::newmark(1e-3), CouplingSolver::kFactorOnce, 9.81);
-  try {
-    sim.addVehicle(makeMovingMass(180e3), 0.0, 27.78);
-    FAIL() << "accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("use HHT-alpha"), std::string::npos) << e.what();
+// With Newmark average acceleration (gamma = 1/2, no algorithmic damping) a wheel's velocity and
+// acceleration taken as the Newmark differences of its constrained displacement
+// w = N(x(t)) d + r, a constraint that moves with the wheel, have errors that alternate in sign
+// at the Nyquist frequency, undamped, and grow (the contact force of a 180 t mass reached
+// 3.8e5 x its weight within one crossing at dt = 1e-3, 1e20 x at 5e-4; the paper's rigid bar
+// diverged to ~250 m). The consistent kinematics (w'' = N d'' + 2 v N' d' + v^2 N'' d, and
+// w' = N d' + v N' d) take the bridge's own Newmark rates instead: no growth.
+TEST(VbiSimulation, NewmarkDifferencesOfTheWheelDivergeUnderAverageAcceleration) {
+  // The reason for the consistent kinematics: forced to the old kinematics, the 180 t mass's
+  // contact force runs away within one crossing.
+  const double r = maxContactRatio(TimeIntegrator::newmark(1e-3), 180e3,
+                                   ContactKinematics::kNewmarkDifferences);
+  std::printf("[measured] Newmark (1/4, 1/2), Newmark differences: max contact force %.3g of "
+              "weight\n", r);
+  EXPECT_FALSE(r < 100.0);  // (a NaN counts as diverged)
+}
+
+TEST(VbiSimulation, NewmarkAverageAccelerationUsesConsistentKinematicsForAWheelCarryingMass) {
+  StructuralModel model = simplySupported(kRigidBarBeam, 30);
+  VbiSimulation sim(model, 0, TimeIntegrator::newmark(1e-3), CouplingSolver::kFactorOnce, kG);
+  EXPECT_EQ(sim.contactKinematics(), ContactKinematics::kAuto);
+  sim.addVehicle(makeMovingMass(180e3), 0.0, kSpeed);
+  // Massless wheels under a finite suspension and moving forces keep the Newmark differences
+  // (stable for them, and their results bit for bit).
+  sim.addVehicle(makeSprungMass(5750.0, 0.0, 1.595e6, 0.0), 0.0, kSpeed);
+  sim.addVehicle(makeMovingForce(1e5), 0.0, kSpeed);
+  EXPECT_TRUE(sim.vehicles()[0].consistent_kinematics);
+  EXPECT_FALSE(sim.vehicles()[1].consistent_kinematics);
+  EXPECT_FALSE(sim.vehicles()[2].consistent_kinematics);
+  // HHT-alpha and Newmark with gamma > 1/2 keep them for every vehicle.
+  for (const TimeIntegrator& ti :
+       {TimeIntegrator::hhtAlpha(1e-3, -0.05), TimeIntegrator::newmark(1e-3, 0.3025, 0.6)}) {
+    VbiSimulation damped(model, 0, ti, CouplingSolver::kFactorOnce, kG);
+    damped.addVehicle(makeMovingMass(180e3), 0.0, kSpeed);
+    EXPECT_FALSE(damped.vehicles()[0].consistent_kinematics) << ti.describe();
   }
-  // Massless wheels under a finite suspension and moving forces remain fine with it.
-  EXPECT_NO_THROW(sim.addVehicle(makeSprungMass(5750.0, 0.0, 1.595e6, 0.0), 0.0, 27.78));
-  EXPECT_NO_THROW(sim.addVehicle(makeMovingForce(1e5), 0.0, 27.78));
-  // With algorithmic damping (Newmark gamma 0.6) the same heavy mass stays bounded.
+  // The heavy mass stays bounded at every step size, as with algorithmic damping.
+  for (double dt : {2e-3, 1e-3, 5e-4}) {
+    const double r = maxContactRatio(TimeIntegrator::newmark(dt), 180e3);
+    const double r_hht = maxContactRatio(TimeIntegrator::hhtAlpha(dt, -0.05), 180e3);
+    std::printf("[measured] Newmark (1/4, 1/2) dt %.0e: max contact force %.4f of weight "
+                "(HHT %.4f)\n", dt, r, r_hht);
+    // The same dynamic amplification as HHT's, which damps only above ~100 Hz here: 1%.
+    EXPECT_NEAR(r, r_hht, 1e-2 * r_hht) << dt;
+  }
+  // With algorithmic damping (Newmark gamma 0.6) the old kinematics stay bounded too.
   for (double dt : {1e-3, 5e-4}) {
     const double r = maxContactRatio(TimeIntegrator::newmark(dt, 0.3025, 0.6), 180e3);
     std::printf("[measured] Newmark gamma 0.6, dt %.0e: max contact force %.3f of weight\n", dt, r);
     EXPECT_LT(r, 2.0) << dt;
   }
+}
+
+TEST(VbiSimulation, ConsistentKinematicsNeedNewmark) {
+  try {
+    VbiSimulation sim(simplySupported(kRigidBarBeam, 10), 0, TimeIntegrator::hhtAlpha(1e-3),
+                      CouplingSolver::kFactorOnce, kG, {}, ContactKinematics::kConsistent);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("need Newmark"), std::string::npos) << e.what();
+  }
+  // Asked for, they also serve Newmark with gamma > 1/2 and massless wheels.
+  VbiSimulation sim(simplySupported(kRigidBarBeam, 10), 0,
+                    TimeIntegrator::newmark(1e-3, 0.3025, 0.6), CouplingSolver::kFactorOnce, kG,
+                    {}, ContactKinematics::kConsistent);
+  sim.addVehicle(makeSprungMass(5750.0, 0.0, 1.595e6, 0.0), 0.0, kSpeed);
+  EXPECT_TRUE(sim.vehicles()[0].consistent_kinematics);
+}
+
+TEST(VbiSimulation, ConsistentKinematicsStayBoundedOverALongRun) {
+  // A sprung mass with a 1 t wheel over a 400 m viaduct of 25 m spans (Yang & Wu's beam,
+  // continuous over its piers, undamped) at 27.78 m/s, from static equilibrium: 14 362 steps of
+  // 1 ms, the wheel crossing a node every 36 steps. The wheel's acceleration must not grow an
+  // alternating (Nyquist) component: its second difference a_k - (a_k-1 + a_k+1) / 2, about
+  // (w dt)^2 / 2 of a smooth signal's amplitude and twice the amplitude of a Nyquist one, is
+  // followed tenth by tenth of the run (the Newmark differences reached 3.8e5 x the weight
+  // within 1 000 steps: NewmarkDifferencesOfTheWheelDivergeUnderAverageAcceleration).
+  StructuralModel model;
+  const BeamData& b = kYangWuBeam;
+  const double length = 400.0;
+  const int line = model.addLine("viaduct", 0.0, length, 400, {b.e, b.i, b.m});
+  for (double x = 0.0; x <= length + 1e-9; x += b.l)
+    model.addSupport({line, x}, x == 0.0 ? SupportType::kPinned : SupportType::kRoller);
+  model.assemble();
+  const double dt = 1e-3;
+  const int steps = stepsFor(length - 1.0, kSpeed, dt);
+  std::vector<double> acc[2], force[2];
+  for (int scheme = 0; scheme < 2; ++scheme) {
+    const TimeIntegrator ti =
+        scheme == 0 ? TimeIntegrator::newmark(dt) : TimeIntegrator::hhtAlpha(dt, -0.05);
+    VbiSimulation sim(model, line, ti, CouplingSolver::kFactorOnce, kG);
+    const int id = sim.addVehicle(makeSprungMass(5750.0, 1000.0, 1.595e6, 0.0), 0.5, kSpeed);
+    sim.placeInStaticEquilibrium({id});
+    ASSERT_EQ(sim.vehicles()[0].consistent_kinematics, scheme == 0);
+    for (int k = 0; k < steps; ++k) {
+      sim.step();
+      acc[scheme].push_back(sim.vehicles()[0].qdd[1]);  // the wheel
+      force[scheme].push_back(sim.vehicles()[0].contact_force[0]);
+    }
+  }
+  const size_t n = acc[0].size();
+  ASSERT_GT(n, 14000u);
+  // Per tenth of the run: the alternating part of the wheel's acceleration, and the largest
+  // contact-force difference from HHT.
+  double alternating[10], force_diff[10];
+  for (int t = 0; t < 10; ++t) {
+    alternating[t] = force_diff[t] = 0.0;
+    for (size_t k = std::max<size_t>(1, t * n / 10); k < std::min(n - 1, (t + 1) * n / 10); ++k) {
+      alternating[t] = std::max(
+          alternating[t], std::abs(acc[0][k] - 0.5 * (acc[0][k - 1] + acc[0][k + 1])));
+      force_diff[t] = std::max(force_diff[t], std::abs(force[0][k] - force[1][k]));
+    }
+  }
+  const double weight = 6750.0 * kG;
+  const double later_alternating = *std::max_element(alternating + 1, alternating + 10);
+  const double later_force_diff = *std::max_element(force_diff + 1, force_diff + 10);
+  std::printf("[measured] long run, %zu steps: alternating part of the wheel acceleration %.2e "
+              "m/s^2 in the first tenth, %.2e in the second, %.2e at most after, %.2e in the "
+              "last; contact force vs HHT after the first tenth %.2e of weight\n",
+              n, alternating[0], alternating[1], later_alternating, alternating[9],
+              later_force_diff / weight);
+  // No growth: after the start (the wheel's velocity kink when it starts moving over the
+  // deflected beam) no tenth exceeds twice the second one (measured ~1.0x), and it stays
+  // below 1% of g (measured 0.4%: undamped high modes that HHT damps).
+  EXPECT_LT(later_alternating, 2.0 * alternating[1]);
+  EXPECT_LT(alternating[9], 0.01 * kG);
+  EXPECT_LT(later_force_diff, 0.02 * weight);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "vbi_monitor/core/vbi/rail_irregularity.h"
 #include "vbi_monitor/core/fem/structural_model.h"
 #include "vbi_monitor/core/fem/time_integrator.h"
+#include "vbi_monitor/core/vbi/vbi_simulation.h"
 #include "vbi_monitor/core/vbi/vehicle_spec.h"
 
 namespace vbi {
@@ -94,6 +95,8 @@ struct Scenario {
   double hht_alpha = -0.05;
   double newmark_beta = 0.25;
   double newmark_gamma = 0.5;
+  /// integrator.contact_kinematics: auto (default) or consistent (Newmark only).
+  ContactKinematics contact_kinematics = ContactKinematics::kAuto;
   CouplingSolver solver = CouplingSolver::kFactorOnce;
   int num_modes = 10;
 

@@ -25,6 +25,29 @@ struct LiftOffStats {
   double min_force = 0.0;  ///< N, most tensile (or least compressive) force seen
 };
 
+/// How a wheel's velocity and acceleration follow from the rail it is held on (rigid contact,
+/// u_w = N d + r).
+enum class ContactKinematics {
+  /// kConsistent for the vehicles that need it, a wheel carrying mass (a wheel mass, or a rigid
+  /// suspension) under Newmark average acceleration (alpha = 0, gamma = 1/2);
+  /// kNewmarkDifferences for all others, which keeps their results bit for bit.
+  kAuto,
+  /// Newmark differences of the constrained wheel displacement (the wheel a vehicle DOF like
+  /// any other). Stable with algorithmic damping (HHT-alpha, Newmark gamma > 1/2); under
+  /// Newmark average acceleration the errors of a wheel carrying mass alternate at the Nyquist
+  /// frequency and grow without bound (kept for comparison).
+  kNewmarkDifferences,
+  /// u_w' = N d' + v N' d + r', u_w'' = N d'' + 2 v N' d' + v^2 N'' d + r'' with the bridge's
+  /// Newmark rates d', d'' (linear in the new d), N' and N'' the shape functions' derivatives
+  /// along the rail, v the vehicle's (constant) speed, and r' = v r_x, r'' = v^2 r_xx of the rail
+  /// irregularity (central differences over its table's spacing). A wheel stepping onto or off
+  /// the structure adds its velocity jump there as an impulse. The condensed contact becomes
+  /// N^T S V with V != N (not symmetric). Newmark only (alpha = 0).
+  kConsistent,
+};
+/// The word for `k` in scenario files: "auto", "newmark_differences" or "consistent".
+const char* contactKinematicsName(ContactKinematics k);
+
 /// One vehicle travelling at constant speed along the rail line.
 struct MovingVehicle {
   int id = 0;
@@ -38,6 +61,7 @@ struct MovingVehicle {
   std::vector<LiftOffStats> lift_off;        ///< per wheel
   std::vector<double> wheel_offsets;         ///< m behind the leading axle
   Eigen::VectorXd external_load;             ///< reduced gravity + applied loads (constant)
+  bool consistent_kinematics = false;        ///< its wheels use ContactKinematics::kConsistent
 
   double frontPosition(double t) const { return x_front_start + speed * (t - t_start); }
   double wheelPosition(int j, double t) const { return frontPosition(t) - wheel_offsets[j]; }
@@ -52,9 +76,12 @@ class VbiSimulation {
   /// model: the bridge (and approach track), assembled; the simulation owns it. rail_line: the
   /// line the wheels run on. Wheels outside that line's extent roll on rigid ground following
   /// the irregularity.
+  /// kinematics: see ContactKinematics; kConsistent with HHT-alpha (alpha != 0) throws
+  /// std::invalid_argument.
   VbiSimulation(StructuralModel model, int rail_line,
                 const TimeIntegrator& integrator, CouplingSolver solver, double gravity,
-                RailIrregularity irregularity = {});
+                RailIrregularity irregularity = {},
+                ContactKinematics kinematics = ContactKinematics::kAuto);
 
   /// Adds a vehicle now, leading axle at x_front (m), in static equilibrium on the rail as it is.
   /// Returns its id.
@@ -77,6 +104,7 @@ class VbiSimulation {
   double time() const { return t_; }
   long stepCount() const { return steps_; }
   const TimeIntegrator& integrator() const { return integrator_; }
+  ContactKinematics contactKinematics() const { return kinematics_; }
   const StructuralModel& model() const { return model_; }
   int railLine() const { return rail_line_; }
   const RailIrregularity& irregularity() const { return irregularity_; }
@@ -100,9 +128,25 @@ class VbiSimulation {
     VehicleCondensation step;
     VehicleCondensation rest;
     Eigen::VectorXd hm, hc, hk, rhs, g, w, q1, previous_force;
+    // Consistent kinematics: the rail irregularity's rates under each wheel at the new step
+    // (m/s, m/s^2); the wheels' rates at the new step and their differences from the Newmark
+    // differences of w (da = w'' - (a0 w - hM_w), dv likewise).
+    Eigen::VectorXd rail_rate1, rail_accel1;
+    Eigen::VectorXd wd, wdd, da, dv;
+    // Per wheel, m/s: the jump of its velocity in this step if it steps onto or off the
+    // structure (a kink of its path, where the structure's end has a slope), else 0.
+    Eigen::VectorXd jump;
   };
 
-  InterpolationRow wheelRow(double x) const;
+  /// Row of the shape functions (derivative 0) or of their first or second derivative along
+  /// the rail (1/m, 1/m^2) at x; empty off the rail line.
+  InterpolationRow wheelRow(double x, int derivative = 0) const;
+  /// Consistent kinematics, before the solve: the vehicle's N' and N'' rows (appended to
+  /// rows_dx_, rows_dxx_), the irregularity's rates and the entry/exit jumps under its wheels,
+  /// and its share of the contact terms: columns col_dx, col_dxx of s_all_ and the known part
+  /// of h_all_ at off.
+  void addConsistentContact(const MovingVehicle& mv, Condensations& c, double t1, int off,
+                            int col_dx, int col_dxx);
   /// The wheels of mv at time t: their rows (appended to rows) and the rail irregularity under
   /// them (m, into irregularity, one per wheel).
   void locateWheels(const MovingVehicle& mv, double t, std::vector<InterpolationRow>& rows,
@@ -114,6 +158,7 @@ class VbiSimulation {
   StructuralModel model_;
   int rail_line_;
   TimeIntegrator integrator_;
+  ContactKinematics kinematics_;
   double gravity_;
   RailIrregularity irregularity_;
   std::unique_ptr<BridgeSolver> solver_;
@@ -126,7 +171,9 @@ class VbiSimulation {
   // The step's work space (the bridge's and all wheels'), kept so a step does not allocate.
   Eigen::VectorXd hm_, hc_, hk_, rhs_b_, d1_;
   std::vector<InterpolationRow> rows_;
-  Eigen::MatrixXd s_all_;
+  // Consistent kinematics: N' and N'' of those vehicles' wheels, and V = [N; N'; N''].
+  std::vector<InterpolationRow> rows_dx_, rows_dxx_, v_rows_;
+  Eigen::MatrixXd s_all_;  // n_wheels x rows of V (= n_wheels without consistent kinematics)
   Eigen::VectorXd h_all_, g_all_, r_all_;
 };
 

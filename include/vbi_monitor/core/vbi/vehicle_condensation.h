@@ -41,6 +41,17 @@ class VehicleCondensation {
   const Eigen::MatrixXd& effectiveMatrix() const { return khat_; }
   /// S = Kww - Kwu Kuu^-1 Kuw (n_wheels x n_wheels; symmetric in the projected form).
   const Eigen::MatrixXd& schurComplement() const { return s_; }
+  /// The condensed mass and damping, S_M = Mww - P^T Muw and S_C = Cww - P^T Cuw with
+  /// P = Kuu^-1 Khat_uw (n_wheels x n_wheels, not symmetric in general): the contact force's
+  /// share of wheel accelerations and velocities other than the Newmark differences of the wheel
+  /// displacements, f_c = S w - g + S_M (w'' - a0 w + hM_w) + S_C (w' - a1 w + hC_w), which the
+  /// consistent contact kinematics need (a S_M + b S_C + c S_K = S for Khat = a M + b C + c K).
+  const Eigen::MatrixXd& condensedMass() const { return sm_; }
+  const Eigen::MatrixXd& condensedDamping() const { return sc_; }
+  /// The mass and damping parts of the bodies' coupling to the wheels, M_uw and C_uw
+  /// (n_body x n_wheels).
+  const Eigen::MatrixXd& bodyWheelMass() const { return mass_uw_; }
+  const Eigen::MatrixXd& bodyWheelDamping() const { return damping_uw_; }
   /// g = r_w - Kwu Kuu^-1 r_u for the right-hand side r = [r_u; r_w].
   Eigen::VectorXd loadTerm(const Eigen::VectorXd& rhs) const;
   /// The reduced vehicle DOFs q = [u; w] once the wheel displacements w are known.
@@ -58,6 +69,8 @@ class VehicleCondensation {
   Eigen::LLT<Eigen::MatrixXd> kuu_;
   Eigen::MatrixXd p_;  // Kuu^-1 Kuw
   Eigen::MatrixXd s_;
+  Eigen::MatrixXd sm_, sc_;              // condensed mass and damping
+  Eigen::MatrixXd mass_uw_, damping_uw_;  // M_uw, C_uw
 };
 
 }  // namespace vbi
