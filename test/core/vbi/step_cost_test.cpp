@@ -102,6 +102,20 @@ TEST(StepCost, FactorOnceStepsAllocateNothingOnceWarmedUp) {
     });
     EXPECT_EQ(allocations, 0) << name << ": heap allocations in 300 steps";
   }
+  // The consistent contact kinematics (Newmark average acceleration, wheels carrying mass):
+  // the rigid bar (both wheels on the beam after 630 steps) and the case study.
+  for (const std::string& name : {std::string("paper_rigid_bar"), std::string("paper_case_study")}) {
+    Scenario s = shipped(name);
+    s.integrator = IntegratorType::kNewmark;
+    ScenarioRunner runner(s);
+    VbiSimulation& sim = runner.simulation();
+    ASSERT_TRUE(sim.vehicles().at(0).consistent_kinematics) << name;
+    for (int i = 0; i < 700; ++i) sim.step();
+    const long allocations = allocationsDuring([&] {
+      for (int i = 0; i < 300; ++i) sim.step();
+    });
+    EXPECT_EQ(allocations, 0) << name << " (Newmark): heap allocations in 300 steps";
+  }
 #endif
 }
 
