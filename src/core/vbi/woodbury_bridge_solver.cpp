@@ -99,19 +99,21 @@ int WoodburyBridgeSolver::column(int dof) {
   return slot;
 }
 
-void WoodburyBridgeSolver::solveInto(const Eigen::VectorXd& b,
+void WoodburyBridgeSolver::solveWith(const Eigen::VectorXd& b,
                                      const std::vector<InterpolationRow>& rows,
-                                     const Eigen::MatrixXd& s, const Eigen::VectorXd& h,
-                                     Eigen::VectorXd& d) {
+                                     const Eigen::MatrixXd& s,
+                                     const std::vector<InterpolationRow>* v_rows,
+                                     const Eigen::VectorXd& h, Eigen::VectorXd& d) {
   ++step_;
   const int nw = static_cast<int>(rows.size());
   rhs_ = b;
   for (int j = 0; j < nw; ++j) rows[j].scatterAdd(h[j], rhs_);  // b + N^T h
   // Only the wheels with contact stiffness enter the correction: a moving force (a zero row and
-  // column of S) has c = 0 exactly, so it needs no columns (an HSLM train of forces: none).
+  // column of S) has c = 0 exactly, so it needs no columns (an HSLM train of forces: none). In
+  // the general form (V given, S n_wheels x m) every wheel takes part.
   active_.clear();
   for (int j = 0; j < nw; ++j) {
-    if (s.row(j).cwiseAbs().maxCoeff() > 0.0 || s.col(j).cwiseAbs().maxCoeff() > 0.0) {
+    if (v_rows || s.row(j).cwiseAbs().maxCoeff() > 0.0 || s.col(j).cwiseAbs().maxCoeff() > 0.0) {
       active_.push_back(j);
     }
   }
@@ -138,30 +140,51 @@ void WoodburyBridgeSolver::solveInto(const Eigen::VectorXd& b,
   const Eigen::MatrixXd& sa = all_active ? s : s_active_;
   // Slots after every miss is solved: a miss may grow the pool, never move a cached column.
   for (Term& t : terms_) t.slot = column(t.dof);
-  // N Z = N K^-1 N^T from the columns at the DOFs under the wheels (n_wheels x n_wheels).
-  // Wheel by wheel pair (a wheel's terms are consecutive), so the few columns of one pair are
-  // read together; each entry's sum is taken in the order of a plain loop over the terms.
-  nz_.resize(na, na);
-  term_begin_.assign(static_cast<size_t>(na) + 1, static_cast<int>(terms_.size()));
-  for (int q = static_cast<int>(terms_.size()) - 1; q >= 0; --q) term_begin_[terms_[q].wheel] = q;
-  for (int a = na - 1; a >= 0; --a) term_begin_[a] = std::min(term_begin_[a], term_begin_[a + 1]);
-  for (int a = 0; a < na; ++a) {
-    for (int b2 = 0; b2 < na; ++b2) {
-      double acc = 0.0;
-      for (int qi = term_begin_[a]; qi < term_begin_[a + 1]; ++qi) {
-        const Term& ti = terms_[qi];
-        for (int qj = term_begin_[b2]; qj < term_begin_[b2 + 1]; ++qj) {
-          const Term& tj = terms_[qj];
-          acc += ti.w * tj.w * columnData(tj.slot)[ti.dof];
-        }
+  const std::vector<InterpolationRow>& vr = v_rows ? *v_rows : rows;
+  const int nv = v_rows ? static_cast<int>(vr.size()) : na;
+  if (v_rows) {
+    // V Z (m x n_wheels), read from the same columns at V's DOFs (those of the wheels'
+    // elements).
+    v_terms_.clear();
+    for (int k = 0; k < nv; ++k)
+      for (int p = 0; p < 4; ++p)
+        if (vr[k].dof[p] >= 0) v_terms_.push_back({-1, vr[k].dof[p], vr[k].weight[p], k});
+    nz_.setZero(nv, na);
+    for (const Term& ti : v_terms_) {
+      for (const Term& tj : terms_) {
+        nz_(ti.wheel, tj.wheel) += ti.w * tj.w * columnData(tj.slot)[ti.dof];
       }
-      nz_(a, b2) = acc;
+    }
+  } else {
+    // N Z = N K^-1 N^T from the columns at the DOFs under the wheels, wheel pair by wheel pair
+    // (a wheel's terms are consecutive), so the few columns of one pair are read together; each
+    // entry's sum is taken in the order of a plain loop over the terms.
+    nz_.resize(na, na);
+    term_begin_.assign(static_cast<size_t>(na) + 1, static_cast<int>(terms_.size()));
+    for (int q = static_cast<int>(terms_.size()) - 1; q >= 0; --q) term_begin_[terms_[q].wheel] = q;
+    for (int a = na - 1; a >= 0; --a) term_begin_[a] = std::min(term_begin_[a], term_begin_[a + 1]);
+    for (int a = 0; a < na; ++a) {
+      for (int b2 = 0; b2 < na; ++b2) {
+        double acc = 0.0;
+        for (int qi = term_begin_[a]; qi < term_begin_[a + 1]; ++qi) {
+          const Term& ti = terms_[qi];
+          for (int qj = term_begin_[b2]; qj < term_begin_[b2 + 1]; ++qj) {
+            const Term& tj = terms_[qj];
+            acc += ti.w * tj.w * columnData(tj.slot)[ti.dof];
+          }
+        }
+        nz_(a, b2) = acc;
+      }
     }
   }
-  // y = K^-1 (b + N^T h); c = (I + S N Z)^-1 S N y; d = K^-1 (b + N^T (h - c)).
+  // y = K^-1 (b + N^T h); c = (I + S V Z)^-1 S V y; d = K^-1 (b + N^T (h - c)).
   factor_.solveInto(rhs_, y_);
-  ny_.resize(na);
-  for (int a = 0; a < na; ++a) ny_[a] = rows[active_[a]].dot(y_);
+  ny_.resize(nv);
+  if (v_rows) {
+    for (int k = 0; k < nv; ++k) ny_[k] = vr[k].dot(y_);
+  } else {
+    for (int a = 0; a < na; ++a) ny_[a] = rows[active_[a]].dot(y_);
+  }
   small_.resize(na, na);
   small_.noalias() = sa * nz_;
   small_.diagonal().array() += 1.0;
