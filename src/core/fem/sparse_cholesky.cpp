@@ -3,6 +3,7 @@
 #include <Eigen/CholmodSupport>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 namespace vbi {
 
@@ -12,6 +13,22 @@ namespace {
 class Llt : public Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> {
  public:
   cholmod_factor* factor() const { return m_cholmodFactor; }
+  /// This decomposition becomes a copy of `other`'s factor (cholmod_copy_factor), with its own
+  /// CHOLMOD common (hence work space): no analysis, no numeric factorisation.
+  void copyFactorOf(const Llt& other) {
+    if (m_cholmodFactor) cholmod_free_factor(&m_cholmodFactor, &cholmod());
+    m_cholmodFactor =
+        other.m_cholmodFactor ? cholmod_copy_factor(other.m_cholmodFactor, &cholmod()) : nullptr;
+    if (other.m_cholmodFactor && !m_cholmodFactor) {
+      throw std::runtime_error("CHOLMOD: copying a factor failed (out of memory?)");
+    }
+    m_isInitialized = other.m_isInitialized;
+    m_info = other.m_info;
+    m_analysisIsOk = other.m_analysisIsOk;
+    m_factorizationIsOk = other.m_factorizationIsOk;
+    m_shiftOffset[0] = other.m_shiftOffset[0];
+    m_shiftOffset[1] = other.m_shiftOffset[1];
+  }
 };
 }  // namespace
 
@@ -173,8 +190,12 @@ struct SparseCholesky::Impl {
   }
 };
 
-SparseCholesky::SparseCholesky(Kind kind) : impl_(std::make_unique<Impl>()) {
+SparseCholesky::SparseCholesky(Kind kind) : impl_(std::make_unique<Impl>()), kind_(kind) {
   if (kind == Kind::kSimplicial) impl_->llt.setMode(Eigen::CholmodLDLt);
+}
+SparseCholesky::SparseCholesky(const SparseCholesky& other) : SparseCholesky(other.kind_) {
+  impl_->llt.copyFactorOf(other.impl_->llt);
+  rows_ = other.rows_;
 }
 SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
@@ -206,7 +227,17 @@ Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
   return x;
 }
 
+namespace {
+void checkRows(Eigen::Index b_rows, int rows) {
+  if (b_rows != rows) {
+    throw std::invalid_argument("SparseCholesky: right-hand side of " + std::to_string(b_rows) +
+                                " rows for a factor of " + std::to_string(rows));
+  }
+}
+}  // namespace
+
 void SparseCholesky::solveInto(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  checkRows(b.size(), rows_);
   x.resize(b.size());
   if (impl_->ownSolvable()) {
     impl_->ownSolve(b.data(), x.data(), 1);
@@ -217,6 +248,7 @@ void SparseCholesky::solveInto(const Eigen::VectorXd& b, Eigen::VectorXd& x) con
 }
 
 void SparseCholesky::solveInto(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) const {
+  checkRows(b.rows(), rows_);
   x.resize(b.rows(), b.cols());
   if (impl_->ownSolvable()) {
     impl_->ownSolve(b.data(), x.data(), static_cast<int>(b.cols()));

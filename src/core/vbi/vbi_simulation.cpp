@@ -8,7 +8,6 @@
 
 namespace vbi {
 
-namespace {
 SparseMatrix effectiveMatrix(const StructuralModel& m, const TimeIntegrator& ti) {
   SparseMatrix k = ti.massCoefficient() * m.massMatrix() +
                    ti.dampingCoefficient() * m.dampingMatrix() +
@@ -16,6 +15,8 @@ SparseMatrix effectiveMatrix(const StructuralModel& m, const TimeIntegrator& ti)
   k.makeCompressed();
   return k;
 }
+
+namespace {
 
 /// Height (m) of the rail under a wheel: the structure's displacement d at the wheel's row plus
 /// the rail irregularity there.
@@ -27,22 +28,34 @@ double railHeight(const InterpolationRow& row, const Eigen::VectorXd& d, double 
 VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
                              const TimeIntegrator& integrator, CouplingSolver solver,
                              double gravity, RailIrregularity irregularity)
+    : VbiSimulation(std::move(model), rail_line, integrator, std::unique_ptr<BridgeSolver>(),
+                    gravity, std::move(irregularity)) {
+  solver_ = makeBridgeSolver(effectiveMatrix(model_, integrator_), solver);
+}
+
+VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
+                             const TimeIntegrator& integrator,
+                             std::unique_ptr<BridgeSolver> solver, double gravity,
+                             RailIrregularity irregularity)
     : model_(std::move(model)),
       rail_line_(rail_line),
       integrator_(integrator),
       gravity_(gravity),
-      irregularity_(std::move(irregularity)) {
+      irregularity_(std::move(irregularity)),
+      solver_(std::move(solver)) {
   if (rail_line < 0 || rail_line >= static_cast<int>(model_.lines().size())) {
     throw std::invalid_argument("rail line index out of range");
   }
   if (!std::isfinite(gravity) || gravity < 0.0) {
     throw std::invalid_argument("gravity must be finite and >= 0");
   }
-  solver_ = makeBridgeSolver(effectiveMatrix(model_, integrator_), solver);
   const int n = model_.numDofs();
   d_ = Eigen::VectorXd::Zero(n);
   v_ = d_;
   a_ = d_;
+  // The delegating constructor above makes its solver after this one returns. A solver of
+  // another size refuses the model's right-hand side (std::invalid_argument).
+  if (solver_) solver_->solveBase(Eigen::VectorXd::Zero(n));
 }
 
 void VbiSimulation::setBridgeState(const Eigen::VectorXd& d, const Eigen::VectorXd& v,

@@ -12,6 +12,11 @@ WoodburyBridgeSolver::WoodburyBridgeSolver(const SparseMatrix& k)
   block_rhs_ = Eigen::MatrixXd::Zero(n_, kPrefetchColumns);
 }
 
+WoodburyBridgeSolver::WoodburyBridgeSolver(const SparseCholesky& factor)
+    : n_(factor.rows()), factor_(factor), slot_of_dof_(static_cast<size_t>(factor.rows()), -1) {
+  block_rhs_ = Eigen::MatrixXd::Zero(n_, kPrefetchColumns);
+}
+
 int WoodburyBridgeSolver::freeSlot() {
   if (free_slots_.empty()) {
     // Wheels move forward a node at a time: free the columns no wheel has used for a few steps.

@@ -18,6 +18,10 @@ class SparseCholesky {
   };
   explicit SparseCholesky(Kind kind = Kind::kAuto);
   ~SparseCholesky();
+  /// A copy of other's factor with its own work space (cholmod_copy_factor: a copy of L, no
+  /// analysis or factorisation), so that threads can solve with the same matrix at once, each
+  /// with its copy.
+  SparseCholesky(const SparseCholesky& other);
   SparseCholesky(SparseCholesky&&) noexcept;
   SparseCholesky& operator=(SparseCholesky&&) noexcept;
 
@@ -43,6 +47,7 @@ class SparseCholesky {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int rows_ = 0;
+  Kind kind_ = Kind::kAuto;
 };
 
 }  // namespace vbi

@@ -47,6 +47,10 @@ struct MovingVehicle {
   Eigen::VectorXd fullAcceleration() const { return model.fullFromReduced() * qdd; }
 };
 
+/// The bridge's effective matrix of a step, a M + b C + c K with the integrator's coefficients:
+/// what the bridge solver factors.
+SparseMatrix effectiveMatrix(const StructuralModel& model, const TimeIntegrator& integrator);
+
 class VbiSimulation {
  public:
   /// model: the bridge (and approach track), assembled; the simulation owns it. rail_line: the
@@ -54,6 +58,11 @@ class VbiSimulation {
   /// the irregularity.
   VbiSimulation(StructuralModel model, int rail_line,
                 const TimeIntegrator& integrator, CouplingSolver solver, double gravity,
+                RailIrregularity irregularity = {});
+  /// The same with a solver made beforehand for effectiveMatrix(model, integrator) (e.g. from a
+  /// factor shared by many runs); throws std::invalid_argument if its size is not the model's.
+  VbiSimulation(StructuralModel model, int rail_line, const TimeIntegrator& integrator,
+                std::unique_ptr<BridgeSolver> solver, double gravity,
                 RailIrregularity irregularity = {});
 
   /// Adds a vehicle now, leading axle at x_front (m), in static equilibrium on the rail as it is.

@@ -13,6 +13,9 @@ class WoodburyBridgeSolver : public BridgeSolver {
  public:
   /// Factors the effective matrix (throws std::runtime_error if it is not SPD).
   explicit WoodburyBridgeSolver(const SparseMatrix& effective_matrix);
+  /// With a copy of a factor of the effective matrix made once (a simplicial SparseCholesky),
+  /// e.g. one factor shared by the runs of a speed sweep: no factorisation here.
+  explicit WoodburyBridgeSolver(const SparseCholesky& factor);
 
   void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
                  const Eigen::MatrixXd& s, const Eigen::VectorXd& h, Eigen::VectorXd& d) override;
