@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "vbi_monitor/core/io/train_library.h"
+#include "vbi_monitor/core/vbi/hslm_train.h"
 #include "vehicle_spec_reader.h"
 #include "yaml_reader.h"
 
@@ -316,6 +317,35 @@ void parseSensors(const YamlMap& top, Scenario& s) {
   }
 }
 
+DesignCheckSpec parseDesignCheck(const YamlMap& dc) {
+  dc.requireOnly({"deck_acceleration_limit", "trains", "speeds_kmh", "after_last_axle"});
+  DesignCheckSpec d;
+  // EN 1990 A2.4.4.2.1: 3.5 m/s^2 on ballasted track, 5.0 m/s^2 on direct-fastened track.
+  d.deck_acceleration_limit =
+      dc.number("deck_acceleration_limit", 3.5, Range{0.0, 100.0, false, true}, "m/s^2");
+  if (dc.has("trains")) {
+    try {
+      d.trains = hslmATrainList(dc.string("trains"));
+    } catch (const std::invalid_argument& e) {
+      dc.fail("trains", e.what());
+    }
+  }
+  if (dc.has("speeds_kmh")) {
+    const YamlMap sp = dc.map("speeds_kmh");
+    sp.requireOnly({"from", "to", "step"});
+    const Range kmh{0.0, 1000.0, false, true};
+    d.speed_from_kmh = sp.number("from", kmh, "km/h");
+    d.speed_to_kmh = sp.number("to", kmh, "km/h");
+    d.speed_step_kmh = sp.number("step", kmh, "km/h");
+    if (d.speed_to_kmh < d.speed_from_kmh) {
+      sp.fail("to", "to = " + std::to_string(d.speed_to_kmh) + " km/h is below from = " +
+                        std::to_string(d.speed_from_kmh) + " km/h");
+    }
+  }
+  d.after_last_axle = dc.number("after_last_axle", 1.0, Range::closed(0.0, 600.0), "s");
+  return d;
+}
+
 }  // namespace
 
 // The sections in the order they are checked, so that the first error reported is the same
@@ -323,7 +353,7 @@ void parseSensors(const YamlMap& top, Scenario& s) {
 Scenario parseScenario(const std::string& text, const std::string& source) {
   const YamlMap top(parseYamlText(text, source), source, "");
   top.requireOnly({"name", "description", "gravity", "time", "integrator", "solver",
-                   "eigen_analysis", "structure", "track", "train", "sensors"});
+                   "eigen_analysis", "structure", "track", "train", "sensors", "design_check"});
   Scenario s;
   s.source = source;
   s.name = top.string("name");
@@ -337,6 +367,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   parseTrack(top, s);
   if (top.has("train")) s.train = parseTrain(top.map("train"), source);
   parseSensors(top, s);
+  if (top.has("design_check")) s.design_check = parseDesignCheck(top.map("design_check"));
   return s;
 }
 

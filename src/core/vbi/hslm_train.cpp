@@ -1,5 +1,6 @@
 #include "vbi_monitor/core/vbi/hslm_train.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -48,6 +49,41 @@ std::vector<VehicleSpec> hslmA(int k) {
     train.push_back(v);
   }
   return train;
+}
+
+int hslmATrainNumber(const std::string& name) {
+  const std::string prefix = "hslm_a";
+  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return 0;
+  const std::string digits = name.substr(prefix.size());
+  if (digits.size() > 2 || digits[0] == '0') return 0;
+  for (char c : digits)
+    if (c < '0' || c > '9') return 0;
+  const int k = std::stoi(digits);
+  return k >= 1 && k <= 10 ? k : 0;
+}
+
+std::vector<std::string> hslmATrainList(const std::string& list) {
+  bool chosen[11] = {};
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t comma = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, comma - start);
+    start = comma + 1;
+    if (name == "all-hslm") {
+      for (int k = 1; k <= 10; ++k) chosen[k] = true;
+      continue;
+    }
+    const int k = hslmATrainNumber(name);
+    if (k == 0) {
+      throw std::invalid_argument("unknown train '" + name +
+                                  "': accepted hslm_a1 .. hslm_a10 (comma-separated) or all-hslm");
+    }
+    chosen[k] = true;
+  }
+  std::vector<std::string> names;
+  for (int k = 1; k <= 10; ++k)
+    if (chosen[k]) names.push_back("hslm_a" + std::to_string(k));
+  return names;
 }
 
 }  // namespace vbi

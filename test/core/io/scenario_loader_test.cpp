@@ -266,5 +266,42 @@ TEST(PaperScenarios, RigidBarFileHoldsSection32Values) {
   EXPECT_EQ(r.numWheels(), 2);
 }
 
+TEST(ScenarioLoader, DesignCheckSectionIsReadWithItsDefaults) {
+  EXPECT_FALSE(parseScenario(kValid, "ok.yaml").design_check.has_value());
+  const Scenario d = parseScenario(kValid + "design_check: {}\n", "ok.yaml");
+  ASSERT_TRUE(d.design_check.has_value());
+  EXPECT_EQ(d.design_check->deck_acceleration_limit, 3.5);
+  EXPECT_EQ(d.design_check->after_last_axle, 1.0);
+  EXPECT_TRUE(d.design_check->trains.empty());
+  EXPECT_EQ(d.design_check->speed_step_kmh, 0.0);
+  const Scenario s = parseScenario(
+      kValid + "design_check:\n  deck_acceleration_limit: 5.0\n  trains: hslm_a4,hslm_a1\n"
+               "  speeds_kmh: {from: 100, to: 420, step: 5}\n  after_last_axle: 2\n",
+      "ok.yaml");
+  EXPECT_EQ(s.design_check->deck_acceleration_limit, 5.0);
+  EXPECT_EQ(s.design_check->trains, (std::vector<std::string>{"hslm_a1", "hslm_a4"}));
+  EXPECT_EQ(s.design_check->speed_from_kmh, 100.0);
+  EXPECT_EQ(s.design_check->speed_to_kmh, 420.0);
+  EXPECT_EQ(s.design_check->speed_step_kmh, 5.0);
+  EXPECT_EQ(s.design_check->after_last_axle, 2.0);
+  EXPECT_EQ(parseScenario(kValid + "design_check: {trains: all-hslm}\n", "ok.yaml")
+                .design_check->trains.size(),
+            10u);
+}
+
+TEST(ScenarioLoader, BadDesignCheckIsNamedWithTheValueAndTheAcceptedRange) {
+  expectError(kValid + "design_check: {deck_acceleration_limit: -1}\n",
+              {"design_check.deck_acceleration_limit", "-1", "m/s^2"});
+  expectError(kValid + "design_check: {trains: hslm_a11}\n",
+              {"design_check.trains", "hslm_a11", "hslm_a1 .. hslm_a10", "all-hslm"});
+  expectError(kValid + "design_check: {speeds_kmh: {from: 300, to: 100, step: 5}}\n",
+              {"design_check.speeds_kmh.to", "below from"});
+  expectError(kValid + "design_check: {speeds_kmh: {from: 100, to: 300, step: 0}}\n",
+              {"design_check.speeds_kmh.step"});
+  expectError(kValid + "design_check: {after_last_axle: -2}\n", {"design_check.after_last_axle"});
+  expectError(kValid + "design_check: {limit: 3.5}\n",
+              {"design_check", "limit", "deck_acceleration_limit"});
+}
+
 }  // namespace
 }  // namespace vbi

@@ -81,6 +81,19 @@ struct SensorSpec {
   double x = 0.0;
 };
 
+/// design_check: the EN 1991-2 dynamic check of the deck that vbi_sweep runs (moving forces of
+/// the HSLM-A trains over a range of speeds).
+struct DesignCheckSpec {
+  /// m/s^2, peak band-limited deck acceleration: 3.5 ballasted track, 5.0 direct fastening.
+  double deck_acceleration_limit = 3.5;
+  /// Train names (hslm_a1 .. hslm_a10, HSLM order); empty: the command line names them.
+  std::vector<std::string> trains;
+  /// Speeds, km/h: from, to, step (step 0: the command line gives them).
+  double speed_from_kmh = 0.0, speed_to_kmh = 0.0, speed_step_kmh = 0.0;
+  /// s each run goes on after the last axle has left the bridge (free vibration).
+  double after_last_axle = 1.0;
+};
+
 struct Scenario {
   std::string source;  ///< file it came from
   std::string name;
@@ -107,6 +120,7 @@ struct Scenario {
   IrregularitySpec irregularity;
   std::optional<TrainSpec> train;
   std::vector<SensorSpec> sensors;
+  std::optional<DesignCheckSpec> design_check;
 
   TimeIntegrator makeIntegrator() const;
   /// Builds and assembles the structural model. Throws ConfigError naming the scenario file on

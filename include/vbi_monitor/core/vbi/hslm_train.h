@@ -2,6 +2,7 @@
 // trains a high-speed railway bridge's dynamic check runs over it.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "vbi_monitor/core/vbi/vehicle_spec.h"
@@ -28,5 +29,13 @@ std::vector<double> hslmAAxleOffsets(int k);
 /// Train A<k> as moving forces of P each, in running order, `gap` the distance from the previous
 /// axle (0 for the first), as a train file's `vehicles` list. Names "A<k>.axle<i>", i from 1.
 std::vector<VehicleSpec> hslmA(int k);
+
+/// The train number k of a name "hslm_a<k>" (k = 1..10), 0 if the name is not one.
+int hslmATrainNumber(const std::string& name);
+
+/// A comma-separated list of HSLM-A names ("hslm_a1,hslm_a4") or "all-hslm", as the names in
+/// HSLM order (A1 first), each once. Throws std::invalid_argument naming a bad entry and the
+/// accepted names.
+std::vector<std::string> hslmATrainList(const std::string& list);
 
 }  // namespace vbi
