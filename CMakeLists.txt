@@ -114,6 +114,9 @@ add_library(vbi_monitor_core
   src/core/monitoring/live_simulation.cpp
   src/core/monitoring/real_time_pacer.cpp
   src/core/monitoring/bridge_snapshot.cpp
+  src/core/monitoring/speed_sweep.cpp
+  src/core/monitoring/sweep_report.cpp
+  src/core/monitoring/sweep_arguments.cpp
 )
 target_include_directories(vbi_monitor_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -122,7 +125,9 @@ target_include_directories(vbi_monitor_core PUBLIC
 # headers (yaml_reader.h, vehicle_spec_reader.h) sit next to them in src/core/io and are not
 # installed: ConfigError and Range, which callers need, are in the yaml-free config_error.h.
 target_include_directories(vbi_monitor_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(vbi_monitor_core PUBLIC Eigen3::Eigen)
+# Threads: the speed sweep runs its cases on std::threads.
+find_package(Threads REQUIRED)
+target_link_libraries(vbi_monitor_core PUBLIC Eigen3::Eigen Threads::Threads)
 target_link_libraries(vbi_monitor_core PRIVATE Spectra::Spectra yaml-cpp ${CHOLMOD_LIBRARY})
 target_compile_options(vbi_monitor_core PRIVATE -Wall -Wextra)
 set_target_properties(vbi_monitor_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -162,11 +167,15 @@ endif()
 add_executable(vbi_simulate src/tools/vbi_simulate.cpp)
 target_link_libraries(vbi_simulate vbi_monitor_core)
 target_compile_options(vbi_simulate PRIVATE -Wall -Wextra)
-# It lands in .build/devel/lib/vbi_monitor/ (catkin's devel space), where rosrun finds it.
+# The EN 1991-2 speed sweep (no ROS): rosrun vbi_monitor vbi_sweep.
+add_executable(vbi_sweep src/tools/vbi_sweep.cpp)
+target_link_libraries(vbi_sweep vbi_monitor_core)
+target_compile_options(vbi_sweep PRIVATE -Wall -Wextra)
+# They land in .build/devel/lib/vbi_monitor/ (catkin's devel space), where rosrun finds them.
 # No second copy or link elsewhere in the package folder: rosrun would see two candidates.
 
 if(NOT VBI_CORE_ONLY)
-install(TARGETS vbi_monitor_core vbi_monitor_ros vbi_simulate vbi_simulator vbi_train_scheduler
+install(TARGETS vbi_monitor_core vbi_monitor_ros vbi_simulate vbi_sweep vbi_simulator vbi_train_scheduler
                 vbi_analysis vbi_recorder
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -202,8 +211,9 @@ if(VBI_BUILD_TESTS AND (CATKIN_ENABLE_TESTING OR VBI_CORE_ONLY))
   target_compile_options(vbi_core_tests PRIVATE -Wall -Wextra)
   target_compile_definitions(vbi_core_tests PRIVATE
     VBI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    VBI_SIMULATE_EXE="$<TARGET_FILE:vbi_simulate>")
-  add_dependencies(vbi_core_tests vbi_simulate)
+    VBI_SIMULATE_EXE="$<TARGET_FILE:vbi_simulate>"
+    VBI_SWEEP_EXE="$<TARGET_FILE:vbi_sweep>")
+  add_dependencies(vbi_core_tests vbi_simulate vbi_sweep)
   include(GoogleTest)
   gtest_discover_tests(vbi_core_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS core)

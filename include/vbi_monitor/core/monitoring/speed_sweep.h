@@ -1,0 +1,122 @@
+// The EN 1991-2 dynamic check of a deck as a speed sweep: every (train, speed) run of moving
+// forces over a scenario's bridge, from rest, with the peaks the code asks for at each sensor
+// (displacement, dynamic increment against the crawling train's static displacement, deck
+// acceleration limited to the band max(30 Hz, 1.5 f1, f3)). The bridge's effective matrix is
+// factored once; runs share that factor and may run on several threads at once.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "vbi_monitor/core/fem/sparse_cholesky.h"
+#include "vbi_monitor/core/fem/structural_model.h"
+#include "vbi_monitor/core/fem/time_integrator.h"
+#include "vbi_monitor/core/io/scenario.h"
+
+namespace vbi {
+
+/// A train of moving forces.
+struct SweepTrain {
+  std::string name;
+  std::vector<double> axle_offsets;  ///< m behind the leading axle, increasing
+  std::vector<double> axle_loads;    ///< N, downwards
+  double coach_length = 0.0;         ///< m, the D of the resonance speeds v = f D / k (0: none)
+};
+
+/// HSLM-A train `name` ("hslm_a1" .. "hslm_a10") as moving forces; throws std::invalid_argument.
+SweepTrain hslmSweepTrain(const std::string& name);
+
+/// Speeds from, from + step, ... up to `to` (km/h, included within 1e-9 of a step). Throws
+/// std::invalid_argument unless 0 < from <= to and step > 0.
+std::vector<double> speedRangeKmh(double from_kmh, double to_kmh, double step_kmh);
+
+/// The band of EN 1991-2 6.4.6.5 for the deck acceleration: max(30 Hz, 1.5 f1, f3).
+double designCheckBandHz(double f1_hz, double f3_hz);
+
+/// The deck acceleration limited to band_hz: a Butterworth low-pass of `order`, run forward and
+/// backward (zero phase). The record starts at rest: it is extended backwards by zeros (the
+/// state before the start, exact) and forwards by an odd extension (same value and slope at
+/// the end), each over 4 periods of the cut-off. Throws std::invalid_argument if band_hz is not below
+/// half the sample rate 1/dt or there are fewer than 2 samples.
+Eigen::VectorXd bandLimitedAcceleration(const Eigen::VectorXd& acceleration, double dt_s,
+                                        double band_hz, int order = 4);
+
+struct SweepCase {
+  int train = 0;           ///< index into SpeedSweep::trains()
+  double speed_kmh = 0.0;
+};
+
+/// One sensor's figures of one run (SI units; displacements and accelerations as magnitudes).
+struct SensorPeaks {
+  double max_abs_displacement = 0.0;       ///< m
+  double static_displacement = 0.0;        ///< m, max |w| of the crawling train
+  double dynamic_increment = 0.0;          ///< max|w_dyn| / max|w_stat| - 1
+  double max_abs_acceleration = 0.0;       ///< m/s^2, unfiltered
+  double max_abs_acceleration_band = 0.0;  ///< m/s^2, band-limited
+  double time_of_max_acceleration = 0.0;   ///< s from the start of the run, band-limited peak
+};
+
+struct SweepSettings {
+  /// s each run goes on after the last axle has left the bridge.
+  double after_last_axle = 1.0;
+  int filter_order = 4;
+  /// m, spacing of the crawling train's positions (and of the tabulated influence lines).
+  double crawl_step = 0.01;
+};
+
+class SpeedSweep {
+ public:
+  /// Builds the model, its eigen-analysis (f1, f3 -> the band), the crawling trains' static
+  /// displacements and the one factor of the effective matrix. Trains keep the order given;
+  /// speeds are sorted. Throws ConfigError / std::invalid_argument on a scenario the sweep
+  /// cannot run (no sensor, a band above the Nyquist frequency, no train or speed).
+  SpeedSweep(const Scenario& scenario, std::vector<SweepTrain> trains,
+             std::vector<double> speeds_kmh, const SweepSettings& settings = {});
+
+  const Scenario& scenario() const { return scenario_; }
+  const std::vector<SweepTrain>& trains() const { return trains_; }
+  const std::vector<double>& speedsKmh() const { return speeds_; }
+  const std::vector<std::string>& sensorNames() const { return sensor_names_; }
+  /// Every case, trains in order, each over the speeds ascending: the order of the output.
+  const std::vector<SweepCase>& cases() const { return cases_; }
+  const Eigen::VectorXd& frequenciesHz() const { return frequencies_; }
+  double f1Hz() const { return frequencies_[0]; }
+  double f3Hz() const { return frequencies_[2]; }
+  double bandHz() const { return band_hz_; }
+  /// The run's time (s): the leading axle at the rail line's start at t = 0, until the last
+  /// axle has left the bridge plus after_last_axle.
+  double duration(const SweepCase& c) const;
+  /// Max |w| (m) at sensor s under train t crawling over the whole rail line.
+  double staticDisplacement(int train, int sensor) const { return static_[train][sensor]; }
+
+  /// One run from rest, one entry per sensor. Thread safe: the run works on its own copy of
+  /// the factor and its own simulation.
+  std::vector<SensorPeaks> run(const SweepCase& c) const;
+  /// run() of cases()[which[i]] for each i on `jobs` threads (>= 1); results in the order of
+  /// `which`, the same whatever `jobs`. progress(done, total) is called after each run, from one
+  /// thread at a time. The first exception of a run is rethrown once all threads stopped.
+  std::vector<std::vector<SensorPeaks>> runCases(
+      const std::vector<size_t>& which, int jobs,
+      const std::function<void(size_t, size_t)>& progress = {}) const;
+
+ private:
+  Scenario scenario_;
+  std::vector<SweepTrain> trains_;
+  std::vector<double> speeds_;
+  SweepSettings settings_;
+  StructuralModel model_;
+  int rail_line_ = 0;
+  double rail_start_ = 0.0, bridge_end_ = 0.0;
+  TimeIntegrator integrator_;
+  SparseCholesky factor_;
+  std::vector<std::string> sensor_names_;
+  std::vector<LinePoint> sensor_points_;
+  std::vector<SweepCase> cases_;
+  Eigen::VectorXd frequencies_;
+  double band_hz_ = 0.0;
+  std::vector<std::vector<double>> static_;  // [train][sensor]
+};
+
+}  // namespace vbi

@@ -1,0 +1,126 @@
+// vbi_sweep: the EN 1991-2 dynamic check of a scenario's bridge, every train over every speed as
+// moving forces (SpeedSweep), written as CSV with a console summary; or --merge of slices.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "vbi_monitor/core/io/scenario_loader.h"
+#include "vbi_monitor/core/monitoring/speed_sweep.h"
+#include "vbi_monitor/core/monitoring/sweep_arguments.h"
+#include "vbi_monitor/core/monitoring/sweep_report.h"
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot open for reading");
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void write(const std::string& path, const std::string& text) {
+  if (path.empty()) {
+    std::cout << text << std::flush;
+    return;
+  }
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  out << text;
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
+}
+
+/// A one-line bar on the terminal, redrawn in place.
+void drawBar(size_t done, size_t total) {
+  const int width = 40;
+  const int filled = static_cast<int>(width * done / std::max<size_t>(total, 1));
+  std::fprintf(stderr, "\r[%s%s] %zu/%zu runs", std::string(filled, '#').c_str(),
+               std::string(width - filled, ' ').c_str(), done, total);
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+int sweep(const vbi::SweepArguments& args) {
+  const vbi::Scenario scenario = vbi::loadScenario(args.scenario);
+  const vbi::DesignCheckSpec check = scenario.design_check.value_or(vbi::DesignCheckSpec{});
+  std::vector<std::string> train_names = args.trains.empty() ? check.trains : args.trains;
+  if (train_names.empty()) {
+    throw std::invalid_argument(args.scenario +
+                                ": no trains: give --trains or design_check.trains");
+  }
+  std::vector<double> speeds = args.speeds_kmh;
+  if (speeds.empty()) {
+    if (check.speed_step_kmh <= 0.0) {
+      throw std::invalid_argument(args.scenario +
+                                  ": no speeds: give --speeds or design_check.speeds_kmh");
+    }
+    speeds = vbi::speedRangeKmh(check.speed_from_kmh, check.speed_to_kmh, check.speed_step_kmh);
+  }
+  std::vector<vbi::SweepTrain> trains;
+  for (const auto& n : train_names) trains.push_back(vbi::hslmSweepTrain(n));
+  vbi::SweepSettings settings;
+  settings.after_last_axle = args.after_last_axle.value_or(check.after_last_axle);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const vbi::SpeedSweep sw(scenario, std::move(trains), std::move(speeds), settings);
+  std::vector<size_t> which;
+  for (size_t i = 0; i < sw.cases().size(); ++i)
+    if (static_cast<int>(i % args.slice_count) == args.slice_index) which.push_back(i);
+  const int jobs = args.jobs > 0 ? args.jobs
+                                 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const bool bar = !args.quiet && isatty(STDERR_FILENO);
+  const auto t1 = std::chrono::steady_clock::now();
+  const auto results = sw.runCases(which, jobs, bar ? drawBar : std::function<void(size_t, size_t)>());
+  const auto t2 = std::chrono::steady_clock::now();
+  write(args.output, vbi::sweepCsv(sw, which, results));
+  if (!args.quiet) {
+    std::ostream& log = args.output.empty() ? std::cerr : std::cout;
+    log << vbi::sweepSummary(sw, which, results, check.deck_acceleration_limit);
+    const double setup = std::chrono::duration<double>(t1 - t0).count();
+    const double runs = std::chrono::duration<double>(t2 - t1).count();
+    char buf[200];
+    std::snprintf(buf, sizeof(buf),
+                  "%zu runs on %d thread(s) in %.2f s (%.2f runs/s); set-up (modes, statics, "
+                  "factor) %.2f s\n",
+                  which.size(), jobs, runs, runs > 0.0 ? which.size() / runs : 0.0, setup);
+    log << buf;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  vbi::SweepArguments args;
+  try {
+    args = vbi::parseSweepArguments(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "vbi_sweep: " << e.what() << "\n" << vbi::sweepUsage();
+    return 2;
+  }
+  if (args.help) {
+    std::cout << vbi::sweepUsage();
+    return 0;
+  }
+  try {
+    if (!args.merge_inputs.empty()) {
+      std::vector<std::pair<std::string, std::string>> files;
+      for (const auto& p : args.merge_inputs) files.emplace_back(p, slurp(p));
+      write(args.output, vbi::mergeSweepCsv(files));
+      return 0;
+    }
+    return sweep(args);
+  } catch (const std::exception& e) {
+    std::cerr << "vbi_sweep: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,105 @@
+// vbi_sweep as a user runs it: exit codes and messages, 1 vs 4 jobs, slices joined by --merge.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(VBI_SWEEP_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (p && fgets(buf, sizeof(buf), p)) out += buf;
+  const int status = p ? pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+/// A 10 m span (f1 = 8.2 Hz), 8 elements, 2 ms, with a design_check: cheap runs.
+std::string smallScenario() {
+  const std::string path = ::testing::TempDir() + "/sweep_small.yaml";
+  std::ofstream(path) << R"(
+name: small
+time: {dt: 0.002}
+integrator: {type: newmark}
+structure:
+  lines:
+    - {name: deck, x_start: 0, length: 10, elements: 8, E: 3.5e10, I: 0.1, mass_per_length: 15000}
+  supports:
+    - {line: deck, x: 0, type: pinned}
+    - {line: deck, x: 10, type: roller}
+  rayleigh_damping: {zeta: 0.015, f1: 8, f2: 72}
+track: {rail_line: deck}
+sensors:
+  - {name: midspan, line: deck, x: 5}
+  - {name: quarter, line: deck, x: 2.5}
+design_check:
+  deck_acceleration_limit: 3.5
+  trains: hslm_a1,hslm_a2
+  speeds_kmh: {from: 200, to: 300, step: 50}
+  after_last_axle: 0.1
+)";
+  return path;
+}
+
+TEST(VbiSweepCli, SameBytesWithOneOrFourJobsAndSlicesMergeIntoThem) {
+  const std::string sc = smallScenario(), dir = ::testing::TempDir();
+  const Result one = run(sc + " --jobs 1 --output " + dir + "/sw1.csv");
+  ASSERT_EQ(one.code, 0) << one.out;
+  EXPECT_NE(one.out.find("verdict"), std::string::npos) << one.out;
+  EXPECT_NE(one.out.find("runs/s"), std::string::npos) << one.out;
+  EXPECT_EQ(one.out.find("[#"), std::string::npos) << "progress bar without a terminal";
+  ASSERT_EQ(run(sc + " --jobs 4 -q --output " + dir + "/sw4.csv").code, 0);
+  const std::string whole = slurp(dir + "/sw1.csv");
+  EXPECT_EQ(whole, slurp(dir + "/sw4.csv"));
+  // 2 trains x 3 speeds x 2 sensors.
+  EXPECT_EQ(std::count(whole.begin(), whole.end(), '\n'), 1 + 12);
+  for (int i = 1; i <= 3; ++i) {
+    const Result r = run(sc + " -q --slice " + std::to_string(i) + "/3 -o " + dir + "/part" +
+                         std::to_string(i) + ".csv");
+    ASSERT_EQ(r.code, 0) << r.out;
+  }
+  const Result m = run("--merge " + dir + "/part3.csv " + dir + "/part1.csv " + dir +
+                       "/part2.csv --output " + dir + "/merged.csv");
+  ASSERT_EQ(m.code, 0) << m.out;
+  EXPECT_EQ(slurp(dir + "/merged.csv"), whole);
+}
+
+TEST(VbiSweepCli, BadInputIsNamedWithExitCodeTwoOrOne) {
+  const std::string sc = smallScenario();
+  Result r = run(sc + " --speeds 300:100:5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("vbi_sweep: --speeds '300:100:5'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("usage: vbi_sweep"), std::string::npos) << r.out;
+  r = run(sc + " --vehicle-model sprung");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("not available yet"), std::string::npos) << r.out;
+  r = run(sc + " --trains hslm_b1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("unknown train 'hslm_b1'"), std::string::npos) << r.out;
+  r = run(::testing::TempDir() + "/no_such.yaml -q");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("no_such.yaml"), std::string::npos) << r.out;
+  r = run("--merge " + sc);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("not a vbi_sweep CSV"), std::string::npos) << r.out;
+  EXPECT_EQ(run("--help").code, 0);
+}
+
+}  // namespace
