@@ -139,3 +139,13 @@ sensors:
   - {name: A2, line: girder_2, x: 52.35}          # the paper's node A2: middle of span 2
   - {name: midspan_1, line: girder_1, x: 17.45}
   - {name: midspan_3, line: girder_3, x: 87.25}
+# The EN 1991-2 dynamic check (vbi_sweep; the train above is not used by it): the HSLM-A trains
+# as moving forces, each starting with its leading axle at the rail line's start (-100 m) from
+# rest. A 400 m HSLM train is longer than the approach track, so its front runs off the rail
+# line's end (420 m, 315 m past the bridge) before its last axle leaves the bridge; its forces
+# then simply stop acting there, far from the spans.
+design_check:
+  deck_acceleration_limit: 5.0   # m/s^2: floating-slab (ballastless) track, direct fastening
+  trains: all-hslm
+  speeds_kmh: {from: 100, to: 420, step: 5}
+  after_last_axle: 1.0           # s of free vibration after the last axle has left the bridge

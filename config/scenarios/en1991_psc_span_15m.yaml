@@ -1,0 +1,50 @@
+# EN 1991-2 dynamic check of a simply supported 15 m prestressed-concrete span (single track,
+# ballasted) under the HSLM-A trains as moving forces: run with vbi_sweep.
+#
+# Section (typical of such a span, chosen, not from a drawing): E = 36 GPa (C50/60), I = 0.48 m^4,
+# 15 t/m including ballast and track. f1 = (pi / L)^2 sqrt(EI / m) / (2 pi) = 7.49 Hz, inside
+# EN 1991-2 Figure 6.10's range for L = 15 m (80 / L = 5.33 Hz to 94.76 L^-0.748 = 12.5 Hz).
+# Resonance v = f1 D / k: k = 2 at 243 (A1, D = 18 m) .. 364 km/h (A10, D = 27 m), k = 3 at
+# 162 .. 243 km/h.
+# Damping: EN 1991-2 Table 6.6, prestressed concrete, L < 20 m: zeta = 1.0 + 0.07 (20 - L) %
+# = 1.35 % for L = 15 m, as Rayleigh damping exact at f1 and f3 = 9 f1 (less in between).
+# Moving forces: Newmark average acceleration (no algorithmic damping) at 0.5 ms, 20 elements:
+# the settings whose peaks the verification test finds within 2 % of exact modal superposition.
+name: en1991_psc_span_15m
+description: "Simply supported 15 m prestressed-concrete span, ballasted single track: EN 1991-2 HSLM-A check"
+gravity: 9.81              # m/s^2
+time:
+  dt: 0.0005               # s
+  duration: auto
+integrator:
+  type: newmark
+  beta: 0.25
+  gamma: 0.5
+solver: factor_once
+eigen_analysis:
+  modes: 5
+structure:
+  lines:
+    - {name: deck, x_start: 0.0, length: 15.0, elements: 20, E: 3.6e10, I: 0.48,
+       mass_per_length: 15000}
+  supports:
+    - {line: deck, x: 0.0, type: pinned}
+    - {line: deck, x: 15.0, type: roller}
+  # 1.35 % (EN 1991-2 Table 6.6, L = 15 m) at f1 = 7.49 Hz and f3 = 67.4 Hz.
+  rayleigh_damping: {zeta: 0.0135, f1: 7.49, f2: 67.4}
+track:
+  rail_line: deck          # the axles run on the deck; off it they carry nothing
+# For vbi_simulate and the simulator node (vbi_sweep ignores it): HSLM-A1 at 240 km/h, near
+# its resonance f1 D / 2 = 242.8 km/h.
+train:
+  speed: 66.6666666667     # m/s (240 km/h)
+  first_axle_x: 0.0        # m: the leading axle enters the span at t = 0
+  vehicles_file: ../trains/hslm_a1.yaml
+sensors:
+  - {name: midspan, line: deck, x: 7.5}
+  - {name: quarter, line: deck, x: 3.75}
+design_check:
+  deck_acceleration_limit: 3.5   # m/s^2, ballasted track (EN 1990 A2.4.4.2.1)
+  trains: all-hslm
+  speeds_kmh: {from: 100, to: 420, step: 5}
+  after_last_axle: 1.0           # s of free vibration after the last axle has left
