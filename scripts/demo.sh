@@ -4,7 +4,8 @@
 # bridge, the simulator runs it in simulated time (recording a bag), the analysis node compares
 # the free decay at A2 with the eigen-analysis, and the launch ends by itself. Then the
 # command-line simulator runs the same case and the two verification cases, and the plotting
-# script draws the paper's figures, and RViz (under Xvfb) pictures the train on the bridge.
+# script draws the paper's figures, a small EN 1991-2 speed sweep of the 15 m span is run and
+# drawn, and RViz (under Xvfb) pictures the train on the bridge.
 # Everything lands in .build/demo/.
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -52,6 +53,12 @@ plot spectrum "$out/paper_case_study.csv" --sensor A2 --start 11.429 --duration 
   --modes-file "$out/paper_case_study_modes.csv" --max-frequency 20 \
   --out "$out/figure15_A2.png"
 plot bag "$out/paper_case_study.bag" --out-dir "$out/bag_figures" --sensor A2
+echo "== EN 1991-2 dynamic check of the 15 m span: three HSLM-A trains, 200-400 km/h (vbi_sweep)"
+./.build/devel/lib/vbi_monitor/vbi_sweep config/scenarios/en1991_psc_span_15m.yaml \
+  --trains hslm_a1,hslm_a4,hslm_a7 --speeds 200:400:10 --output "$out/sweep_span.csv" |
+  tee "$out/sweep_span.log"
+f1="$(sed -n 's/^f1 = \([0-9.]*\) Hz.*/\1/p' "$out/sweep_span.log")"
+plot sweep "$out/sweep_span.csv" --limit 3.5 --f1 "$f1" --out "$out/sweep_span.png"
 if [ "${VBI_DEMO_RVIZ:-1}" != 0 ]; then
   echo "== RViz: the case study's train on the bridge (scripts/rviz_screenshot.sh; VBI_DEMO_RVIZ=0 skips it)"
   # A picture, not a result: its failure (e.g. no X server possible) does not fail the demo.

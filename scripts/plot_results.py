@@ -16,6 +16,9 @@ Subcommands (run with Debian's python: /usr/bin/python3 scripts/plot_results.py 
       does (Figure 15)
   bag BAG --out-dir DIR [--namespace /bridge] [--sensor midspan]
       the same figures from a bag recorded by the monitoring launch files
+  sweep CSV [--sensor NAME] [--limit M/S2] [--f1 HZ] --out PNG
+      the EN 1991-2 check from vbi_sweep's CSV: peak band-limited deck acceleration against
+      speed per train with the limit and v = f1 D / k marked, dynamic increment, envelopes
 
 Each subcommand prints the paths of the PNG files it wrote, one per line (spectrum also prints
 its match, 'match: peak ...'). Bad input (a missing file or column, a malformed CSV or scenario,

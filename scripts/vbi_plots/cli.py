@@ -10,8 +10,8 @@ import numpy as np
 
 from . import PROG, InputError
 from . import figures
-from .readers import (Scenario, SimulationCsv, modes_from_message, modes_from_simulator,
-                      parse_modes, read_bag, read_modes_file)
+from .readers import (Scenario, SimulationCsv, SweepCsv, modes_from_message,
+                      modes_from_simulator, parse_modes, read_bag, read_modes_file)
 from .reference import ModalReference
 from .signal import (DEFAULT_TOLERANCE, amplitude_spectrum, check_filter_options, dominant_peak,
                      match_mode, zero_phase)
@@ -262,6 +262,19 @@ def cmd_bag(args):
 # --------------------------------------------------------------------------------------------
 
 
+def cmd_sweep(args):
+    csv = SweepCsv(args.csv)
+    if args.sensor is None:
+        sensor = csv.worst_sensor()
+    elif args.sensor not in csv.sensors:
+        raise InputError("sensor '%s' is not in '%s' (sensors: %s)"
+                         % (args.sensor, csv.path, ", ".join(csv.sensors)))
+    else:
+        sensor = args.sensor
+    title = "%s: EN 1991-2 dynamic check, moving forces (vbi_sweep)" % os.path.basename(csv.path)
+    figures.sweep(args.out, csv, sensor, args.limit, args.f1, title)
+
+
 def positive_float(text):
     try:
         v = float(text)
@@ -407,6 +420,22 @@ def build_parser():
     b.add_argument("--max-frequency", type=positive_float, metavar="HZ",
                    help="upper end of the spectrum plot (default: the whole published spectrum)")
     b.set_defaults(func=cmd_bag)
+
+    w = sub.add_parser(
+        "sweep", help="EN 1991-2 check: peak deck acceleration and dynamic increment vs speed",
+        description="From a vbi_sweep CSV: the peak band-limited deck acceleration against speed "
+                    "for every train with the limit line and the resonance speeds v = f1 D / k "
+                    "marked (HSLM-A coach lengths D; f1 from --f1, which vbi_sweep's summary "
+                    "prints), the dynamic increment against speed, and the envelopes.")
+    w.add_argument("csv", metavar="CSV", help="output of vbi_sweep --output")
+    w.add_argument("--sensor", metavar="NAME",
+                   help="sensor (default: the one with the largest acceleration)")
+    w.add_argument("--limit", type=positive_float, default=3.5, metavar="M/S2",
+                   help="deck acceleration limit in m/s^2 (default 3.5, ballasted track)")
+    w.add_argument("--f1", type=positive_float, metavar="HZ",
+                   help="first eigenfrequency in Hz, to mark v = f1 D / k")
+    w.add_argument("--out", required=True, metavar="PNG", help="figure to write")
+    w.set_defaults(func=cmd_sweep)
     return p
 
 

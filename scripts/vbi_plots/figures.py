@@ -11,6 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402 (after the backend is chosen)
 
 from . import InputError  # noqa: E402
+from .readers import HSLM_COACH_LENGTH as READERS_COACH  # noqa: E402
 
 DPI = 150
 
@@ -239,4 +240,58 @@ def bag_spectrum(out, s, fmax, modes, comparison, title):
     ax.legend(loc="best", fontsize=8)
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
+    save(fig, out)
+
+
+def sweep(out, csv, sensor, limit, f1, title):
+    """The EN 1991-2 check of a vbi_sweep CSV at one sensor: peak band-limited deck acceleration
+    against speed for every train with the limit and the resonance speeds v = f1 D / k marked;
+    the dynamic increment against speed; the envelopes over the trains."""
+    trains = csv.trains(sensor)
+    fig, axes = plt.subplots(3, 1, figsize=(9, 10), sharex=True)
+    colors = plt.cm.tab10(np.linspace(0, 1, max(len(trains), 1)))
+    all_speeds = np.unique(np.concatenate([csv.rows[sensor][t][0] for t in trains]))
+    env_a = np.zeros(len(all_speeds))
+    env_d = np.full(len(all_speeds), -np.inf)
+    for color, train in zip(colors, trains):
+        speeds, cols = csv.rows[sensor][train]
+        label = train.replace("hslm_a", "HSLM-A") if train.startswith("hslm_a") else train
+        axes[0].plot(speeds, cols["max_abs_acceleration_band"], color=color, lw=1.1, label=label)
+        axes[1].plot(speeds, cols["dynamic_increment"], color=color, lw=1.1, label=label)
+        idx = np.searchsorted(all_speeds, speeds)
+        env_a[idx] = np.maximum(env_a[idx], cols["max_abs_acceleration_band"])
+        env_d[idx] = np.maximum(env_d[idx], cols["dynamic_increment"])
+        d = READERS_COACH.get(train)
+        if f1 and d:
+            for k in (1, 2, 3, 4):
+                v = 3.6 * f1 * d / k
+                if all_speeds[0] <= v <= all_speeds[-1]:
+                    axes[0].plot([v], [1.0], marker="v", color=color, ms=6, clip_on=False,
+                                 transform=axes[0].get_xaxis_transform())
+    axes[0].axhline(limit, color="tab:red", ls="--", lw=1.5, label="limit %.1f m/s²" % limit)
+    axes[0].set_ylabel("peak deck acceleration,\nband-limited (m/s²)")
+    band = (" up to %.1f Hz" % csv.band_hz) if csv.band_hz else ""
+    axes[0].set_title("%s%s; ▼ v = f1 D / k%s" % (sensor, band,
+                                                  " (f1 = %.3f Hz)" % f1 if f1 else
+                                                  " not marked (give --f1)"),
+                      loc="left", fontsize=9)
+    axes[0].legend(fontsize=7, ncol=4, loc="upper left")
+    axes[1].set_ylabel("dynamic increment\nmax|y_dyn| / max|y_stat| - 1")
+    axes[2].plot(all_speeds, env_a, color="k", lw=1.6, label="acceleration envelope (m/s²)")
+    axes[2].axhline(limit, color="tab:red", ls="--", lw=1.5, label="limit %.1f m/s²" % limit)
+    axes[2].set_ylabel("envelope over the trains:\npeak acceleration (m/s²)")
+    ax2 = axes[2].twinx()
+    ax2.plot(all_speeds, env_d, color="tab:blue", lw=1.2, ls="-.", label="dynamic increment")
+    ax2.set_ylabel("dynamic increment", color="tab:blue")
+    i = int(np.argmax(env_a))
+    axes[2].set_title("worst: %.3f m/s² at %g km/h (%s the limit)"
+                      % (env_a[i], all_speeds[i], "within" if env_a[i] <= limit else "ABOVE"),
+                      loc="left", fontsize=9)
+    h1, l1 = axes[2].get_legend_handles_labels()
+    h2, l2 = ax2.get_legend_handles_labels()
+    axes[2].legend(h1 + h2, l1 + l2, fontsize=8, loc="upper left")
+    axes[2].set_xlabel("speed (km/h)")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    fig.suptitle(title, fontsize=10)
     save(fig, out)

@@ -554,3 +554,71 @@ def read_bag(path, ns, sensor):
         for topic, msg, _ in bag.read_messages(topics=[t for t in topics.values() if t in present]):
             out[rev[topic]].append(msg)
     return out
+
+
+# --------------------------------------------------------------------------------------------
+# CSV of vbi_sweep
+# --------------------------------------------------------------------------------------------
+
+SWEEP_COLUMNS = ["train", "speed_kmh", "sensor", "max_abs_displacement", "static_displacement",
+                 "dynamic_increment", "max_abs_acceleration", "max_abs_acceleration_band",
+                 "band_hz", "time_of_max_acceleration"]
+
+# EN 1991-2 Annex E: coach length D (m) of HSLM-A1..A10, the D of v = f D / k.
+HSLM_COACH_LENGTH = {"hslm_a%d" % (k + 1): d for k, d in
+                     enumerate([18, 19, 20, 21, 22, 23, 24, 25, 26, 27])}
+
+
+class SweepCsv:
+    """The CSV of vbi_sweep: one row per (train, speed, sensor), SI units. rows[sensor][train]
+    = (speeds km/h, {column: values}) ordered by speed."""
+
+    def __init__(self, path):
+        self.path = path
+        try:
+            with open(path, "r", encoding="utf-8", newline="") as f:
+                reader = csvmod.reader(f)
+                header = next(reader, None)
+                if header != SWEEP_COLUMNS:
+                    raise InputError("CSV '%s' is not a vbi_sweep CSV: expected the header %s"
+                                     % (path, ",".join(SWEEP_COLUMNS)))
+                data = {}
+                for n, row in enumerate(reader, start=2):
+                    if not row:
+                        continue
+                    if len(row) != len(SWEEP_COLUMNS):
+                        raise InputError("CSV '%s' line %d: %d fields, expected %d"
+                                         % (path, n, len(row), len(SWEEP_COLUMNS)))
+                    try:
+                        values = [float(v) for v in row[3:]]
+                        speed = float(row[1])
+                    except ValueError:
+                        raise InputError("CSV '%s' line %d: a value is not a number" % (path, n))
+                    data.setdefault(row[2], {}).setdefault(row[0], []).append((speed, values))
+        except OSError as e:
+            raise InputError("cannot read CSV '%s': %s" % (path, e.strerror or e))
+        except UnicodeDecodeError:
+            raise InputError("CSV '%s' is not a text file" % path)
+        if not data:
+            raise InputError("CSV '%s' has no rows" % path)
+        self.sensors = list(data)
+        self.rows = {}
+        self.band_hz = None
+        for sensor, trains in data.items():
+            self.rows[sensor] = {}
+            for train, entries in trains.items():
+                entries.sort(key=lambda e: e[0])
+                speeds = np.array([e[0] for e in entries])
+                cols = {c: np.array([e[1][i] for e in entries])
+                        for i, c in enumerate(SWEEP_COLUMNS[3:])}
+                self.rows[sensor][train] = (speeds, cols)
+                self.band_hz = float(cols["band_hz"][0])
+
+    def trains(self, sensor):
+        def key(name):
+            return (0, HSLM_COACH_LENGTH[name]) if name in HSLM_COACH_LENGTH else (1, name)
+        return sorted(self.rows[sensor], key=key)
+
+    def worst_sensor(self):
+        return max(self.sensors, key=lambda s: max(
+            cols["max_abs_acceleration_band"].max() for _, cols in self.rows[s].values()))

@@ -122,6 +122,20 @@ check_error "sensor 'midspan'" spectrum "$TMP/sprung_decay.csv" --sensor midspan
   --duration 4 --modes-file "$TMP/case_modes.csv" --out "$TMP/bad.png"
 [ ! -e "$TMP/bad.png" ] || fail "a failed run wrote $TMP/bad.png"
 
+# The sweep figure from a small vbi_sweep CSV (two trains, three speeds, one sensor).
+{
+  echo "train,speed_kmh,sensor,max_abs_displacement,static_displacement,dynamic_increment,max_abs_acceleration,max_abs_acceleration_band,band_hz,time_of_max_acceleration"
+  for t in hslm_a1 hslm_a4; do
+    for v in 240 250 260; do
+      echo "$t,$v,midspan,0.003,0.002,0.5,$((v / 50)).1,$((v / 60)).2,67.4,4.5"
+    done
+  done
+} >"$TMP/sweep.csv"
+check_png "$TMP/sweep.png" sweep "$TMP/sweep.csv" --limit 3.5 --f1 7.493 --out "$TMP/sweep.png"
+check_error "not a vbi_sweep CSV" sweep "$TMP/malformed.csv" --out "$TMP/bad.png"
+check_error "sensor 'nosuch'" sweep "$TMP/sweep.csv" --sensor nosuch --out "$TMP/bad.png"
+[ ! -e "$TMP/bad.png" ] || fail "a failed run wrote $TMP/bad.png"
+
 if [ -n "$BAG" ]; then
   figs="$TMP/bag/figure13_velocity_passages.png $TMP/bag/figure14_free_decay_passage1.png"
   figs="$figs $TMP/bag/figure15_spectrum_passage1.png"
