@@ -3,6 +3,7 @@
 // v = f1 D / k, the shared factor, determinism whatever the number of threads, and the CSV.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
