@@ -105,6 +105,27 @@ TEST(SpeedSweep, StaticDisplacementIsTheCrawlingTrainsMaximumComputed) {
               1.0, 1e-6);
 }
 
+TEST(SpeedSweep, ScenarioItCannotRunIsRefusedNamingTheKey) {
+  const SweepTrain one{"one", {0.0}, {1e5}, 0.0};
+  // dt 20 ms samples at 50 Hz: the band max(30 Hz, 1.5 f1, f3) = 45 Hz cannot be resolved.
+  try {
+    SpeedSweep(parseScenario(spanYaml(20.0, 5.0, 10, 0.02, 0.01), "coarse.yaml"), {one}, {100.0});
+    ADD_FAILURE() << "a time step too coarse for the band was accepted";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("coarse.yaml: time.dt = 0.02 s"), std::string::npos) << m;
+    EXPECT_NE(m.find("= 45.0"), std::string::npos) << m;  // f3 of 10 elements
+  }
+  std::string no_sensor = spanYaml(20.0, 5.0, 10, 1e-3, 0.01);
+  no_sensor = no_sensor.substr(0, no_sensor.find("sensors:"));
+  EXPECT_THROW(SpeedSweep(parseScenario(no_sensor, "s.yaml"), {one}, {100.0}), ConfigError);
+  EXPECT_THROW(SpeedSweep(parseScenario(spanYaml(20.0, 5.0, 10, 1e-3, 0.01), "s.yaml"), {}, {100.0}),
+               std::invalid_argument);
+  EXPECT_THROW(hslmSweepTrain("hslm_a0"), std::invalid_argument);
+  EXPECT_THROW(speedRangeKmh(100.0, 50.0, 5.0), std::invalid_argument);
+  EXPECT_EQ(speedRangeKmh(100.0, 420.0, 5.0).size(), 65u);
+}
+
 TEST(SpeedSweep, SharedFactorGivesTheSameStepsAsAFactorOfItsOwn) {
   const Scenario s = parseScenario(spanYaml(20.0, 5.0, 10, 1e-3, 0.01), "span.yaml");
   const StructuralModel model = s.buildModel();
