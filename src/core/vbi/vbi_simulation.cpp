@@ -9,7 +9,6 @@
 
 namespace vbi {
 
-namespace {
 SparseMatrix effectiveMatrix(const StructuralModel& m, const TimeIntegrator& ti) {
   SparseMatrix k = ti.massCoefficient() * m.massMatrix() +
                    ti.dampingCoefficient() * m.dampingMatrix() +
@@ -18,6 +17,7 @@ SparseMatrix effectiveMatrix(const StructuralModel& m, const TimeIntegrator& ti)
   return k;
 }
 
+namespace {
 bool onStructure(const InterpolationRow& row) {
   for (int d : row.dof)
     if (d >= 0) return true;
@@ -44,12 +44,22 @@ VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
                              const TimeIntegrator& integrator, CouplingSolver solver,
                              double gravity, RailIrregularity irregularity,
                              ContactKinematics kinematics)
+    : VbiSimulation(std::move(model), rail_line, integrator, std::unique_ptr<BridgeSolver>(),
+                    gravity, std::move(irregularity), kinematics) {
+  solver_ = makeBridgeSolver(effectiveMatrix(model_, integrator_), solver);
+}
+
+VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
+                             const TimeIntegrator& integrator,
+                             std::unique_ptr<BridgeSolver> solver, double gravity,
+                             RailIrregularity irregularity, ContactKinematics kinematics)
     : model_(std::move(model)),
       rail_line_(rail_line),
       integrator_(integrator),
       kinematics_(kinematics),
       gravity_(gravity),
-      irregularity_(std::move(irregularity)) {
+      irregularity_(std::move(irregularity)),
+      solver_(std::move(solver)) {
   if (rail_line < 0 || rail_line >= static_cast<int>(model_.lines().size())) {
     throw std::invalid_argument("rail line index out of range");
   }
@@ -62,12 +72,14 @@ VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
   if (!std::isfinite(gravity) || gravity < 0.0) {
     throw std::invalid_argument("gravity must be finite and >= 0");
   }
-  solver_ = makeBridgeSolver(effectiveMatrix(model_, integrator_), solver);
   history_load_ = HistoryLoad(model_.massMatrix(), model_.dampingMatrix(), model_.stiffnessMatrix());
   const int n = model_.numDofs();
   d_ = Eigen::VectorXd::Zero(n);
   v_ = d_;
   a_ = d_;
+  // The delegating constructor above makes its solver after this one returns. A solver of
+  // another size refuses the model's right-hand side (std::invalid_argument).
+  if (solver_) solver_->solveBase(Eigen::VectorXd::Zero(n));
 }
 
 void VbiSimulation::setBridgeState(const Eigen::VectorXd& d, const Eigen::VectorXd& v,

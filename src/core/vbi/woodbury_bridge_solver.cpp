@@ -13,6 +13,15 @@ WoodburyBridgeSolver::WoodburyBridgeSolver(const SparseMatrix& k, std::size_t ca
   block_rhs_ = Eigen::MatrixXd::Zero(n_, kPrefetchColumns);
 }
 
+WoodburyBridgeSolver::WoodburyBridgeSolver(const SparseCholesky& factor,
+                                           std::size_t cache_budget_bytes)
+    : n_(factor.rows()),
+      cache_budget_bytes_(cache_budget_bytes),
+      factor_(factor),
+      slot_of_dof_(static_cast<size_t>(factor.rows()), -1) {
+  block_rhs_ = Eigen::MatrixXd::Zero(n_, kPrefetchColumns);
+}
+
 std::size_t WoodburyBridgeSolver::cacheBytes() const {
   return chunks_.size() * sizeof(double) * static_cast<std::size_t>(n_) * kChunkColumns;
 }

@@ -17,6 +17,10 @@ class WoodburyBridgeSolver : public BridgeSolver {
   /// cache_budget_bytes; beyond it, only those used in the last few steps.
   explicit WoodburyBridgeSolver(const SparseMatrix& effective_matrix,
                                 std::size_t cache_budget_bytes = kDefaultCacheBudgetBytes);
+  /// With a copy of a factor of the effective matrix made once (a simplicial SparseCholesky),
+  /// e.g. one factor shared by the runs of a speed sweep: no factorisation here.
+  explicit WoodburyBridgeSolver(const SparseCholesky& factor,
+                                std::size_t cache_budget_bytes = kDefaultCacheBudgetBytes);
 
   void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
                  const Eigen::MatrixXd& s, const Eigen::VectorXd& h, Eigen::VectorXd& d) override {
