@@ -85,6 +85,7 @@ add_library(vbi_monitor_core
   src/core/vbi/modal_moving_load.cpp
   src/core/fem/time_integrator.cpp
   src/core/fem/sparse_cholesky.cpp
+  src/core/fem/craig_bampton_reduction.cpp
   src/core/vbi/vehicle_condensation.cpp
   src/core/vbi/bridge_solver.cpp
   src/core/vbi/woodbury_bridge_solver.cpp

@@ -309,4 +309,19 @@ std::pair<double, double> rayleighCoefficients(double zeta, double f1, double f2
   return {2.0 * zeta * w1 * w2 / (w1 + w2), 2.0 * zeta / (w1 + w2)};
 }
 
+std::vector<int> StructuralModel::lineDofs(int line) const {
+  requireAssembled("lineDofs");
+  requireLine(line);
+  const BeamLine& l = lines_[line];
+  std::vector<int> dofs;
+  for (int n = l.first_node; n < l.first_node + static_cast<int>(l.node_x.size()); ++n) {
+    for (int g = 2 * n; g <= 2 * n + 1; ++g) {
+      const int r = reducedIndex(g);
+      if (r >= 0) dofs.push_back(r);
+    }
+  }
+  std::sort(dofs.begin(), dofs.end());
+  return dofs;
+}
+
 }  // namespace vbi

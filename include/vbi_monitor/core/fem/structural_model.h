@@ -123,6 +123,9 @@ class StructuralModel {
   /// Reduced index of global DOF (before elimination) 2n (w) or 2n + 1 (theta) of node n, -1 if
   /// constrained or out of range (after assemble()).
   int reducedIndex(int global_dof) const;
+  /// Reduced indices of the free DOFs (w, theta) of every node of a line, ascending (after
+  /// assemble()).
+  std::vector<int> lineDofs(int line) const;
 
  private:
   void requireLine(int line) const;

@@ -1,0 +1,87 @@
+// Craig-Bampton reduction of a sparse structural model: the boundary DOFs (the rails and the
+// structure DOFs their fasteners attach to) stay physical; the interior DOFs are replaced by the
+// static constraint modes (interior deflection under a unit boundary displacement) and the
+// fixed-interface normal modes up to a cut-off frequency:
+//     u = T q,  q = [u_b; eta],  u_i = Psi u_b + Phi eta,  Psi = -K_ii^-1 K_ib,
+//     K_ii Phi = M_ii Phi Omega^2 (Phi^T M_ii Phi = I),
+// and the reduced matrices are T^T M T, T^T C T, T^T K T (so Rayleigh damping a M + b K of the
+// full model stays a M_r + b K_r, and discrete dashpots are projected: the full model's damping
+// on the reduced subspace, nothing added). Generic over the sparse matrices: it knows nothing of
+// beams, lines or solids. Without the constraint modes (Psi = 0) it is a fixed-interface modal
+// reduction.
+#pragma once
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <vector>
+
+#include "vbi_monitor/core/fem/structural_model.h"
+
+namespace vbi {
+
+/// The boundary of a reduction that keeps `retained` physical: those DOFs plus every DOF
+/// coupled to one of them in M, C or K (a nonzero off-diagonal entry), sorted. For the rail DOFs
+/// these are the structure DOFs the fasteners attach to (the interface). Throws
+/// std::invalid_argument for a DOF out of range or matrices of different sizes.
+std::vector<int> couplingBoundary(const SparseMatrix& m, const SparseMatrix& c,
+                                  const SparseMatrix& k, const std::vector<int>& retained);
+
+class CraigBamptonReduction {
+ public:
+  /// m, c, k: the full model's symmetric matrices (M, K positive definite once supported).
+  /// boundary: the DOFs kept physical (any order, no duplicates). cutoff_hz: fixed-interface
+  /// modes up to this frequency are kept. Throws std::invalid_argument naming the value for a
+  /// non-finite or non-positive cut-off, a boundary DOF out of range or repeated, matrices of
+  /// different sizes, no interior DOF, or no fixed-interface mode below the cut-off (the lowest
+  /// is named); std::runtime_error if K_ii is not positive definite (an unsupported interior).
+  /// constraint_modes = false drops the static constraint modes (Psi = 0): the interior moves
+  /// in its fixed-interface modes alone (a modal reduction, cheaper with a large boundary, exact
+  /// for nothing, converging as the cut-off rises).
+  CraigBamptonReduction(const SparseMatrix& m, const SparseMatrix& c, const SparseMatrix& k,
+                        const std::vector<int>& boundary, double cutoff_hz,
+                        bool constraint_modes = true);
+
+  int numFullDofs() const { return static_cast<int>(transformation_.rows()); }
+  int numReducedDofs() const { return static_cast<int>(transformation_.cols()); }
+  int numBoundaryDofs() const { return static_cast<int>(boundary_.size()); }
+  int numModes() const { return static_cast<int>(mode_frequencies_hz_.size()); }
+  /// Boundary DOFs that carry a static constraint mode (coupled to the interior).
+  int numConstraintModes() const { return constraint_modes_; }
+  double cutoffHz() const { return cutoff_hz_; }
+  /// Fixed-interface natural frequencies kept, ascending, Hz.
+  const Eigen::VectorXd& modeFrequenciesHz() const { return mode_frequencies_hz_; }
+  /// Boundary DOFs (full numbering), in the order of the first reduced coordinates.
+  const std::vector<int>& boundary() const { return boundary_; }
+
+  /// Reduced matrices, numbering q = [boundary DOFs in boundary() order; modal coordinates].
+  const SparseMatrix& massMatrix() const { return m_; }
+  const SparseMatrix& dampingMatrix() const { return c_; }
+  const SparseMatrix& stiffnessMatrix() const { return k_; }
+  /// u = T q (numFullDofs x numReducedDofs).
+  const Eigen::SparseMatrix<double, Eigen::RowMajor>& transformation() const {
+    return transformation_;
+  }
+
+  /// Reduced coordinate of a boundary DOF of the full model; -1 for an interior DOF (or one out
+  /// of range).
+  int reducedIndex(int full_dof) const;
+  /// The same row on the reduced coordinates, for a row whose DOFs are all on the boundary (a
+  /// wheel on the rail). Throws std::invalid_argument naming the DOF otherwise.
+  InterpolationRow reduceRow(const InterpolationRow& full_row) const;
+  /// Value of a full-model row (any DOFs) from reduced coordinates q: row . (T q), evaluated on
+  /// the row's DOFs only (a sensor on the girder).
+  double recover(const InterpolationRow& full_row, const Eigen::VectorXd& q) const;
+  /// The full physical vector T q.
+  Eigen::VectorXd recover(const Eigen::VectorXd& q) const;
+
+ private:
+  std::vector<int> boundary_;
+  std::vector<int> reduced_of_full_;  // full DOF -> reduced coordinate or -1
+  int constraint_modes_ = 0;
+  double cutoff_hz_ = 0.0;
+  Eigen::VectorXd mode_frequencies_hz_;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> transformation_;
+  SparseMatrix m_, c_, k_;
+};
+
+}  // namespace vbi

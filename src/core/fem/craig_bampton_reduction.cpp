@@ -1,0 +1,229 @@
+#include "vbi_monitor/core/fem/craig_bampton_reduction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "vbi_monitor/core/fem/eigen_analysis.h"
+#include "vbi_monitor/core/fem/sparse_cholesky.h"
+
+namespace vbi {
+
+namespace {
+void requireSquareSameSize(const SparseMatrix& m, const SparseMatrix& c, const SparseMatrix& k,
+                           const char* who) {
+  if (k.rows() != k.cols() || m.rows() != k.rows() || m.cols() != k.cols() ||
+      c.rows() != k.rows() || c.cols() != k.cols()) {
+    std::ostringstream os;
+    os << who << ": M (" << m.rows() << " x " << m.cols() << "), C (" << c.rows() << " x "
+       << c.cols() << ") and K (" << k.rows() << " x " << k.cols()
+       << ") must be square and of equal size";
+    throw std::invalid_argument(os.str());
+  }
+}
+
+void requireDofInRange(int dof, int n, const char* who) {
+  if (dof < 0 || dof >= n) {
+    std::ostringstream os;
+    os << who << ": DOF " << dof << " is out of range [0, " << n - 1 << "]";
+    throw std::invalid_argument(os.str());
+  }
+}
+
+/// Rows `rows` and columns `cols` of a (a selection, in the given orders).
+SparseMatrix block(const SparseMatrix& a, const std::vector<int>& rows,
+                   const std::vector<int>& cols) {
+  std::vector<int> row_pos(a.rows(), -1), col_pos(a.cols(), -1);
+  for (size_t r = 0; r < rows.size(); ++r) row_pos[rows[r]] = static_cast<int>(r);
+  for (size_t c = 0; c < cols.size(); ++c) col_pos[cols[c]] = static_cast<int>(c);
+  std::vector<Eigen::Triplet<double>> t;
+  for (int j = 0; j < a.outerSize(); ++j) {
+    if (col_pos[j] < 0) continue;
+    for (SparseMatrix::InnerIterator it(a, j); it; ++it) {
+      if (row_pos[it.row()] >= 0) t.emplace_back(row_pos[it.row()], col_pos[j], it.value());
+    }
+  }
+  SparseMatrix b(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(cols.size()));
+  b.setFromTriplets(t.begin(), t.end());
+  return b;
+}
+
+/// T^T A T, made exactly symmetric (CHOLMOD reads one triangle).
+SparseMatrix project(const SparseMatrix& a, const SparseMatrix& t) {
+  const SparseMatrix at = a * t;
+  SparseMatrix r = SparseMatrix(t.transpose()) * at;
+  SparseMatrix rt = r.transpose();
+  SparseMatrix s = 0.5 * (r + rt);
+  s.makeCompressed();
+  return s;
+}
+}  // namespace
+
+std::vector<int> couplingBoundary(const SparseMatrix& m, const SparseMatrix& c,
+                                  const SparseMatrix& k, const std::vector<int>& retained) {
+  requireSquareSameSize(m, c, k, "couplingBoundary");
+  const int n = static_cast<int>(k.rows());
+  std::vector<char> in(n, 0);
+  for (int d : retained) {
+    requireDofInRange(d, n, "couplingBoundary: retained");
+    in[d] = 1;
+  }
+  std::vector<char> out = in;
+  for (const SparseMatrix* a : {&m, &c, &k}) {
+    for (int j = 0; j < a->outerSize(); ++j) {
+      for (SparseMatrix::InnerIterator it(*a, j); it; ++it) {
+        if (it.value() == 0.0) continue;
+        if (in[j]) out[it.row()] = 1;
+        if (in[it.row()]) out[j] = 1;
+      }
+    }
+  }
+  std::vector<int> b;
+  for (int d = 0; d < n; ++d)
+    if (out[d]) b.push_back(d);
+  return b;
+}
+
+CraigBamptonReduction::CraigBamptonReduction(const SparseMatrix& m, const SparseMatrix& c,
+                                             const SparseMatrix& k,
+                                             const std::vector<int>& boundary, double cutoff_hz,
+                                             bool constraint_modes)
+    : boundary_(boundary), cutoff_hz_(cutoff_hz) {
+  requireSquareSameSize(m, c, k, "Craig-Bampton reduction");
+  if (!std::isfinite(cutoff_hz) || !(cutoff_hz > 0.0)) {
+    std::ostringstream os;
+    os << "Craig-Bampton reduction: cutoff_hz = " << cutoff_hz << " Hz must be finite and > 0";
+    throw std::invalid_argument(os.str());
+  }
+  const int n = static_cast<int>(k.rows());
+  reduced_of_full_.assign(n, -1);
+  for (size_t j = 0; j < boundary_.size(); ++j) {
+    const int d = boundary_[j];
+    requireDofInRange(d, n, "Craig-Bampton reduction: interface");
+    if (reduced_of_full_[d] >= 0) {
+      std::ostringstream os;
+      os << "Craig-Bampton reduction: interface DOF " << d << " is given twice";
+      throw std::invalid_argument(os.str());
+    }
+    reduced_of_full_[d] = static_cast<int>(j);
+  }
+  std::vector<int> interior;
+  for (int d = 0; d < n; ++d)
+    if (reduced_of_full_[d] < 0) interior.push_back(d);
+  if (interior.empty()) {
+    throw std::invalid_argument(
+        "Craig-Bampton reduction: every DOF is on the interface: nothing to reduce");
+  }
+  const int nb = static_cast<int>(boundary_.size());
+  const int ni = static_cast<int>(interior.size());
+
+  // Static constraint modes, only for the boundary DOFs coupled to the interior (the others,
+  // e.g. the rail's, have Psi = 0).
+  const SparseMatrix k_ii = block(k, interior, interior);
+  const SparseMatrix m_ii = block(m, interior, interior);
+  const SparseMatrix k_ib = block(k, interior, boundary_);
+  std::vector<int> coupled;
+  for (int j = 0; j < nb && constraint_modes; ++j)
+    if (k_ib.col(j).nonZeros() > 0) coupled.push_back(j);
+  constraint_modes_ = static_cast<int>(coupled.size());
+  Eigen::MatrixXd psi;
+  if (!coupled.empty()) {
+    SparseCholesky factor;
+    try {
+      factor.compute(k_ii);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(
+          std::string("Craig-Bampton reduction: the interior stiffness K_ii with the interface "
+                      "held is not positive definite (an unsupported part of the structure?): ") +
+          e.what());
+    }
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(ni, static_cast<int>(coupled.size()));
+    for (size_t c2 = 0; c2 < coupled.size(); ++c2) rhs.col(c2) = -k_ib.col(coupled[c2]);
+    psi = factor.solve(rhs);
+  }
+
+  // Fixed-interface modes: ask for more until one lies above the cut-off (or all are found).
+  ModalResult modes;
+  EigenAnalysisOptions eo;
+  eo.num_modes = std::min(ni, 16);
+  for (;;) {
+    modes = computeModes(k_ii, m_ii, eo);
+    const int found = static_cast<int>(modes.frequencies_hz.size());
+    if (found >= ni || modes.frequencies_hz[found - 1] > cutoff_hz) break;
+    eo.num_modes = std::min(ni, 2 * eo.num_modes);
+  }
+  int kept = 0;
+  while (kept < modes.frequencies_hz.size() && modes.frequencies_hz[kept] <= cutoff_hz) ++kept;
+  if (kept == 0) {
+    std::ostringstream os;
+    os << "Craig-Bampton reduction: no fixed-interface mode below cutoff_hz = " << cutoff_hz
+       << " Hz (the lowest is " << modes.frequencies_hz[0] << " Hz): raise the cut-off";
+    throw std::invalid_argument(os.str());
+  }
+  mode_frequencies_hz_ = modes.frequencies_hz.head(kept);
+
+  // T: identity on the boundary, [Psi Phi] on the interior rows.
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(static_cast<size_t>(nb) + static_cast<size_t>(ni) * (coupled.size() + kept));
+  for (int j = 0; j < nb; ++j) t.emplace_back(boundary_[j], j, 1.0);
+  for (size_t c2 = 0; c2 < coupled.size(); ++c2) {
+    for (int r = 0; r < ni; ++r) {
+      if (psi(r, c2) != 0.0) t.emplace_back(interior[r], coupled[c2], psi(r, c2));
+    }
+  }
+  for (int md = 0; md < kept; ++md) {
+    for (int r = 0; r < ni; ++r) {
+      const double v = modes.shapes(r, md);
+      if (v != 0.0) t.emplace_back(interior[r], nb + md, v);
+    }
+  }
+  SparseMatrix tc(n, nb + kept);
+  tc.setFromTriplets(t.begin(), t.end());
+  transformation_ = tc;
+  m_ = project(m, tc);
+  c_ = project(c, tc);
+  k_ = project(k, tc);
+}
+
+int CraigBamptonReduction::reducedIndex(int full_dof) const {
+  if (full_dof < 0 || full_dof >= static_cast<int>(reduced_of_full_.size())) return -1;
+  return reduced_of_full_[full_dof];
+}
+
+InterpolationRow CraigBamptonReduction::reduceRow(const InterpolationRow& full_row) const {
+  InterpolationRow r = full_row;
+  for (int k = 0; k < 4; ++k) {
+    if (full_row.dof[k] < 0) continue;
+    r.dof[k] = reducedIndex(full_row.dof[k]);
+    if (r.dof[k] < 0) {
+      std::ostringstream os;
+      os << "Craig-Bampton reduction: DOF " << full_row.dof[k]
+         << " is not on the interface (kept physical), so a wheel cannot run on it";
+      throw std::invalid_argument(os.str());
+    }
+  }
+  return r;
+}
+
+double CraigBamptonReduction::recover(const InterpolationRow& full_row,
+                                      const Eigen::VectorXd& q) const {
+  double s = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const int d = full_row.dof[k];
+    if (d < 0) continue;
+    double u = 0.0;
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(transformation_, d); it;
+         ++it) {
+      u += it.value() * q[it.col()];
+    }
+    s += full_row.weight[k] * u;
+  }
+  return s;
+}
+
+Eigen::VectorXd CraigBamptonReduction::recover(const Eigen::VectorXd& q) const {
+  return transformation_ * q;
+}
+
+}  // namespace vbi

@@ -1,0 +1,173 @@
+// Verification of the Craig-Bampton reduction on a small track-bridge model (a rail on fasteners
+// over two simply supported girders, and on rigid ground beyond): the interface it finds, its
+// exactness for static loads on the kept DOFs, its eigenfrequencies against the full model's,
+// its recovery of physical rows, and its refusals.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "vbi_monitor/core/fem/craig_bampton_reduction.h"
+#include "vbi_monitor/core/fem/eigen_analysis.h"
+#include "vbi_monitor/core/fem/sparse_cholesky.h"
+
+namespace vbi {
+namespace {
+
+/// Rail (50 m, 0.5 m elements) on fasteners; two 20 m girders (0.5 m elements) pinned at their
+/// ends, carrying fasteners only on their middle part (so the rest of each girder is interior:
+/// modal and constraint-mode coordinates); the rail on rigid ground beyond the bridge.
+StructuralModel partlyFastenedModel(int& rail) {
+  StructuralModel m;
+  rail = m.addLine("rail", -5.0, 50.0, 100, {2e11, 6.434e-5, 120.0});
+  const int g1 = m.addLine("girder_1", 0.0, 20.0, 40, {3.0e10, 2.0, 15000.0});
+  const int g2 = m.addLine("girder_2", 20.0, 20.0, 40, {3.0e10, 2.0, 15000.0});
+  for (int g : {g1, g2}) {
+    const double x0 = g == g1 ? 0.0 : 20.0;
+    m.addSupport({g, x0}, SupportType::kPinned);
+    m.addSupport({g, x0 + 20.0}, SupportType::kRoller);
+    for (double x = x0 + 7.25; x <= x0 + 12.25 + 1e-9; x += 1.0) {
+      SpringDashpot s;
+      s.a = {rail, x};
+      s.b = LinePoint{g, x};
+      s.stiffness = 7e7;
+      s.damping = 6e4;
+      m.addSpringDashpot(s);
+    }
+  }
+  for (double x = -4.5; x < 45.0; x += 1.0) {
+    if (x > 0.0 && x < 40.0) continue;
+    m.addSpringDashpot({{rail, x}, std::nullopt, 7e7, 6e4});
+  }
+  m.setRayleighDamping(0.1, 1e-4);
+  m.assemble();
+  return m;
+}
+
+TEST(CraigBamptonReduction, InterfaceIsTheRailAndTheGirderDofsUnderItsFasteners) {
+  int rail = 0;
+  const StructuralModel m = partlyFastenedModel(rail);
+  const std::vector<int> rail_dofs = m.lineDofs(rail);
+  EXPECT_EQ(static_cast<int>(rail_dofs.size()), 2 * 101);
+  const auto b = couplingBoundary(m.massMatrix(), m.dampingMatrix(), m.stiffnessMatrix(),
+                                  rail_dofs);
+  // Fasteners at x0 + 7.25, 8.25, ..., 12.25 m, each inside its own 0.5 m girder element: the
+  // interface is both nodes (w, theta) of six elements per girder.
+  EXPECT_EQ(b.size(), rail_dofs.size() + 2 * 6 * 2 * 2);
+  for (int d : rail_dofs) EXPECT_TRUE(std::binary_search(b.begin(), b.end(), d));
+  const int girder_1 = *m.findLine("girder_1");
+  EXPECT_TRUE(std::binary_search(b.begin(), b.end(), m.nodeVerticalDof({girder_1, 10.0})));
+  EXPECT_FALSE(std::binary_search(b.begin(), b.end(), m.nodeVerticalDof({girder_1, 3.0})));
+}
+
+CraigBamptonReduction reducePartly(const StructuralModel& m, int rail, double cutoff_hz) {
+  const auto b = couplingBoundary(m.massMatrix(), m.dampingMatrix(), m.stiffnessMatrix(),
+                                  m.lineDofs(rail));
+  return CraigBamptonReduction(m.massMatrix(), m.dampingMatrix(), m.stiffnessMatrix(), b,
+                               cutoff_hz);
+}
+
+TEST(CraigBamptonReduction, StaticLoadOnTheKeptDofsIsReproducedExactly) {
+  int rail = 0;
+  const StructuralModel m = partlyFastenedModel(rail);
+  const CraigBamptonReduction r = reducePartly(m, rail, 200.0);
+  ASSERT_GT(r.numModes(), 0);
+  ASSERT_GT(r.numConstraintModes(), 0);
+  EXPECT_LT(r.numReducedDofs(), m.numDofs());
+  // A wheel load on the rail: the constraint modes make the static response exact.
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(m.numDofs());
+  m.interpolate({rail, 10.3}).scatterAdd(-1e5, f);
+  SparseCholesky full, reduced;
+  full.compute(m.stiffnessMatrix());
+  reduced.compute(r.stiffnessMatrix());
+  const Eigen::VectorXd u = full.solve(f);
+  const Eigen::VectorXd q = reduced.solve(Eigen::VectorXd(r.transformation().transpose() * f));
+  EXPECT_LT((r.recover(q) - u).norm(), 1e-9 * u.norm());
+  // A point of the girder between fasteners (interior), read from q alone.
+  const InterpolationRow g = m.interpolate({*m.findLine("girder_1"), 3.3});
+  EXPECT_NEAR(r.recover(g, q), g.dot(u), 1e-9 * std::abs(g.dot(u)));
+  // Rows on the rail map to reduced coordinates with the same weights.
+  const InterpolationRow w = m.interpolate({rail, 10.3});
+  EXPECT_NEAR(r.reduceRow(w).dot(q), w.dot(u), 1e-9 * std::abs(w.dot(u)));
+  EXPECT_THROW(r.reduceRow(g), std::invalid_argument);
+}
+
+TEST(CraigBamptonReduction, EigenfrequenciesBelowTheCutoffMatchTheFullModel) {
+  int rail = 0;
+  const StructuralModel m = partlyFastenedModel(rail);
+  const double cutoff_hz = 150.0;
+  const CraigBamptonReduction r = reducePartly(m, rail, cutoff_hz);
+  EXPECT_LE(r.modeFrequenciesHz().maxCoeff(), cutoff_hz);
+  EigenAnalysisOptions o;
+  o.num_modes = 60;
+  const ModalResult full = computeModes(m.stiffnessMatrix(), m.massMatrix(), o);
+  const ModalResult red = computeModes(r.stiffnessMatrix(), r.massMatrix(), o);
+  int compared = 0;
+  for (int i = 0; i < full.frequencies_hz.size() && full.frequencies_hz[i] < cutoff_hz; ++i) {
+    // Within 0.5 % up to 80 % of the cut-off; within 1 % up to it (the modes just below it, a
+    // cluster of rail-on-fastener modes here near 125 Hz, converge last).
+    const double tol = full.frequencies_hz[i] < 0.8 * cutoff_hz ? 0.005 : 0.01;
+    EXPECT_NEAR(red.frequencies_hz[i], full.frequencies_hz[i], tol * full.frequencies_hz[i])
+        << "mode " << i + 1;
+    // Craig-Bampton is a Rayleigh-Ritz method: never below the exact frequency.
+    EXPECT_GE(red.frequencies_hz[i], full.frequencies_hz[i] * (1.0 - 1e-9)) << "mode " << i + 1;
+    ++compared;
+  }
+  EXPECT_GE(compared, 30);
+}
+
+TEST(CraigBamptonReduction, DampingIsTheFullModelsProjected) {
+  int rail = 0;
+  const StructuralModel m = partlyFastenedModel(rail);
+  const CraigBamptonReduction r = reducePartly(m, rail, 100.0);
+  const SparseMatrix t = r.transformation();
+  const Eigen::MatrixXd c = Eigen::MatrixXd(SparseMatrix(t.transpose()) * m.dampingMatrix() * t);
+  EXPECT_LT((Eigen::MatrixXd(r.dampingMatrix()) - c).norm(), 1e-12 * c.norm());
+  // Rayleigh damping of the full model stays Rayleigh with the same coefficients on the
+  // reduced matrices (plus the projected dashpots).
+  SparseMatrix dashpots = m.dampingMatrix() - 0.1 * m.massMatrix() - 1e-4 * m.stiffnessMatrix();
+  const Eigen::MatrixXd cd = Eigen::MatrixXd(SparseMatrix(t.transpose()) * dashpots * t);
+  const Eigen::MatrixXd rayleigh =
+      0.1 * Eigen::MatrixXd(r.massMatrix()) + 1e-4 * Eigen::MatrixXd(r.stiffnessMatrix());
+  EXPECT_LT((Eigen::MatrixXd(r.dampingMatrix()) - rayleigh - cd).norm(), 1e-9 * c.norm());
+}
+
+TEST(CraigBamptonReduction, RefusesBadInput) {
+  int rail = 0;
+  const StructuralModel m = partlyFastenedModel(rail);
+  const auto b = couplingBoundary(m.massMatrix(), m.dampingMatrix(), m.stiffnessMatrix(),
+                                  m.lineDofs(rail));
+  auto message = [&](const std::vector<int>& boundary, double cutoff) -> std::string {
+    try {
+      CraigBamptonReduction(m.massMatrix(), m.dampingMatrix(), m.stiffnessMatrix(), boundary,
+                            cutoff);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_NE(message(b, 0.0).find("cutoff_hz = 0 Hz must be finite and > 0"), std::string::npos);
+  EXPECT_NE(message(b, -5.0).find("cutoff_hz = -5 Hz"), std::string::npos);
+  EXPECT_NE(message(b, std::nan("")).find("must be finite"), std::string::npos);
+  std::vector<int> out = b;
+  out.push_back(m.numDofs());
+  EXPECT_NE(message(out, 100.0).find("interface: DOF " + std::to_string(m.numDofs()) +
+                                     " is out of range [0, " + std::to_string(m.numDofs() - 1)),
+            std::string::npos);
+  std::vector<int> twice = b;
+  twice.push_back(b.front());
+  EXPECT_NE(message(twice, 100.0).find("is given twice"), std::string::npos);
+  EXPECT_NE(message(b, 0.01).find("no fixed-interface mode below cutoff_hz = 0.01 Hz (the lowest "
+                                  "is "),
+            std::string::npos);
+  std::vector<int> all(m.numDofs());
+  for (int i = 0; i < m.numDofs(); ++i) all[i] = i;
+  EXPECT_NE(message(all, 100.0).find("nothing to reduce"), std::string::npos);
+  EXPECT_THROW(couplingBoundary(m.massMatrix(), m.dampingMatrix(), m.stiffnessMatrix(), {-1}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vbi
