@@ -57,7 +57,7 @@ inline double meanStepSeconds(StepCase& c, long steps, int repeats = 3, long war
 inline double meanSolveBaseSeconds(StepCase& c, int solves = 200, int repeats = 5) {
   c.reset();
   const vbi::BridgeSolver& solver = c.sim().bridgeSolver();
-  const Eigen::VectorXd b = Eigen::VectorXd::Random(c.sim().model().numDofs());
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(c.sim().stateSize());
   double best = 0.0;
   for (int r = 0; r < repeats; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -73,7 +73,8 @@ inline double meanSolveBaseSeconds(StepCase& c, int solves = 200, int repeats = 
   return best;
 }
 
-/// Times one VbiSimulation::step() per iteration. Counters: rtf (simulated s per wall s), dofs,
+/// Times one VbiSimulation::step() per iteration. Counters: rtf (simulated s per wall s), dofs
+/// (stepped: the reduced coordinates for a reduced bridge, then also full_dofs),
 /// wheels, column solves per step (factor-once mode), base_solves_per_step (this step time over
 /// the time of one base solve of the same model, measured in the same run right after the steps)
 /// and, if baseline_step_seconds is given, "<baseline_name>" = baseline step time / this step time.
@@ -88,7 +89,7 @@ inline void runStepBenchmark(benchmark::State& state, StepCase& c,
     return;
   }
   const double dt = c.sim().integrator().dt();
-  const int dofs = c.sim().model().numDofs();
+  const int dofs = c.sim().stateSize();  // the stepped ones (reduced, for a reduced bridge)
   const int wheels = numWheels(c.sim());
   long column_solves = -c.sim().bridgeSolver().columnSolves();
   long resets = 0;
@@ -123,6 +124,7 @@ inline void runStepBenchmark(benchmark::State& state, StepCase& c,
   const auto iters = static_cast<double>(state.iterations());
   state.counters["rtf"] = benchmark::Counter(dt * iters, benchmark::Counter::kIsRate);
   state.counters["dofs"] = dofs;
+  if (c.sim().reduction()) state.counters["full_dofs"] = c.sim().model().numDofs();
   state.counters["wheels"] = wheels;
   state.counters["restarts"] = static_cast<double>(resets);
   if (c.sim().bridgeSolver().mode() == vbi::CouplingSolver::kFactorOnce) {
@@ -145,7 +147,7 @@ inline void runStepBenchmark(benchmark::State& state, StepCase& c,
 inline void runSolveBaseBenchmark(benchmark::State& state, StepCase& c) {
   c.reset();
   const vbi::BridgeSolver& solver = c.sim().bridgeSolver();
-  const int n = c.sim().model().numDofs();
+  const int n = c.sim().stateSize();
   const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
   for (auto _ : state) {
     Eigen::VectorXd x = solver.solveBase(b);

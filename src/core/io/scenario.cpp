@@ -126,4 +126,25 @@ double Scenario::autoDuration(const StructuralModel& model) const {
   return (x_end + train->length() - train->first_axle_x) / train->speed;
 }
 
+CraigBamptonReduction Scenario::buildReduction(const StructuralModel& model) const {
+  if (!reduction) throw std::logic_error("buildReduction: the scenario asks for no reduction");
+  const auto rail = model.findLine(rail_line);
+  if (!rail) throw ConfigError(source + ": track.rail_line: no line named '" + rail_line + "'");
+  // craig_bampton: the rail and the structure DOFs its fasteners attach to stay physical, the
+  // interior in constraint and fixed-interface modes. modal: the rail alone stays physical, the
+  // whole structure in its modes with the rail held.
+  const bool cb = reduction->method == "craig_bampton";
+  const std::vector<int> rail_dofs = model.lineDofs(*rail);
+  const std::vector<int> boundary =
+      cb ? couplingBoundary(model.massMatrix(), model.dampingMatrix(), model.stiffnessMatrix(),
+                            rail_dofs)
+         : rail_dofs;
+  try {
+    return CraigBamptonReduction(model.massMatrix(), model.dampingMatrix(),
+                                 model.stiffnessMatrix(), boundary, reduction->cutoff_hz, cb);
+  } catch (const std::exception& e) {
+    throw ConfigError(source + ": structure.reduction: " + e.what());
+  }
+}
+
 }  // namespace vbi

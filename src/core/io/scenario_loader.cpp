@@ -205,9 +205,18 @@ RayleighSpec parseRayleigh(const YamlMap& rd) {
   return r;
 }
 
+ReductionSpec parseReduction(const YamlMap& rm) {
+  rm.requireOnly({"method", "cutoff_hz"});
+  ReductionSpec r;
+  r.method = rm.choice("method", {"craig_bampton", "modal"});
+  r.cutoff_hz = rm.number("cutoff_hz", kPositive, "Hz");
+  return r;
+}
+
 void parseStructure(const YamlMap& top, Scenario& s) {
   const YamlMap st = top.map("structure");
-  st.requireOnly({"lines", "supports", "springs", "point_masses", "rayleigh_damping"});
+  st.requireOnly({"lines", "supports", "springs", "point_masses", "rayleigh_damping",
+                  "reduction"});
   s.lines = parseLines(st);
   if (st.has("supports")) {
     for (const auto& sm : st.maps("supports", true)) {
@@ -223,6 +232,7 @@ void parseStructure(const YamlMap& top, Scenario& s) {
     }
   }
   if (st.has("rayleigh_damping")) s.rayleigh = parseRayleigh(st.map("rayleigh_damping"));
+  if (st.has("reduction")) s.reduction = parseReduction(st.map("reduction"));
 }
 
 IrregularitySpectrum spectrumNamed(const std::string& type) {

@@ -90,7 +90,7 @@ const std::vector<SensorSample>& LiveSimulation::readSensors() {
   VbiSimulation& sim = runner_->simulation();
   const auto& sensors = runner_->sensors();
   for (size_t i = 0; i < sensors.size(); ++i) {
-    const SensorReading r = sensors[i].read(sim.displacement(), sim.velocity(), sim.acceleration());
+    const SensorReading r = sim.readPoint(sensors[i].row());
     // Exactly these operations, in this order: vbi_simulate's values bit for bit without noise,
     // and vbi_simulate's value + g (one addition in double) with gravity (+ 0.0 turns a -0
     // into +0, as it always has).
@@ -109,14 +109,14 @@ const std::vector<SensorSample>& LiveSimulation::readSensors() {
 
 bool LiveSimulation::stateFinite() const {
   const VbiSimulation& sim = runner_->simulation();
-  return sim.displacement().allFinite() && sim.velocity().allFinite();
+  return sim.stateFinite();
 }
 
 void LiveSimulation::resetToRest(std::vector<PassageEventRecord>& events) {
   VbiSimulation& sim = runner_->simulation();
   // Only what was on the bridge is lost with the state; passages still to come stay scheduled.
   passages_->interruptActive("simulation reset after a non-finite state", events);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sim.displacement().size());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sim.stateSize());
   sim.setBridgeState(zero, zero, zero);
 }
 
@@ -124,7 +124,7 @@ int LiveSimulation::reset(const std::string& reason, std::vector<PassageEventRec
   VbiSimulation& sim = runner_->simulation();
   const size_t before = events.size();
   passages_->interruptAll(reason, events);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sim.displacement().size());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sim.stateSize());
   sim.setBridgeState(zero, zero, zero);
   return static_cast<int>(events.size() - before);
 }

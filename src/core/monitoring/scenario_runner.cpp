@@ -20,9 +20,16 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
   if (dt_override > 0.0) scenario_.dt = dt_override;
   StructuralModel model = scenario_.buildModel();
   const int rail = *model.findLine(scenario_.rail_line);
-  sim_ = std::make_unique<VbiSimulation>(std::move(model), rail, scenario_.makeIntegrator(),
-                                         scenario_.solver, scenario_.gravity,
-                                         scenario_.buildIrregularity());
+  if (scenario_.reduction) {
+    CraigBamptonReduction reduction = scenario_.buildReduction(model);
+    sim_ = std::make_unique<VbiSimulation>(std::move(model), std::move(reduction), rail,
+                                           scenario_.makeIntegrator(), scenario_.solver,
+                                           scenario_.gravity, scenario_.buildIrregularity());
+  } else {
+    sim_ = std::make_unique<VbiSimulation>(std::move(model), rail, scenario_.makeIntegrator(),
+                                           scenario_.solver, scenario_.gravity,
+                                           scenario_.buildIrregularity());
+  }
   if (scenario_.train) {
     const auto& t = *scenario_.train;
     const auto offsets = t.vehicleOffsets();
@@ -89,7 +96,7 @@ void ScenarioRunner::currentRow(std::vector<double>& row) const {
   row.clear();
   row.push_back(sim_->time());
   for (const auto& s : sensors_) {
-    const SensorReading r = s.read(sim_->displacement(), sim_->velocity(), sim_->acceleration());
+    const SensorReading r = sim_->readPoint(s.row());
     row.push_back(r.displacement);
     row.push_back(r.velocity);
     row.push_back(r.acceleration);
@@ -135,7 +142,7 @@ RunSummary ScenarioRunner::run(const std::function<void(const std::vector<double
   const long progress_every = std::max(1L, n_steps / 100);
   for (long i = 0; i < n_steps; ++i) {
     sim_->step();
-    if (!sim_->displacement().allFinite()) {
+    if (!sim_->coordinates().allFinite()) {
       std::ostringstream os;
       os << "the simulation diverged at t = " << sim_->time()
          << " s (non-finite bridge state); try a smaller dt or more algorithmic damping "

@@ -9,12 +9,12 @@
 namespace vbi {
 
 namespace {
-SparseMatrix effectiveMatrix(const StructuralModel& m, const TimeIntegrator& ti) {
-  SparseMatrix k = ti.massCoefficient() * m.massMatrix() +
-                   ti.dampingCoefficient() * m.dampingMatrix() +
-                   ti.stiffnessCoefficient() * m.stiffnessMatrix();
-  k.makeCompressed();
-  return k;
+SparseMatrix effectiveMatrix(const SparseMatrix& m, const SparseMatrix& c, const SparseMatrix& k,
+                             const TimeIntegrator& ti) {
+  SparseMatrix e = ti.massCoefficient() * m + ti.dampingCoefficient() * c +
+                   ti.stiffnessCoefficient() * k;
+  e.makeCompressed();
+  return e;
 }
 
 /// Height (m) of the rail under a wheel: the structure's displacement d at the wheel's row plus
@@ -32,32 +32,96 @@ VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
       integrator_(integrator),
       gravity_(gravity),
       irregularity_(std::move(irregularity)) {
-  if (rail_line < 0 || rail_line >= static_cast<int>(model_.lines().size())) {
+  start(solver, gravity);
+}
+
+VbiSimulation::VbiSimulation(StructuralModel model, CraigBamptonReduction reduction,
+                             int rail_line, const TimeIntegrator& integrator,
+                             CouplingSolver solver, double gravity, RailIrregularity irregularity)
+    : model_(std::move(model)),
+      reduction_(std::move(reduction)),
+      rail_line_(rail_line),
+      integrator_(integrator),
+      gravity_(gravity),
+      irregularity_(std::move(irregularity)) {
+  if (reduction_->numFullDofs() != model_.numDofs()) {
+    std::ostringstream os;
+    os << "reduced bridge: the reduction is of " << reduction_->numFullDofs()
+       << " DOFs, the model has " << model_.numDofs();
+    throw std::invalid_argument(os.str());
+  }
+  if (rail_line >= 0 && rail_line < static_cast<int>(model_.lines().size())) {
+    for (int d : model_.lineDofs(rail_line)) {
+      if (reduction_->reducedIndex(d) < 0) {
+        std::ostringstream os;
+        os << "reduced bridge: DOF " << d << " of rail line '" << model_.lines()[rail_line].name
+           << "' is not on the reduction's boundary (the rail must stay physical)";
+        throw std::invalid_argument(os.str());
+      }
+    }
+  }
+  start(solver, gravity);
+}
+
+void VbiSimulation::start(CouplingSolver solver, double gravity) {
+  if (rail_line_ < 0 || rail_line_ >= static_cast<int>(model_.lines().size())) {
     throw std::invalid_argument("rail line index out of range");
   }
   if (!std::isfinite(gravity) || gravity < 0.0) {
     throw std::invalid_argument("gravity must be finite and >= 0");
   }
-  solver_ = makeBridgeSolver(effectiveMatrix(model_, integrator_), solver);
-  const int n = model_.numDofs();
+  solver_ = makeBridgeSolver(
+      effectiveMatrix(stepMass(), stepDamping(), stepStiffness(), integrator_), solver);
+  const int n = static_cast<int>(stepMass().rows());
   d_ = Eigen::VectorXd::Zero(n);
   v_ = d_;
   a_ = d_;
 }
 
+const SparseMatrix& VbiSimulation::stepMass() const {
+  return reduction_ ? reduction_->massMatrix() : model_.massMatrix();
+}
+const SparseMatrix& VbiSimulation::stepDamping() const {
+  return reduction_ ? reduction_->dampingMatrix() : model_.dampingMatrix();
+}
+const SparseMatrix& VbiSimulation::stepStiffness() const {
+  return reduction_ ? reduction_->stiffnessMatrix() : model_.stiffnessMatrix();
+}
+
+const Eigen::VectorXd& VbiSimulation::physical(const Eigen::VectorXd& x,
+                                               PhysicalCache& cache) const {
+  if (!reduction_) return x;
+  if (cache.stamp != version_) {
+    cache.x = reduction_->recover(x);
+    cache.stamp = version_;
+  }
+  return cache.x;
+}
+
+SensorReading VbiSimulation::readPoint(const InterpolationRow& row) const {
+  if (!reduction_) return {row.dot(d_), row.dot(v_), row.dot(a_)};
+  return {reduction_->recover(row, d_), reduction_->recover(row, v_),
+          reduction_->recover(row, a_)};
+}
+
 void VbiSimulation::setBridgeState(const Eigen::VectorXd& d, const Eigen::VectorXd& v,
                                    const Eigen::VectorXd& a) {
   if (d.size() != d_.size() || v.size() != d_.size() || a.size() != d_.size()) {
-    throw std::invalid_argument("setBridgeState: vector sizes differ from the model's DOFs");
+    std::ostringstream os;
+    os << "setBridgeState: vector sizes (" << d.size() << ", " << v.size() << ", " << a.size()
+       << ") differ from the stepped state's " << d_.size();
+    throw std::invalid_argument(os.str());
   }
   d_ = d;
   v_ = v;
   a_ = a;
+  ++version_;
 }
 
 InterpolationRow VbiSimulation::wheelRow(double x) const {
   const LinePoint p{rail_line_, x};
   if (!model_.contains(p)) return InterpolationRow{};
+  if (reduction_) return reduction_->reduceRow(model_.interpolate(p));
   return model_.interpolate(p);
 }
 
@@ -154,8 +218,9 @@ void VbiSimulation::placeInStaticEquilibrium(const std::vector<int>& ids) {
     off += nw;
   }
   // (K + N^T S N) d_s = N^T (g - S w0): the extra deflection under these vehicles.
-  RefactoringBridgeSolver statics(model_.stiffnessMatrix());
+  RefactoringBridgeSolver statics(stepStiffness());
   d_ += statics.solve(Eigen::VectorXd::Zero(d_.size()), rows, s_all, h_all);
+  ++version_;
   for (size_t i : chosen) restOnRail(vehicles_[i], condensations_[i].rest);
 }
 
@@ -190,9 +255,9 @@ void VbiSimulation::step() {
 
   // Bridge right-hand side from its history (no external load besides the wheels).
   ti.history(d_, v_, a_, hm_, hc_, hk_);
-  rhs_b_.noalias() = model_.massMatrix() * hm_;
-  rhs_b_.noalias() += model_.dampingMatrix() * hc_;
-  if (alpha != 0.0) rhs_b_.noalias() += model_.stiffnessMatrix() * hk_;
+  rhs_b_.noalias() = stepMass() * hm_;
+  rhs_b_.noalias() += stepDamping() * hc_;
+  if (alpha != 0.0) rhs_b_.noalias() += stepStiffness() * hk_;
 
   // Vehicles: their step right-hand sides, condensed to the wheels.
   int nw_total = 0;
@@ -232,6 +297,7 @@ void VbiSimulation::step() {
   solver_->solveInto(rhs_b_, rows_, s_all_, h_all_, d1_);
   ti.update(d1_, d_, v_, a_);
   d_.swap(d1_);
+  ++version_;
 
   off = 0;
   for (size_t i = 0; i < vehicles_.size(); ++i) {

@@ -9,6 +9,7 @@
 
 #include "vbi_monitor/core/vbi/bridge_solver.h"
 #include "vbi_monitor/core/vbi/rail_irregularity.h"
+#include "vbi_monitor/core/fem/craig_bampton_reduction.h"
 #include "vbi_monitor/core/fem/structural_model.h"
 #include "vbi_monitor/core/fem/time_integrator.h"
 #include "vbi_monitor/core/vbi/vehicle_spec.h"
@@ -81,6 +82,18 @@ struct SensorSpec {
   double x = 0.0;
 };
 
+/// structure.reduction: step the bridge reduced, the rail line kept physical and the structure
+/// under its fasteners reduced (CraigBamptonReduction).
+///   craig_bampton: the rail and the structure DOFs its fasteners attach to stay physical; the
+///     rest moves in static constraint modes plus the fixed-interface modes up to cutoff_hz.
+///   modal: the rail alone stays physical; the structure moves in its modes with the rail held,
+///     up to cutoff_hz, without constraint modes (few DOFs where the fasteners reach every deck
+///     element, as in a vertical-plane model; converges as the cut-off rises).
+struct ReductionSpec {
+  std::string method = "craig_bampton";  ///< craig_bampton | modal
+  double cutoff_hz = 60.0;               ///< Hz, > 0
+};
+
 struct Scenario {
   std::string source;  ///< file it came from
   std::string name;
@@ -102,6 +115,7 @@ struct Scenario {
   std::vector<SpringSpec> springs;
   std::vector<PointMassSpec> point_masses;
   std::optional<RayleighSpec> rayleigh;
+  std::optional<ReductionSpec> reduction;  ///< empty: the full model is stepped
   std::string rail_line;
   std::optional<double> bridge_start, bridge_end;  ///< m; default: the rail line's extent
   IrregularitySpec irregularity;
@@ -113,6 +127,9 @@ struct Scenario {
   /// bad references.
   StructuralModel buildModel() const;
   RailIrregularity buildIrregularity() const;
+  /// The reduction of `model` that structure.reduction asks for (the rail line's DOFs and the
+  /// structure DOFs coupled to them kept physical). Throws ConfigError naming the key.
+  CraigBamptonReduction buildReduction(const StructuralModel& model) const;
   /// The bridge's extent along the rail line (m): track.bridge_start/end or the rail line's.
   std::pair<double, double> bridgeExtent(const StructuralModel& model) const;
   /// The time at which the last wheel leaves the bridge (s), if there is a train.

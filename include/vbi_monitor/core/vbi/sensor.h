@@ -19,6 +19,8 @@ class SensorPoint {
   SensorPoint(std::string name, const StructuralModel& model, const LinePoint& at);
   const std::string& name() const { return name_; }
   const LinePoint& location() const { return at_; }
+  /// Its row on the model's DOFs (VbiSimulation::readPoint reads it from a reduced bridge too).
+  const InterpolationRow& row() const { return row_; }
   SensorReading read(const Eigen::VectorXd& d, const Eigen::VectorXd& v,
                      const Eigen::VectorXd& a) const {
     return {row_.dot(d), row_.dot(v), row_.dot(a)};

@@ -5,11 +5,14 @@
 
 #include <Eigen/Dense>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "vbi_monitor/core/vbi/bridge_solver.h"
 #include "vbi_monitor/core/vbi/rail_irregularity.h"
+#include "vbi_monitor/core/vbi/sensor.h"
+#include "vbi_monitor/core/fem/craig_bampton_reduction.h"
 #include "vbi_monitor/core/fem/structural_model.h"
 #include "vbi_monitor/core/fem/time_integrator.h"
 #include "vbi_monitor/core/vbi/vehicle_condensation.h"
@@ -55,6 +58,14 @@ class VbiSimulation {
   VbiSimulation(StructuralModel model, int rail_line,
                 const TimeIntegrator& integrator, CouplingSolver solver, double gravity,
                 RailIrregularity irregularity = {});
+  /// The same, stepping the reduced bridge: `reduction` of this model's M, C, K, with every DOF
+  /// of the rail line on its boundary (kept physical), so the wheels act on physical rail DOFs
+  /// as before; the rest of the structure moves in the reduction's coordinates. Throws
+  /// std::invalid_argument if the reduction is of another size or a rail DOF is not on its
+  /// boundary.
+  VbiSimulation(StructuralModel model, CraigBamptonReduction reduction, int rail_line,
+                const TimeIntegrator& integrator, CouplingSolver solver, double gravity,
+                RailIrregularity irregularity = {});
 
   /// Adds a vehicle now, leading axle at x_front (m), in static equilibrium on the rail as it is.
   /// Returns its id.
@@ -82,16 +93,40 @@ class VbiSimulation {
   const RailIrregularity& irregularity() const { return irregularity_; }
   const BridgeSolver& bridgeSolver() const { return *solver_; }
 
-  const Eigen::VectorXd& displacement() const { return d_; }
-  const Eigen::VectorXd& velocity() const { return v_; }
-  const Eigen::VectorXd& acceleration() const { return a_; }
+  /// The reduction the bridge is stepped in, or nullptr for the full model.
+  const CraigBamptonReduction* reduction() const { return reduction_ ? &*reduction_ : nullptr; }
+  /// Size of the stepped state: model().numDofs() for the full model, the reduction's
+  /// numReducedDofs() for a reduced one.
+  int stateSize() const { return static_cast<int>(d_.size()); }
+  /// The stepped state (the model's DOFs, or the reduced coordinates [boundary; modal]).
+  const Eigen::VectorXd& coordinates() const { return d_; }
+  const Eigen::VectorXd& coordinateVelocities() const { return v_; }
+  const Eigen::VectorXd& coordinateAccelerations() const { return a_; }
+  /// Physical DOFs of model() (for a reduced bridge recovered from the coordinates when first
+  /// asked for after a step: one product with the reduction's T, so readPoint() is the cheap way
+  /// to follow a few points).
+  const Eigen::VectorXd& displacement() const { return physical(d_, phys_d_); }
+  const Eigen::VectorXd& velocity() const { return physical(v_, phys_v_); }
+  const Eigen::VectorXd& acceleration() const { return physical(a_, phys_a_); }
+  /// Displacement, velocity and acceleration of a row of model() (e.g. a sensor's), from the
+  /// stepped state alone.
+  SensorReading readPoint(const InterpolationRow& model_row) const;
+  /// True if the stepped displacements and velocities are all finite.
+  bool stateFinite() const { return d_.allFinite() && v_.allFinite(); }
   const std::vector<MovingVehicle>& vehicles() const { return vehicles_; }
   /// True while any wheel is on the rail line.
   bool anyWheelOnRail() const;
-  /// Sets the bridge state (e.g. an initial static deflection); sizes must match numDofs().
+  /// Sets the stepped bridge state (e.g. an initial static deflection, or rest); sizes must match
+  /// stateSize().
   void setBridgeState(const Eigen::VectorXd& d, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
 
  private:
+  // Physical vectors recovered from a reduced state, each valid while its stamp equals
+  // version_ (counts the changes of the state).
+  struct PhysicalCache {
+    Eigen::VectorXd x;
+    long stamp = -1;
+  };
   /// A vehicle's condensations: the time step's and the static one (Khat_v = K); and the step's
   /// work space for it, kept so a step does not allocate.
   struct Condensations {
@@ -103,6 +138,13 @@ class VbiSimulation {
   };
 
   InterpolationRow wheelRow(double x) const;
+  /// The matrices the bridge is stepped with (the model's or the reduction's).
+  const SparseMatrix& stepMass() const;
+  const SparseMatrix& stepDamping() const;
+  const SparseMatrix& stepStiffness() const;
+  void start(CouplingSolver solver, double gravity);
+  /// The physical vector of a stepped one: itself for the full model, else T x in cache.
+  const Eigen::VectorXd& physical(const Eigen::VectorXd& x, PhysicalCache& cache) const;
   /// The wheels of mv at time t: their rows (appended to rows) and the rail irregularity under
   /// them (m, into irregularity, one per wheel).
   void locateWheels(const MovingVehicle& mv, double t, std::vector<InterpolationRow>& rows,
@@ -112,6 +154,7 @@ class VbiSimulation {
   void restOnRail(MovingVehicle& mv, const VehicleCondensation& rest) const;
 
   StructuralModel model_;
+  std::optional<CraigBamptonReduction> reduction_;
   int rail_line_;
   TimeIntegrator integrator_;
   double gravity_;
@@ -123,6 +166,9 @@ class VbiSimulation {
   int next_id_ = 0;
   std::vector<MovingVehicle> vehicles_;
   std::vector<Condensations> condensations_;  // parallel to vehicles_
+  // Physical vectors recovered from a reduced state (see PhysicalCache).
+  mutable PhysicalCache phys_d_, phys_v_, phys_a_;
+  long version_ = 0;
   // The step's work space (the bridge's and all wheels'), kept so a step does not allocate.
   Eigen::VectorXd hm_, hc_, hk_, rhs_b_, d1_;
   std::vector<InterpolationRow> rows_;
