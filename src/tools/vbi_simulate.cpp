@@ -133,11 +133,13 @@ int main(int argc, char** argv) {
                 sc.solver == vbi::CouplingSolver::kFactorOnce ? "factor once + Woodbury"
                                                               : "refactor every step");
     if (const vbi::CraigBamptonReduction* r = runner.simulation().reduction()) {
-      std::printf("reduced    %d DOFs stepped: %d kept physical (rail and its interface, %d with "
-                  "a static constraint mode) + %d fixed-interface modes up to %g Hz (%.4f Hz "
-                  "highest)\n",
-                  r->numReducedDofs(), r->numBoundaryDofs(), r->numConstraintModes(),
-                  r->numModes(), r->cutoffHz(), r->modeFrequenciesHz()[r->numModes() - 1]);
+      std::printf("reduced    %s, %d DOFs stepped: %d kept physical (%s; %d with a static "
+                  "constraint mode) + %d fixed-interface modes up to %g Hz (%.4f Hz highest)\n",
+                  sc.reduction->method.c_str(), r->numReducedDofs(), r->numBoundaryDofs(),
+                  sc.reduction->method == "modal" ? "the rail"
+                                                  : "the rail and the DOFs under its fasteners",
+                  r->numConstraintModes(), r->numModes(), r->cutoffHz(),
+                  r->modeFrequenciesHz()[r->numModes() - 1]);
     }
     std::printf("duration   %.4f s (%ld steps)\n", runner.duration(),
                 static_cast<long>(std::ceil(runner.duration() / sc.dt - 1e-9)));

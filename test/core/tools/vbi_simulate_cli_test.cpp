@@ -143,6 +143,29 @@ TEST(VbiSimulateCli, ModesOutputWritesFrequencyDescriptionAndAmplitudeAtEachSens
       << bad.out;
 }
 
+TEST(VbiSimulateCli, ReportsTheReducedBridgesSize) {
+  // The case study with structure.reduction, written beside the temporary output (its train
+  // file named by absolute path).
+  std::string text = slurp(std::string(VBI_SOURCE_DIR) + "/config/scenarios/paper_case_study.yaml");
+  const std::string anchor = "  rayleigh_damping: {zeta: 0.01, f1: 3.0, f2: 30.0}\n";
+  ASSERT_NE(text.find(anchor), std::string::npos);
+  text.replace(text.find(anchor), anchor.size(),
+               anchor + "  reduction: {method: modal, cutoff_hz: 60}\n");
+  const std::string train = "vehicles_file: ../trains/";
+  ASSERT_NE(text.find(train), std::string::npos);
+  text.replace(text.find(train), train.size(),
+               "vehicles_file: " + std::string(VBI_SOURCE_DIR) + "/config/trains/");
+  const std::string path = ::testing::TempDir() + "/cli_reduced.yaml";
+  std::ofstream(path) << text;
+  const Result r = run(path + " --quiet --duration 0.01 --output /dev/null");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("model      4470 DOFs"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("reduced    modal, 3343 DOFs stepped: 3330 kept physical (the rail; 0 "
+                       "with a static constraint mode) + 13 fixed-interface modes up to 60 Hz"),
+            std::string::npos)
+      << r.out;
+}
+
 TEST(VbiSimulateCli, BadInputExitsWithUsageErrorAndAMessage) {
   Result r = run("");
   EXPECT_EQ(r.code, 2);
