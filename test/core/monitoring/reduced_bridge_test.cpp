@@ -14,6 +14,7 @@
 #include "vbi_monitor/core/fem/eigen_analysis.h"
 #include "vbi_monitor/core/io/config_error.h"
 #include "vbi_monitor/core/io/scenario_loader.h"
+#include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
 #include "vbi_monitor/core/signal/modal_identification.h"
 
@@ -202,6 +203,22 @@ TEST(ReducedBridge, ReadsPhysicalPointsFromTheReducedState) {
   EXPECT_LT(r.displacement, 0.0);  // the train's weight, in static equilibrium at the start
   const Eigen::VectorXd wrong = Eigen::VectorXd::Zero(sim.model().numDofs());
   EXPECT_THROW(runner.simulation().setBridgeState(wrong, wrong, wrong), std::invalid_argument);
+}
+
+TEST(ReducedBridge, LiveSimulationSamplesAndResetsAReducedBridge) {
+  Scenario s = coarseCaseStudy();
+  s.reduction = ReductionSpec{"modal", 40.0};
+  LiveSimulation live(s, LiveSimulationOptions{});
+  ASSERT_NE(live.simulation().reduction(), nullptr);
+  std::vector<PassageEventRecord> events;
+  for (int i = 0; i < 3; ++i) live.advance(events);
+  const auto& samples = live.readSensors();
+  ASSERT_EQ(samples.size(), 3u);
+  for (const auto& x : samples) EXPECT_TRUE(x.finite);
+  EXPECT_TRUE(live.stateFinite());
+  live.reset("test", events);  // the reduced state back to rest (its own size)
+  EXPECT_EQ(live.simulation().coordinates().norm(), 0.0);
+  live.resetToRest(events);
 }
 
 TEST(ReducedBridge, ScenarioKeyIsReadAndChecked) {
