@@ -89,6 +89,7 @@ add_library(vbi_monitor_core
   src/core/fem/history_load.cpp
   src/core/fem/sparse_cholesky.cpp
   src/core/fem/sparse_lu.cpp
+  src/core/fem/craig_bampton_reduction.cpp
   src/core/vbi/vehicle_condensation.cpp
   src/core/vbi/bridge_solver.cpp
   src/core/vbi/woodbury_bridge_solver.cpp

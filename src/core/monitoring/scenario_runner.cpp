@@ -20,10 +20,18 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
   if (dt_override > 0.0) scenario_.dt = dt_override;
   StructuralModel model = scenario_.buildModel();
   const int rail = *model.findLine(scenario_.rail_line);
-  sim_ = std::make_unique<VbiSimulation>(std::move(model), rail, scenario_.makeIntegrator(),
-                                         scenario_.solver, scenario_.gravity,
-                                         scenario_.buildIrregularity(),
-                                         scenario_.contact_kinematics);
+  if (scenario_.reduction) {
+    CraigBamptonReduction reduction = scenario_.buildReduction(model);
+    sim_ = std::make_unique<VbiSimulation>(std::move(model), std::move(reduction), rail,
+                                           scenario_.makeIntegrator(), scenario_.solver,
+                                           scenario_.gravity, scenario_.buildIrregularity(),
+                                           scenario_.contact_kinematics);
+  } else {
+    sim_ = std::make_unique<VbiSimulation>(std::move(model), rail, scenario_.makeIntegrator(),
+                                           scenario_.solver, scenario_.gravity,
+                                           scenario_.buildIrregularity(),
+                                           scenario_.contact_kinematics);
+  }
   if (scenario_.train) {
     const auto& t = *scenario_.train;
     const auto offsets = t.vehicleOffsets();
@@ -90,7 +98,7 @@ void ScenarioRunner::currentRow(std::vector<double>& row) const {
   row.clear();
   row.push_back(sim_->time());
   for (const auto& s : sensors_) {
-    const SensorReading r = s.read(sim_->displacement(), sim_->velocity(), sim_->acceleration());
+    const SensorReading r = sim_->readPoint(s.row());
     row.push_back(r.displacement);
     row.push_back(r.velocity);
     row.push_back(r.acceleration);
@@ -136,7 +144,7 @@ RunSummary ScenarioRunner::run(const std::function<void(const std::vector<double
   const long progress_every = std::max(1L, n_steps / 100);
   for (long i = 0; i < n_steps; ++i) {
     sim_->step();
-    if (!sim_->displacement().allFinite()) {
+    if (!sim_->coordinates().allFinite()) {
       std::ostringstream os;
       os << "the simulation diverged at t = " << sim_->time()
          << " s (non-finite bridge state); try a smaller dt or more algorithmic damping "

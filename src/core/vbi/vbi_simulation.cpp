@@ -9,12 +9,18 @@
 
 namespace vbi {
 
+namespace {
+SparseMatrix effectiveMatrixOf(const SparseMatrix& m, const SparseMatrix& c, const SparseMatrix& k,
+                               const TimeIntegrator& ti) {
+  SparseMatrix e = ti.massCoefficient() * m + ti.dampingCoefficient() * c +
+                   ti.stiffnessCoefficient() * k;
+  e.makeCompressed();
+  return e;
+}
+}  // namespace
+
 SparseMatrix effectiveMatrix(const StructuralModel& m, const TimeIntegrator& ti) {
-  SparseMatrix k = ti.massCoefficient() * m.massMatrix() +
-                   ti.dampingCoefficient() * m.dampingMatrix() +
-                   ti.stiffnessCoefficient() * m.stiffnessMatrix();
-  k.makeCompressed();
-  return k;
+  return effectiveMatrixOf(m.massMatrix(), m.dampingMatrix(), m.stiffnessMatrix(), ti);
 }
 
 namespace {
@@ -44,9 +50,13 @@ VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
                              const TimeIntegrator& integrator, CouplingSolver solver,
                              double gravity, RailIrregularity irregularity,
                              ContactKinematics kinematics)
-    : VbiSimulation(std::move(model), rail_line, integrator, std::unique_ptr<BridgeSolver>(),
-                    gravity, std::move(irregularity), kinematics) {
-  solver_ = makeBridgeSolver(effectiveMatrix(model_, integrator_), solver);
+    : model_(std::move(model)),
+      rail_line_(rail_line),
+      integrator_(integrator),
+      kinematics_(kinematics),
+      gravity_(gravity),
+      irregularity_(std::move(irregularity)) {
+  start(nullptr, solver, gravity);
 }
 
 VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
@@ -58,12 +68,47 @@ VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
       integrator_(integrator),
       kinematics_(kinematics),
       gravity_(gravity),
-      irregularity_(std::move(irregularity)),
-      solver_(std::move(solver)) {
-  if (rail_line < 0 || rail_line >= static_cast<int>(model_.lines().size())) {
+      irregularity_(std::move(irregularity)) {
+  if (!solver) throw std::invalid_argument("VbiSimulation: no solver given");
+  start(std::move(solver), CouplingSolver::kFactorOnce, gravity);
+}
+
+VbiSimulation::VbiSimulation(StructuralModel model, CraigBamptonReduction reduction,
+                             int rail_line, const TimeIntegrator& integrator,
+                             CouplingSolver solver, double gravity, RailIrregularity irregularity,
+                             ContactKinematics kinematics)
+    : model_(std::move(model)),
+      reduction_(std::move(reduction)),
+      rail_line_(rail_line),
+      integrator_(integrator),
+      kinematics_(kinematics),
+      gravity_(gravity),
+      irregularity_(std::move(irregularity)) {
+  if (reduction_->numFullDofs() != model_.numDofs()) {
+    std::ostringstream os;
+    os << "reduced bridge: the reduction is of " << reduction_->numFullDofs()
+       << " DOFs, the model has " << model_.numDofs();
+    throw std::invalid_argument(os.str());
+  }
+  if (rail_line >= 0 && rail_line < static_cast<int>(model_.lines().size())) {
+    for (int d : model_.lineDofs(rail_line)) {
+      if (reduction_->reducedIndex(d) < 0) {
+        std::ostringstream os;
+        os << "reduced bridge: DOF " << d << " of rail line '" << model_.lines()[rail_line].name
+           << "' is not on the reduction's boundary (the rail must stay physical)";
+        throw std::invalid_argument(os.str());
+      }
+    }
+  }
+  start(nullptr, solver, gravity);
+}
+
+void VbiSimulation::start(std::unique_ptr<BridgeSolver> given, CouplingSolver mode,
+                          double gravity) {
+  if (rail_line_ < 0 || rail_line_ >= static_cast<int>(model_.lines().size())) {
     throw std::invalid_argument("rail line index out of range");
   }
-  if (kinematics == ContactKinematics::kConsistent && integrator_.alpha() != 0.0) {
+  if (kinematics_ == ContactKinematics::kConsistent && integrator_.alpha() != 0.0) {
     std::ostringstream os;
     os << "contact kinematics 'consistent' need Newmark (alpha = 0), not HHT-alpha (alpha "
        << integrator_.alpha() << "): use 'auto' or 'newmark_differences'";
@@ -72,29 +117,66 @@ VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
   if (!std::isfinite(gravity) || gravity < 0.0) {
     throw std::invalid_argument("gravity must be finite and >= 0");
   }
-  history_load_ = HistoryLoad(model_.massMatrix(), model_.dampingMatrix(), model_.stiffnessMatrix());
-  const int n = model_.numDofs();
+  const int n = static_cast<int>(stepMass().rows());
+  if (given) {
+    // A solver made beforehand (a shared factor): of another size, it refuses the right-hand
+    // side (std::invalid_argument).
+    given->solveBase(Eigen::VectorXd::Zero(n));
+    solver_ = std::move(given);
+  } else {
+    solver_ = makeBridgeSolver(
+        effectiveMatrixOf(stepMass(), stepDamping(), stepStiffness(), integrator_), mode);
+  }
+  history_load_ = HistoryLoad(stepMass(), stepDamping(), stepStiffness());
   d_ = Eigen::VectorXd::Zero(n);
   v_ = d_;
   a_ = d_;
-  // The delegating constructor above makes its solver after this one returns. A solver of
-  // another size refuses the model's right-hand side (std::invalid_argument).
-  if (solver_) solver_->solveBase(Eigen::VectorXd::Zero(n));
+}
+
+const SparseMatrix& VbiSimulation::stepMass() const {
+  return reduction_ ? reduction_->massMatrix() : model_.massMatrix();
+}
+const SparseMatrix& VbiSimulation::stepDamping() const {
+  return reduction_ ? reduction_->dampingMatrix() : model_.dampingMatrix();
+}
+const SparseMatrix& VbiSimulation::stepStiffness() const {
+  return reduction_ ? reduction_->stiffnessMatrix() : model_.stiffnessMatrix();
+}
+
+const Eigen::VectorXd& VbiSimulation::physical(const Eigen::VectorXd& x,
+                                               PhysicalCache& cache) const {
+  if (!reduction_) return x;
+  if (cache.stamp != version_) {
+    cache.x = reduction_->recover(x);
+    cache.stamp = version_;
+  }
+  return cache.x;
+}
+
+SensorReading VbiSimulation::readPoint(const InterpolationRow& row) const {
+  if (!reduction_) return {row.dot(d_), row.dot(v_), row.dot(a_)};
+  return {reduction_->recover(row, d_), reduction_->recover(row, v_),
+          reduction_->recover(row, a_)};
 }
 
 void VbiSimulation::setBridgeState(const Eigen::VectorXd& d, const Eigen::VectorXd& v,
                                    const Eigen::VectorXd& a) {
   if (d.size() != d_.size() || v.size() != d_.size() || a.size() != d_.size()) {
-    throw std::invalid_argument("setBridgeState: vector sizes differ from the model's DOFs");
+    std::ostringstream os;
+    os << "setBridgeState: vector sizes (" << d.size() << ", " << v.size() << ", " << a.size()
+       << ") differ from the stepped state's " << d_.size();
+    throw std::invalid_argument(os.str());
   }
   d_ = d;
   v_ = v;
   a_ = a;
+  ++version_;
 }
 
 InterpolationRow VbiSimulation::wheelRow(double x, int derivative) const {
   const LinePoint p{rail_line_, x};
   if (!model_.contains(p)) return InterpolationRow{};
+  if (reduction_) return reduction_->reduceRow(model_.interpolate(p, derivative));
   return model_.interpolate(p, derivative);
 }
 
@@ -218,8 +300,9 @@ void VbiSimulation::placeInStaticEquilibrium(const std::vector<int>& ids) {
     off += nw;
   }
   // (K + N^T S N) d_s = N^T (g - S w0): the extra deflection under these vehicles.
-  RefactoringBridgeSolver statics(model_.stiffnessMatrix());
+  RefactoringBridgeSolver statics(stepStiffness());
   d_ += statics.solve(Eigen::VectorXd::Zero(d_.size()), rows, s_all, h_all);
+  ++version_;
   for (size_t i : chosen) restOnRail(vehicles_[i], condensations_[i].rest);
 }
 
@@ -312,6 +395,7 @@ void VbiSimulation::step() {
   }
   ti.update(d1_, d_, v_, a_);
   d_.swap(d1_);
+  ++version_;
 
   off = 0;
   off_consistent = 0;
