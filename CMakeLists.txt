@@ -107,6 +107,8 @@ add_library(vbi_monitor_core
   src/core/signal/modal_identification.cpp
   src/core/fem/mode_description.cpp
   src/core/fem/box_girder_mesh.cpp
+  src/core/fem/solid_bridge_model.cpp
+  src/core/fem/solid_mode_description.cpp
   src/core/signal/free_decay_detector.cpp
   src/core/signal/sample_buffer.cpp
   src/core/monitoring/passage_manager.cpp

@@ -272,6 +272,7 @@ SolidMesh meshBoxGirderBridge(const BoxGirderBridge& b) {
       bx.push_back(v);
     for (double xb : bearing[i]) {
       bx.push_back(xb - b.bearings.length / 2.0);
+      bx.push_back(xb);
       bx.push_back(xb + b.bearings.length / 2.0);
     }
   }
@@ -424,7 +425,12 @@ SolidMesh meshBoxGirderBridge(const BoxGirderBridge& b) {
           const long ci = i + kCorner[c][0], cj = j + kCorner[c][1], ck = k + kCorner[c][2];
           const bool top = sb.material == SolidMaterial::kBearing && ck == k_soffit;
           hex[c] = node_at(ci, cj, ck, top);
-          if (top) {
+          // Only the bearing's centre line (x = bearing line) carries the girder: a hinge about
+          // y, as a pot bearing (a block bonded over its whole top would clamp the girder end).
+          if (top && std::abs(xs[ci] - bearing[sb.span][0]) > kTol &&
+              std::abs(xs[ci] - bearing[sb.span][1]) > kTol) {
+            // not on the centre line: the block's free top
+          } else if (top) {
             const int end = std::abs(xc - bearing[sb.span][0]) < std::abs(xc - bearing[sb.span][1])
                                 ? 0 : 1;
             bearing_tops.push_back({ci, cj, ck, end});
@@ -446,8 +452,8 @@ SolidMesh meshBoxGirderBridge(const BoxGirderBridge& b) {
       }
     }
   }
-  // Bearing tops follow the girder soffit: all directions on the fixed line, y and z on the
-  // sliding one.
+  // The bearing tops' centre lines follow the girder soffit: in all directions on the fixed
+  // bearing line, in y and z on the sliding one.
   std::set<int> tied;
   for (const auto& [i, j, k, end] : bearing_tops) {
     const int follower = bearing_top_of.at(key(i, j, k));

@@ -12,8 +12,9 @@ namespace vbi {
 namespace {
 
 /// One 10 m span, a 6 m deck over a 3 m bottom slab, no track: small enough to count by hand.
-/// Girder x from -0.25 to 10.25 (bearings 0.5 m long at its ends); y lines -3, -1.5, -1, 0, 1,
-/// 1.5, 3; z lines 0, -0.25 (top slab), -1.75 (bottom slab), -2 (soffit), -2.3 (bearing base).
+/// Girder x from -0.25 to 10.25 (bearings 0.5 m long at its ends, centred on x = 0 and 10); y
+/// lines -3, -1.5, -1, 0, 1, 1.5, 3; z lines 0, -0.25 (top slab), -1.75 (bottom slab), -2
+/// (soffit), -2.3 (bearing base).
 BoxGirderBridge smallSpan() {
   BoxGirderBridge b;
   b.spans = {10.0};
@@ -43,41 +44,43 @@ TEST(BoxGirderMesh, SectionPropertiesOfTheRectangles) {
 
 TEST(BoxGirderMesh, CountsWithOnlyTheBreakpoints) {
   // Element size above every dimension: one cell between two breakpoints. Girder section
-  // 6 (top slab) + 2 (webs) + 4 (bottom slab) cells over 4 x intervals, and 4 bearings.
+  // 6 (top slab) + 2 (webs) + 4 (bottom slab) cells over 6 x intervals (x lines -0.25, 0, 0.25,
+  // 5, 9.75, 10, 10.25), and 4 bearings of 2 cells.
   BoxGirderBridge b = smallSpan();
   b.element_size = 100.0;
   const SolidMesh m = meshBoxGirderBridge(b);
-  EXPECT_EQ(m.numElements(), 12 * 4 + 4);
-  // 24 section nodes on 5 x lines; each bearing has its own 4 top nodes and 4 base nodes.
-  EXPECT_EQ(m.numNodes(), 24 * 5 + 4 * 8);
-  EXPECT_EQ(m.nodeSet("abutment_bearing_bases").size(), 16u);
-  EXPECT_EQ(m.nodeSet("clamped").size(), 16u);
+  EXPECT_EQ(m.numElements(), 12 * 6 + 4 * 2);
+  // 24 section nodes on 7 x lines; each bearing has its own 6 top nodes and 6 base nodes.
+  EXPECT_EQ(m.numNodes(), 24 * 7 + 4 * 12);
+  EXPECT_EQ(m.nodeSet("abutment_bearing_bases").size(), 24u);
+  EXPECT_EQ(m.nodeSet("clamped").size(), 24u);
   EXPECT_TRUE(m.nodeSet("pier_bases").empty());
-  ASSERT_EQ(m.ties.size(), 16u);
+  // The 2 top nodes on each bearing's centre line carry the girder.
+  ASSERT_EQ(m.ties.size(), 8u);
   int sliding = 0;
   for (const auto& t : m.ties) {
     EXPECT_TRUE(t.directions[1] && t.directions[2]);
     EXPECT_EQ((m.nodes[t.leader] - m.nodes[t.follower]).norm(), 0.0);
     if (!t.directions[0]) {
       ++sliding;
-      EXPECT_NEAR(m.nodes[t.leader].x(), 10.0, 0.25 + 1e-9);  // the second bearing line slides
+      EXPECT_EQ(m.nodes[t.leader].x(), 10.0);  // the second bearing line slides
     }
   }
-  EXPECT_EQ(sliding, 8);
-  // 3 a node, minus the clamped bases, minus the tied directions (8 x 3 fixed + 8 x 2 sliding).
-  EXPECT_EQ(m.numFreeDofs(), 3 * 152 - 48 - 40);
+  EXPECT_EQ(sliding, 4);
+  // 3 a node, minus the clamped bases, minus the tied directions (4 x 3 fixed + 4 x 2 sliding).
+  EXPECT_EQ(m.numFreeDofs(), 3 * 216 - 72 - 20);
 }
 
 TEST(BoxGirderMesh, CountsWithAOneMetreElementSize) {
-  // x: 1 + 5 + 5 + 1 cells (13 lines); y: 2 + 1 + 1 per side (9 lines); webs of 1.5 m in 2.
+  // x: 2 + 5 + 5 + 2 cells (15 lines); y: 2 + 1 + 1 per side (9 lines); webs of 1.5 m in 2.
   BoxGirderBridge b = smallSpan();
   b.element_size = 1.0;
   const SolidMesh m = meshBoxGirderBridge(b);
-  EXPECT_EQ(m.numElements(), (8 + 4 + 4) * 12 + 4);
-  // Section nodes: 9 + 9 (top slab) + 4 (web middle) + 5 + 5 (bottom slab) on 13 x lines.
-  EXPECT_EQ(m.numNodes(), 32 * 13 + 4 * 8);
+  EXPECT_EQ(m.numElements(), (8 + 4 + 4) * 14 + 4 * 2);
+  // Section nodes: 9 + 9 (top slab) + 4 (web middle) + 5 + 5 (bottom slab) on 15 x lines.
+  EXPECT_EQ(m.numNodes(), 32 * 15 + 4 * 12);
   ASSERT_EQ(m.girder_stations.size(), 1u);
-  EXPECT_EQ(m.girder_stations[0].size(), 13u);
+  EXPECT_EQ(m.girder_stations[0].size(), 15u);
   for (const auto& hex : m.hexahedra) {
     // VTK order on the axis-aligned grid: 0 -> 1 along x, 1 -> 2 along y, 0 -> 4 along z.
     EXPECT_GT(m.nodes[hex[1]].x(), m.nodes[hex[0]].x());
@@ -193,11 +196,12 @@ TEST(BoxGirderMesh, RefusesImpossibleGeometryNamingTheKey) {
   paper.piers.length = 1.0;
   expect(paper, "piers.length", "too short");
   paper = BoxGirderBridge{};
-  paper.element_size = 0.5;  // 136 512 DOFs
+  paper.element_size = 0.5;  // 144 084 DOFs: stops early
+  expect(paper, "element_size", "the mesh would have at least");
   expect(paper, "element_size", "DOFs, over solid_bridge.max_dofs = 100000");
   paper.element_size = 1.0;
-  paper.max_dofs = 46000;  // 48 408 DOFs (44 640 of them solid: no early stop)
-  expect(paper, "element_size", "the mesh would have 48408 DOFs, over solid_bridge.max_dofs = 46000");
+  paper.max_dofs = 48500;  // 51 972 DOFs, 48 204 of them on solids: counted to the end
+  expect(paper, "element_size", "the mesh would have 51972 DOFs, over solid_bridge.max_dofs = 48500");
   paper = BoxGirderBridge{};
   paper.element_size = 0.001;  // refused before the grid is allocated
   expect(paper, "element_size", "too fine");

@@ -52,8 +52,9 @@ struct RailLayout {
 };
 
 /// Bearing blocks: two per girder end, one under each web (keys solid_bridge.bearings.*), m.
-/// The first bearing line of every girder is fixed, the second slides along x (its top follows
-/// the girder in y and z only).
+/// A block carries the girder along its top centre line (x = the bearing line) only: a hinge
+/// about y, as a pot bearing. The first bearing line of every girder is fixed, the second slides
+/// along x (there the centre line follows the girder in y and z only).
 struct BearingBlocks {
   double length = 0.5;  ///< along x
   double width = 0.5;   ///< along y
@@ -130,7 +131,7 @@ struct SolidMesh {
   std::vector<std::array<int, 8>> hexahedra;
   std::vector<int> element_body;            ///< index into bodies, one per element
   std::vector<SolidBody> bodies;
-  std::vector<NodeTie> ties;                ///< bearing tops to the girder soffit
+  std::vector<NodeTie> ties;                ///< bearing top centre lines to the girder soffit
   /// Named node sets: "clamped" (abutment bearing bases and pier bases), "abutment_bearing_bases",
   /// "pier_bases", "deck_top" (girders' top surface), "midspan_<i>" (deck top, y = 0, middle of
   /// span i, 1-based) and "A2" (= midspan_2, the paper's observation point) when there are two

@@ -10,43 +10,14 @@
 #include <vector>
 
 #include "vbi_monitor/core/fem/beam_element.h"
+#include "vbi_monitor/core/fem/rail_bridge_model.h"
 
 namespace vbi {
-
-using SparseMatrix = Eigen::SparseMatrix<double>;
 
 enum class SupportType {
   kPinned,   ///< w = 0 (in a vertical-plane model a roller is the same: no axial DOF)
   kRoller,   ///< w = 0
   kClamped,  ///< w = 0 and theta = 0
-};
-
-/// A point on a line: line index and coordinate x (m) in the line's own frame (the global
-/// longitudinal coordinate, which all lines share).
-struct LinePoint {
-  int line = 0;
-  double x = 0.0;
-};
-
-/// Weights that interpolate a field (w, dw/dx or d2w/dx2) at a point from the reduced DOFs:
-/// value = sum_k weight[k] * u[dof[k]]; dof[k] < 0 marks a constrained (zero) DOF.
-struct InterpolationRow {
-  std::array<int, 4> dof{{-1, -1, -1, -1}};
-  Vector4 weight = Vector4::Zero();
-  double dot(const Eigen::VectorXd& u) const {
-    double s = 0.0;
-    for (int k = 0; k < 4; ++k) {
-      if (dof[k] >= 0) s += weight[k] * u[dof[k]];
-    }
-    return s;
-  }
-  /// Adds scale N^T value to v: v[dof[k]] += (scale * weight[k]) * value for the free DOFs (the
-  /// product in that order, so a scaled load keeps the rounding of scale * N^T).
-  void scatterAdd(double value, Eigen::VectorXd& v, double scale = 1.0) const {
-    for (int k = 0; k < 4; ++k) {
-      if (dof[k] >= 0) v[dof[k]] += scale * weight[k] * value;
-    }
-  }
 };
 
 struct BeamLine {
@@ -77,7 +48,7 @@ struct PointMass {
 /// assemble() numbers the free DOFs and assembles M, C, K. Describing after assemble() throws
 /// std::logic_error (an assembled model does not change); so do the accessors that need the
 /// assembly when called before it.
-class StructuralModel {
+class StructuralModel : public RailBridgeModel {
  public:
   /// Adds a uniform line of `elements` elements from x_start to x_start + length. Returns its index.
   int addLine(const std::string& name, double x_start, double length, int elements,
@@ -100,20 +71,21 @@ class StructuralModel {
   bool isAssembled() const { return assembled_; }
 
   /// The assembled matrices on the free DOFs (after assemble()).
-  const SparseMatrix& massMatrix() const;
-  const SparseMatrix& dampingMatrix() const;
-  const SparseMatrix& stiffnessMatrix() const;
+  const SparseMatrix& massMatrix() const override;
+  const SparseMatrix& dampingMatrix() const override;
+  const SparseMatrix& stiffnessMatrix() const override;
   /// Number of free DOFs (after assemble()).
-  int numDofs() const;
+  int numDofs() const override;
   int numNodes() const { return num_nodes_; }
 
   const std::vector<BeamLine>& lines() const { return lines_; }
   std::optional<int> findLine(const std::string& name) const;
-  bool contains(const LinePoint& p) const;
+  int numLines() const override { return static_cast<int>(lines_.size()); }
+  bool contains(const LinePoint& p) const override;
 
   /// Interpolation of w (derivative 0), dw/dx (1) or d2w/dx2 (2) at a point on a line (after
   /// assemble()).
-  InterpolationRow interpolate(const LinePoint& p, int derivative = 0) const;
+  InterpolationRow interpolate(const LinePoint& p, int derivative = 0) const override;
   /// Reduced index of the vertical DOF of the node at p (throws if p is not a node or constrained;
   /// after assemble()).
   int nodeVerticalDof(const LinePoint& p) const;
