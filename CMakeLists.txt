@@ -101,6 +101,7 @@ add_library(vbi_monitor_core
   src/core/monitoring/scenario_runner.cpp
   src/core/io/csv_writer.cpp
   src/core/io/vtk_writer.cpp
+  src/core/io/solid_bridge_vtk.cpp
   src/core/io/yaml_reader.cpp
   src/core/signal/butterworth.cpp
   src/core/signal/spectrum.cpp
