@@ -88,6 +88,17 @@ void validate(const BoxGirderBridge& b) {
            "two webs are wider than the bottom slab (bottom_width = " + num(g.bottom_width) +
                " m): no cell is left");
   }
+  if (!(g.diaphragm_length >= 0.0) || !std::isfinite(g.diaphragm_length)) {
+    refuse("girder.diaphragm_length", g.diaphragm_length, "m", "must be finite and >= 0 (0: none)");
+  }
+  for (size_t i = 0; i < b.spans.size(); ++i) {
+    if (2.0 * g.diaphragm_length > b.spans[i] + 2.0 * b.girder_overhang) {
+      refuse("girder.diaphragm_length", g.diaphragm_length, "m",
+             "the two end diaphragms of span " + std::to_string(i + 1) +
+                 " overlap: at most half the girder length " +
+                 num(0.5 * (b.spans[i] + 2.0 * b.girder_overhang)) + " m");
+    }
+  }
   requirePositive("girder_overhang", b.girder_overhang);
   requirePositive("joint_gap", b.joint_gap);
   requirePositive("bearings.length", b.bearings.length);
@@ -270,6 +281,10 @@ SolidMesh meshBoxGirderBridge(const BoxGirderBridge& b) {
   for (int i = 0; i < nspan; ++i) {
     for (double v : {girder_x[i][0], girder_x[i][1], 0.5 * (bearing[i][0] + bearing[i][1])})
       bx.push_back(v);
+    if (g.diaphragm_length > 0.0) {
+      bx.push_back(girder_x[i][0] + g.diaphragm_length);
+      bx.push_back(girder_x[i][1] - g.diaphragm_length);
+    }
     for (double xb : bearing[i]) {
       bx.push_back(xb - b.bearings.length / 2.0);
       bx.push_back(xb);
@@ -364,7 +379,9 @@ SolidMesh meshBoxGirderBridge(const BoxGirderBridge& b) {
       if ((inside(z, z_top_slab, 0.0) && ay < g.top_width / 2.0) ||
           (inside(z, z_bottom_slab, z_top_slab) &&
            inside(ay, g.bottom_width / 2.0 - g.web_thickness, g.bottom_width / 2.0)) ||
-          (inside(z, z_soffit, z_bottom_slab) && ay < g.bottom_width / 2.0)) {
+          (inside(z, z_soffit, z_bottom_slab) && ay < g.bottom_width / 2.0) ||
+          (inside(z, z_bottom_slab, z_top_slab) && ay < g.bottom_width / 2.0 &&
+           (x < girder_x[i][0] + g.diaphragm_length || x > girder_x[i][1] - g.diaphragm_length))) {
         return girder_body[i];
       }
       for (int t = 0; t < ntrack; ++t) {

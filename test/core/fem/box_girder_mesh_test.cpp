@@ -19,7 +19,7 @@ BoxGirderBridge smallSpan() {
   BoxGirderBridge b;
   b.spans = {10.0};
   b.girder_overhang = 0.25;
-  b.girder = {2.0, 6.0, 3.0, 0.25, 0.25, 0.5};
+  b.girder = {2.0, 6.0, 3.0, 0.25, 0.25, 0.5, 0.0};  // no end diaphragms
   b.bearings = {0.5, 0.5, 0.3};
   b.tracks.clear();
   return b;
@@ -96,6 +96,18 @@ TEST(BoxGirderMesh, CountsWithAOneMetreElementSize) {
   EXPECT_NEAR(mid.z(), 0.0, 1e-12);
 }
 
+TEST(BoxGirderMesh, EndDiaphragmsFillTheBoxOverTheBearings) {
+  BoxGirderBridge b = smallSpan();
+  b.element_size = 100.0;
+  const int without = meshBoxGirderBridge(b).numElements();
+  b.girder.diaphragm_length = 1.0;  // x lines at 0.75 and 9.25 m: 8 x intervals
+  const SolidMesh m = meshBoxGirderBridge(b);
+  // 12 section cells over 8 x intervals, plus the box interior (2 y cells x 1 z cell) over the
+  // 3 x intervals of each diaphragm (-0.25, 0, 0.25, 0.75 and mirrored), plus the bearings.
+  EXPECT_EQ(without, 12 * 6 + 8);
+  EXPECT_EQ(m.numElements(), 12 * 8 + 2 * 6 + 8);
+}
+
 TEST(BoxGirderMesh, PartsAndNodeSetsOfTheThreeSpanBridge) {
   BoxGirderBridge b;  // the paper's bridge, defaults
   b.element_size = 2.0;
@@ -123,6 +135,13 @@ TEST(BoxGirderMesh, PartsAndNodeSetsOfTheThreeSpanBridge) {
     for (int n : hex) used[n] = 1;
   }
   for (int u : used) EXPECT_EQ(u, 1);
+}
+
+TEST(BoxGirderMesh, ThePapersBridgeByDefaultStaysWithinTheDofBudgetOfTheCaseStudy) {
+  const SolidMesh m = meshBoxGirderBridge(BoxGirderBridge{});
+  EXPECT_EQ(m.numFreeDofs(), 37110);  // 1.5 m elements: 3 x 34.9 m, two tracks, piers
+  EXPECT_GT(m.numFreeDofs(), 10000);
+  EXPECT_LT(m.numFreeDofs(), 50000);
 }
 
 TEST(BoxGirderMesh, RailsSitOnTheirSlabsAndOnGroundBeyondTheBridge) {
@@ -196,18 +215,23 @@ TEST(BoxGirderMesh, RefusesImpossibleGeometryNamingTheKey) {
   paper.piers.length = 1.0;
   expect(paper, "piers.length", "too short");
   paper = BoxGirderBridge{};
-  paper.element_size = 0.5;  // 144 084 DOFs: stops early
+  paper.element_size = 0.5;  // 148 764 DOFs: stops early
   expect(paper, "element_size", "the mesh would have at least");
   expect(paper, "element_size", "DOFs, over solid_bridge.max_dofs = 100000");
   paper.element_size = 1.0;
-  paper.max_dofs = 48500;  // 51 972 DOFs, 48 204 of them on solids: counted to the end
-  expect(paper, "element_size", "the mesh would have 51972 DOFs, over solid_bridge.max_dofs = 48500");
+  paper.max_dofs = 53000;  // 56 040 DOFs, 52 272 of them on solids: counted to the end
+  expect(paper, "element_size", "the mesh would have 56040 DOFs, over solid_bridge.max_dofs = 53000");
   paper = BoxGirderBridge{};
   paper.element_size = 0.001;  // refused before the grid is allocated
   expect(paper, "element_size", "too fine");
   b = smallSpan();
   b.bearings.length = 0.6;
   expect(b, "bearings.length", "beyond the girder end");
+  b = smallSpan();
+  b.girder.diaphragm_length = -1.0;
+  expect(b, "girder.diaphragm_length", ">= 0");
+  b.girder.diaphragm_length = 6.0;
+  expect(b, "girder.diaphragm_length", "overlap");
   b = smallSpan();
   b.spans = {10.0, 0.0};
   expect(b, "spans[1]", "> 0");

@@ -54,9 +54,10 @@ TEST(SolidBridgeModel, AssemblesSymmetricMatricesWithTheMassOfTheParts) {
   EXPECT_EQ(model.numDofs(), model.mesh().numFreeDofs());
   EXPECT_LT(asymmetry(model.stiffnessMatrix()), 1e-13);
   EXPECT_LT(asymmetry(model.massMatrix()), 1e-13);
-  // Girder 40.5 m x A, four steel bearing blocks.
+  // Girder 40.5 m x A, two 1 m end diaphragms filling the 2.2 m x 1.5 m box, four steel
+  // bearing blocks.
   const auto& g = slenderSpan().girder;
-  const double girder = 2500.0 * g.area() * 40.5;
+  const double girder = 2500.0 * (g.area() * 40.5 + 2 * 1.0 * 2.2 * 1.5);
   const double bearings = 7850.0 * 4 * 0.5 * 0.4 * 0.3;
   EXPECT_NEAR(model.totalMass(), girder + bearings, 1e-6 * girder);
 }

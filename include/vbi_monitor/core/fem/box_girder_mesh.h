@@ -27,6 +27,9 @@ struct BoxGirderSection {
   double top_slab_thickness = 0.35;
   double bottom_slab_thickness = 0.35;
   double web_thickness = 0.5;
+  /// Solid end diaphragm filling the box over this length at each girder end (0: none). It
+  /// keeps the section from racking over the bearings, as the diaphragms of real box girders.
+  double diaphragm_length = 1.0;
 
   /// Cross-section area, m^2 (the rectangles the mesh is made of).
   double area() const;
@@ -79,7 +82,7 @@ struct BoxGirderBridge {
   RailLayout rails;
   BearingBlocks bearings;
   PierColumns piers;
-  double element_size = 1.5;  ///< m, largest cell edge (the paper's bridge: about 31 500 DOFs)
+  double element_size = 1.5;  ///< m, largest cell edge (the paper's bridge: 37 110 DOFs)
   int max_dofs = 100000;      ///< refused above this many free DOFs (solid 3 a node, rail 2)
 
   static constexpr double kMaxPierHeight = 60.0;  ///< m
