@@ -44,6 +44,23 @@ TimeIntegrator Scenario::makeIntegrator() const {
   throw std::invalid_argument("unknown integrator type");
 }
 
+SolidBridgeModel Scenario::buildSolidModel() const {
+  if (!solid_bridge) throw ConfigError(source + ": no solid_bridge section (the 3D model)");
+  SolidBridgeProperties p = solid_bridge->properties;
+  if (solid_bridge->rayleigh) {
+    const auto [a, b] = rayleighCoefficients(solid_bridge->rayleigh->zeta,
+                                             solid_bridge->rayleigh->f1_hz,
+                                             solid_bridge->rayleigh->f2_hz);
+    p.rayleigh_mass = a;
+    p.rayleigh_stiffness = b;
+  }
+  try {
+    return SolidBridgeModel(meshBoxGirderBridge(solid_bridge->geometry), p);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(source + ": " + e.what());
+  }
+}
+
 StructuralModel Scenario::buildModel() const {
   StructuralModel model;
   auto fail = [&](const std::string& what) { throw ConfigError(source + ": " + what); };

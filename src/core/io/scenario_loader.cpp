@@ -316,6 +316,168 @@ void parseSensors(const YamlMap& top, Scenario& s) {
   }
 }
 
+IsotropicMaterial parseMaterial(const YamlMap& m, const IsotropicMaterial& fallback) {
+  m.requireOnly({"E", "nu", "density"});
+  IsotropicMaterial mat;
+  mat.youngs_modulus = m.number("E", fallback.youngs_modulus, kPositive, "Pa");
+  mat.poisson_ratio = m.number("nu", fallback.poisson_ratio, Range{-1.0, 0.5, false, false});
+  mat.density = m.number("density", fallback.density, kPositive, "kg/m^3");
+  return mat;
+}
+
+/// The node of a mesher key path ("girder.web_thickness", "tracks[1]") in the solid_bridge
+/// section, or the section itself if the key is not written there (a default).
+YAML::Node nodeOfKey(const YAML::Node& section, const std::string& path) {
+  YAML::Node n = section;
+  std::string seg;
+  auto step = [&](const std::string& s) {
+    if (s.empty()) return;
+    const auto br = s.find('[');
+    const std::string key = s.substr(0, br);
+    YAML::Node next = n[key];
+    if (!next) return;
+    n.reset(next);
+    if (br != std::string::npos) {
+      const size_t i = std::stoul(s.substr(br + 1));
+      if (n.IsSequence() && i < n.size()) {
+        YAML::Node e = n[i];
+        n.reset(e);
+      }
+    }
+  };
+  for (char c : path) {
+    if (c == '.') {
+      step(seg);
+      seg.clear();
+    } else {
+      seg += c;
+    }
+  }
+  step(seg);
+  return n;
+}
+
+void parseSolidBridge(const YamlMap& top, Scenario& s) {
+  if (!top.has("solid_bridge")) return;
+  const YamlMap sb = top.map("solid_bridge");
+  sb.requireOnly({"spans", "girder_overhang", "joint_gap", "girder", "track_layer", "tracks",
+                  "rails", "bearings", "piers", "element_size", "max_dofs", "materials", "rail",
+                  "fasteners", "rayleigh_damping", "formulation"});
+  SolidBridgeSpec spec;
+  BoxGirderBridge& g = spec.geometry;
+  SolidBridgeProperties& p = spec.properties;
+  if (sb.has("spans")) {
+    g.spans = sb.numbers("spans", kPositive);
+    if (g.spans.empty()) sb.fail("spans", "at least one span is needed");
+  }
+  g.girder_overhang = sb.number("girder_overhang", g.girder_overhang, kPositive, "m");
+  g.joint_gap = sb.number("joint_gap", g.joint_gap, kPositive, "m");
+  if (sb.has("girder")) {
+    const YamlMap m = sb.map("girder");
+    m.requireOnly({"depth", "top_width", "bottom_width", "top_slab_thickness",
+                   "bottom_slab_thickness", "web_thickness", "diaphragm_length"});
+    auto& c = g.girder;
+    c.depth = m.number("depth", c.depth, kPositive, "m");
+    c.top_width = m.number("top_width", c.top_width, kPositive, "m");
+    c.bottom_width = m.number("bottom_width", c.bottom_width, kPositive, "m");
+    c.top_slab_thickness = m.number("top_slab_thickness", c.top_slab_thickness, kPositive, "m");
+    c.bottom_slab_thickness =
+        m.number("bottom_slab_thickness", c.bottom_slab_thickness, kPositive, "m");
+    c.web_thickness = m.number("web_thickness", c.web_thickness, kPositive, "m");
+    c.diaphragm_length = m.number("diaphragm_length", c.diaphragm_length, kNonNegative, "m");
+  }
+  if (sb.has("track_layer")) {
+    const YamlMap m = sb.map("track_layer");
+    m.requireOnly({"slab_width", "slab_thickness", "rubber_thickness"});
+    auto& t = g.track_layer;
+    t.slab_width = m.number("slab_width", t.slab_width, kPositive, "m");
+    t.slab_thickness = m.number("slab_thickness", t.slab_thickness, kPositive, "m");
+    t.rubber_thickness = m.number("rubber_thickness", t.rubber_thickness, kPositive, "m");
+  }
+  if (sb.has("tracks")) {
+    g.tracks = sb.numbers("tracks", Range::any());
+    if (g.tracks.size() > static_cast<size_t>(BoxGirderBridge::kMaxTracks)) {
+      sb.fail("tracks", "at most " + std::to_string(BoxGirderBridge::kMaxTracks) +
+                            " tracks (y of each centre line, m)");
+    }
+  }
+  if (sb.has("rails")) {
+    const YamlMap m = sb.map("rails");
+    m.requireOnly({"spacing", "fastener_spacing", "elements_per_bay", "approach_length"});
+    auto& r = g.rails;
+    r.spacing = m.number("spacing", r.spacing, kPositive, "m");
+    r.fastener_spacing = m.number("fastener_spacing", r.fastener_spacing, kPositive, "m");
+    r.elements_per_bay = m.integer("elements_per_bay", r.elements_per_bay, 1, 16);
+    r.approach_length = m.number("approach_length", r.approach_length, kNonNegative, "m");
+  }
+  if (sb.has("bearings")) {
+    const YamlMap m = sb.map("bearings");
+    m.requireOnly({"length", "width", "height"});
+    auto& b = g.bearings;
+    b.length = m.number("length", b.length, kPositive, "m");
+    b.width = m.number("width", b.width, kPositive, "m");
+    b.height = m.number("height", b.height, kPositive, "m");
+  }
+  if (sb.has("piers")) {
+    const YamlMap m = sb.map("piers");
+    m.requireOnly({"height", "length", "width"});
+    auto& pc = g.piers;
+    pc.height = m.number("height", pc.height,
+                         Range{0.0, BoxGirderBridge::kMaxPierHeight, false, true}, "m");
+    pc.length = m.number("length", pc.length, kPositive, "m");
+    pc.width = m.number("width", pc.width, kPositive, "m");
+  }
+  g.element_size = sb.number("element_size", g.element_size, Range{0.05, 100.0, true, true}, "m");
+  g.max_dofs = sb.integer("max_dofs", g.max_dofs, 1, 2000000);
+  if (sb.has("materials")) {
+    const YamlMap m = sb.map("materials");
+    static const char* kNames[kNumSolidMaterials] = {"girder", "slab", "rubber", "bearing",
+                                                     "pier"};
+    m.requireOnly({kNames[0], kNames[1], kNames[2], kNames[3], kNames[4]});
+    for (int i = 0; i < kNumSolidMaterials; ++i) {
+      if (m.has(kNames[i])) p.materials[i] = parseMaterial(m.map(kNames[i]), p.materials[i]);
+    }
+  }
+  if (sb.has("rail")) {
+    const YamlMap m = sb.map("rail");
+    m.requireOnly({"E", "I", "area", "density"});
+    p.rail.youngs_modulus = m.number("E", p.rail.youngs_modulus, kPositive, "Pa");
+    p.rail.second_moment = m.number("I", p.rail.second_moment, kPositive, "m^4");
+    p.rail.mass_per_length = m.number("density", 7850.0, kPositive, "kg/m^3") *
+                             m.number("area", 0.00764, kPositive, "m^2");
+  }
+  if (sb.has("fasteners")) {
+    const YamlMap m = sb.map("fasteners");
+    m.requireOnly({"stiffness", "damping"});
+    p.fastener_stiffness = m.number("stiffness", p.fastener_stiffness, kPositive, "N/m");
+    p.fastener_damping = m.number("damping", p.fastener_damping, kNonNegative, "N s/m");
+  }
+  if (sb.has("rayleigh_damping")) spec.rayleigh = parseRayleigh(sb.map("rayleigh_damping"));
+  const std::string f =
+      sb.choice("formulation", {"incompatible_modes", "full_integration"}, "incompatible_modes");
+  p.formulation = f == "incompatible_modes" ? HexFormulation::kIncompatibleModes
+                                            : HexFormulation::kFullIntegration;
+  // The geometry is checked now (meshing is cheap next to the assembly), so an impossible bridge
+  // is refused with the line of the key it names.
+  try {
+    meshBoxGirderBridge(g);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const std::string prefix = "solid_bridge.";
+    const size_t eq = what.find(" = ");
+    const std::string path =
+        what.rfind(prefix, 0) == 0 && eq != std::string::npos
+            ? what.substr(prefix.size(), eq - prefix.size()) : std::string();
+    const YAML::Node n = nodeOfKey(sb.node(), path);
+    std::ostringstream os;
+    os << sb.file();
+    if (n.Mark().line >= 0) os << ":" << n.Mark().line + 1;
+    os << ": " << what;
+    throw ConfigError(os.str());
+  }
+  s.solid_bridge = spec;
+}
+
 }  // namespace
 
 // The sections in the order they are checked, so that the first error reported is the same
@@ -323,7 +485,7 @@ void parseSensors(const YamlMap& top, Scenario& s) {
 Scenario parseScenario(const std::string& text, const std::string& source) {
   const YamlMap top(parseYamlText(text, source), source, "");
   top.requireOnly({"name", "description", "gravity", "time", "integrator", "solver",
-                   "eigen_analysis", "structure", "track", "train", "sensors"});
+                   "eigen_analysis", "structure", "track", "train", "sensors", "solid_bridge"});
   Scenario s;
   s.source = source;
   s.name = top.string("name");
@@ -337,6 +499,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   parseTrack(top, s);
   if (top.has("train")) s.train = parseTrain(top.map("train"), source);
   parseSensors(top, s);
+  parseSolidBridge(top, s);
   return s;
 }
 

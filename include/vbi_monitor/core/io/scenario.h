@@ -9,6 +9,7 @@
 
 #include "vbi_monitor/core/vbi/bridge_solver.h"
 #include "vbi_monitor/core/vbi/rail_irregularity.h"
+#include "vbi_monitor/core/fem/solid_bridge_model.h"
 #include "vbi_monitor/core/fem/structural_model.h"
 #include "vbi_monitor/core/fem/time_integrator.h"
 #include "vbi_monitor/core/vbi/vehicle_spec.h"
@@ -81,6 +82,15 @@ struct SensorSpec {
   double x = 0.0;
 };
 
+/// The bridge's three-dimensional model (YAML solid_bridge), described beside the vertical-plane
+/// structure: the mesher's dimensions and the materials and connections.
+struct SolidBridgeSpec {
+  BoxGirderBridge geometry;
+  /// Materials, rail, fasteners, formulation; its Rayleigh coefficients come from `rayleigh`.
+  SolidBridgeProperties properties;
+  std::optional<RayleighSpec> rayleigh;
+};
+
 struct Scenario {
   std::string source;  ///< file it came from
   std::string name;
@@ -107,11 +117,15 @@ struct Scenario {
   IrregularitySpec irregularity;
   std::optional<TrainSpec> train;
   std::vector<SensorSpec> sensors;
+  std::optional<SolidBridgeSpec> solid_bridge;  ///< the 3D model, if the file describes it
 
   TimeIntegrator makeIntegrator() const;
   /// Builds and assembles the structural model. Throws ConfigError naming the scenario file on
   /// bad references.
   StructuralModel buildModel() const;
+  /// Meshes and assembles the 3D model (solid_bridge). Throws ConfigError naming the scenario
+  /// file if there is no solid_bridge section or its geometry is impossible.
+  SolidBridgeModel buildSolidModel() const;
   RailIrregularity buildIrregularity() const;
   /// The bridge's extent along the rail line (m): track.bridge_start/end or the rail line's.
   std::pair<double, double> bridgeExtent(const StructuralModel& model) const;
