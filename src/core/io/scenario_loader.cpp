@@ -428,7 +428,7 @@ void parseSolidBridge(const YamlMap& top, Scenario& s) {
     pc.width = m.number("width", pc.width, kPositive, "m");
   }
   g.element_size = sb.number("element_size", g.element_size, Range{0.05, 100.0, true, true}, "m");
-  g.max_dofs = sb.integer("max_dofs", g.max_dofs, 1, 2000000);
+  g.max_dofs = sb.integer("max_dofs", g.max_dofs, 1, 1000000);
   if (sb.has("materials")) {
     const YamlMap m = sb.map("materials");
     static const char* kNames[kNumSolidMaterials] = {"girder", "slab", "rubber", "bearing",
