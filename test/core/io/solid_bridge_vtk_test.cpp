@@ -1,6 +1,10 @@
 // The 3D bridge as a VTK grid: points, cells and displacement fields line up with the model.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
 #include "vbi_monitor/core/io/solid_bridge_vtk.h"
 
 namespace vbi {
@@ -44,6 +48,29 @@ TEST(SolidBridgeVtk, PointsCellsAndFieldsFollowTheModel) {
   EXPECT_EQ(f.values.cwiseAbs().sum(), 0.75);
   EXPECT_THROW(solidBridgeDisplacementField(model, Eigen::VectorXd::Zero(3), "x"),
                std::invalid_argument);
+}
+
+TEST(SolidBridgeVtk, WritesTheModesAsPointVectors) {
+  const SolidBridgeModel model = smallBridge();
+  EigenAnalysisOptions o;
+  o.num_modes = 2;
+  const ModalResult modes = computeModes(model.stiffnessMatrix(), model.massMatrix(), o);
+  const std::string path = ::testing::TempDir() + "/solid_bridge_modes.vtu";
+  writeSolidBridgeModes(path, model, modes);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string t = text.str();
+  const VtkMesh vtk = solidBridgeVtkMesh(model);
+  const std::string counts = "NumberOfPoints=\"" + std::to_string(vtk.points.rows()) +
+                             "\" NumberOfCells=\"" +
+                             std::to_string(vtk.hexahedra.size() + vtk.lines.size()) + "\"";
+  EXPECT_NE(t.find(counts), std::string::npos) << counts;
+  EXPECT_NE(t.find("Name=\"mode_1\""), std::string::npos);
+  EXPECT_NE(t.find("Name=\"mode_2\""), std::string::npos);
+  EXPECT_EQ(t.find("Name=\"mode_3\""), std::string::npos);
+  EXPECT_NE(t.find("Name=\"material\""), std::string::npos);
+  std::remove(path.c_str());
 }
 
 }  // namespace
