@@ -13,6 +13,8 @@
 
 #include "vbi_monitor/core/io/csv_writer.h"
 #include "vbi_monitor/core/fem/mode_description.h"
+#include "vbi_monitor/core/fem/solid_mode_description.h"
+#include "vbi_monitor/core/io/solid_bridge_vtk.h"
 #include "vbi_monitor/core/io/scenario_loader.h"
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
 
@@ -20,7 +22,8 @@ namespace {
 
 const char* kUsage =
     "usage: vbi_simulate SCENARIO.yaml [--output FILE.csv] [--dt S] [--duration S]\n"
-    "                    [--vehicle-dofs] [--modes] [--modes-output FILE.csv] [--quiet]\n"
+    "                    [--vehicle-dofs] [--modes] [--modes-output FILE.csv]\n"
+    "                    [--solid-modes] [--solid-modes-vtu FILE.vtu] [--quiet]\n"
     "  --output FILE.csv  write t, <sensor>.displacement/.velocity/.acceleration (m, m/s,\n"
     "                     m/s^2, positive up) and wheel<j>.contact_force (N, compression > 0)\n"
     "  --dt S             time step in s (overrides time.dt)\n"
@@ -31,6 +34,11 @@ const char* kUsage =
     "  --modes-output FILE.csv  write them as mode,frequency_hz,description (quoted), then\n"
     "                     <sensor>.amplitude for each sensor (mass-normalised mode shape at the\n"
     "                     sensor, m per sqrt(kg)), one row per mode\n"
+    "  --solid-modes      also mesh the scenario's solid_bridge (the 3D model) and print its\n"
+    "                     lowest eigenfrequencies, each named (vertical / lateral bending, torsion,\n"
+    "                     longitudinal, pier, ...), with the vertical amplitude at A2\n"
+    "  --solid-modes-vtu FILE.vtu  write the 3D mesh with one vector field a mode (mode_<k>),\n"
+    "                     for ParaView\n"
     "  --quiet            no progress output\n";
 
 double parsePositive(const char* flag, const char* text) {
@@ -75,12 +83,42 @@ void writeModes(const std::string& path, const vbi::ScenarioRunner& runner,
   if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
 }
 
+/// The 3D model of the scenario (solid_bridge): its size and named modes, and the .vtu.
+void printSolidModes(const vbi::Scenario& sc, bool print, const std::string& vtu) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const vbi::SolidBridgeModel model = sc.buildSolidModel();
+  const auto t1 = std::chrono::steady_clock::now();
+  vbi::EigenAnalysisOptions o;
+  o.num_modes = sc.num_modes;
+  const vbi::ModalResult m = vbi::computeModes(model.stiffnessMatrix(), model.massMatrix(), o);
+  const auto t2 = std::chrono::steady_clock::now();
+  const auto desc = vbi::describeSolidModes(model, m);
+  if (!vtu.empty()) vbi::writeSolidBridgeModes(vtu, model, m);
+  if (!print) return;
+  auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+  std::printf("solid      %d DOFs (%d nodes, %d solids, %d rails), %.0f t; assembly %.2f s, "
+              "eigen-analysis %.2f s\n",
+              model.numDofs(), model.mesh().numNodes(), model.mesh().numElements(),
+              model.numLines(), model.totalMass() / 1000.0, secs(t0, t1), secs(t1, t2));
+  const auto a2 = model.mesh().node_sets.find("A2");
+  for (int i = 0; i < m.frequencies_hz.size(); ++i) {
+    std::printf("solid mode %-4d %9.4f Hz  %s", i + 1, m.frequencies_hz[i], desc[i].text.c_str());
+    if (a2 != model.mesh().node_sets.end()) {
+      std::printf("; A2 vertical %+.3e", model.nodeRow(a2->second[0], vbi::Axis::kZ)
+                                             .dot(m.shapes.col(i)));
+    }
+    std::printf("\n");
+  }
+  if (!vtu.empty()) std::printf("solid vtu  %s\n", vtu.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string scenario_path, output, modes_output;
   double dt = 0.0, duration = 0.0;
-  bool quiet = false, modes = false, vehicle_dofs = false;
+  std::string solid_vtu;
+  bool quiet = false, modes = false, vehicle_dofs = false, solid_modes = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* {
@@ -107,6 +145,10 @@ int main(int argc, char** argv) {
       modes = true;
     } else if (a == "--modes-output") {
       modes_output = value();
+    } else if (a == "--solid-modes") {
+      solid_modes = true;
+    } else if (a == "--solid-modes-vtu") {
+      solid_vtu = value();
     } else if (!a.empty() && a[0] == '-') {
       std::cerr << "vbi_simulate: unknown option '" << a << "'\n" << kUsage;
       return 2;
@@ -148,6 +190,7 @@ int main(int argc, char** argv) {
         }
       }
     }
+    if (solid_modes || !solid_vtu.empty()) printSolidModes(sc, solid_modes, solid_vtu);
 
     std::unique_ptr<vbi::CsvWriter> csv;
     if (!output.empty()) csv = std::make_unique<vbi::CsvWriter>(output, runner.columnNames());

@@ -143,6 +143,29 @@ TEST(VbiSimulateCli, ModesOutputWritesFrequencyDescriptionAndAmplitudeAtEachSens
       << bad.out;
 }
 
+TEST(VbiSimulateCli, SolidModesNameThe3DModesAndWriteTheVtu) {
+  const std::string yaml = ::testing::TempDir() + "/cli_solid.yaml";
+  std::ofstream(yaml) << slurp(kScenario) << R"(
+solid_bridge:
+  spans: [25.0]
+  girder: {depth: 2.0, top_width: 6.0, bottom_width: 3.0, top_slab_thickness: 0.25,
+           bottom_slab_thickness: 0.25, web_thickness: 0.4}
+  bearings: {width: 0.4}
+  tracks: []
+  element_size: 2.0
+)";
+  const std::string vtu = ::testing::TempDir() + "/cli_solid.vtu";
+  const Result r = run(yaml + " -q --duration 0.01 --solid-modes --solid-modes-vtu " + vtu);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("solid mode 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("vertical bending of span 1, 1 half-wave"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(vtu).find("Name=\"mode_1\""), std::string::npos);
+  // Without a solid_bridge section: a usage error naming the file.
+  const Result none = run(kScenario + " -q --duration 0.01 --solid-modes");
+  EXPECT_EQ(none.code, 2) << none.out;
+  EXPECT_NE(none.out.find("no solid_bridge section"), std::string::npos) << none.out;
+}
+
 TEST(VbiSimulateCli, BadInputExitsWithUsageErrorAndAMessage) {
   Result r = run("");
   EXPECT_EQ(r.code, 2);
