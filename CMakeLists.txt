@@ -105,11 +105,15 @@ add_library(vbi_monitor_core
   src/core/monitoring/scenario_runner.cpp
   src/core/io/csv_writer.cpp
   src/core/io/vtk_writer.cpp
+  src/core/io/solid_bridge_vtk.cpp
   src/core/io/yaml_reader.cpp
   src/core/signal/butterworth.cpp
   src/core/signal/spectrum.cpp
   src/core/signal/modal_identification.cpp
   src/core/fem/mode_description.cpp
+  src/core/fem/box_girder_mesh.cpp
+  src/core/fem/solid_bridge_model.cpp
+  src/core/fem/solid_mode_description.cpp
   src/core/signal/free_decay_detector.cpp
   src/core/signal/sample_buffer.cpp
   src/core/monitoring/passage_manager.cpp
