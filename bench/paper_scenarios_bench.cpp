@@ -56,7 +56,9 @@ class PaperCase : public vbi_bench::StepCase {
     if (mode == CouplingSolver::kFactorOnce) {
       warmup_ += static_cast<long>(std::ceil(scenario_.train->length() / (speed * kDt)));
     }
-    steps_ = static_cast<long>(std::floor(travel / (speed * kDt))) - warmup_;
+    const long travel_steps = static_cast<long>(std::floor(travel / (speed * kDt)));
+    warmup_ = std::min(warmup_, travel_steps / 2);  // a short beam: half its steps timed
+    steps_ = travel_steps - warmup_;
   }
 
   void reset() override {

@@ -6,7 +6,7 @@
   <arg name="record" default="false" doc="record a bag with vbi_recorder (every lost message counted)"/>
   <arg name="overwrite" default="false" doc="replace an existing bag at the path"/>
   <arg name="bag" default="paper_case_study.bag" doc="bag path (relative: in ROS_HOME)"/>
-  <arg name="real_time_factor" default="0" doc="0: as fast as possible (about 3x real time here)"/>
+  <arg name="real_time_factor" default="0" doc="0: as fast as possible (about 4x real time on 2 cores)"/>
   <arg name="ns" default="bridge" doc="namespace of this bridge (topics, node names, frame ids)"/>
   <arg name="include_gravity" default="true" doc="REP-145: the Imu reports specific force, gravity included (+g on z at rest); false: the motion alone"/>
   <arg name="rviz" default="false" doc="start RViz showing the bridge, the train and the sensors"/>
