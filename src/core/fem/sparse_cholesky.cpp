@@ -143,8 +143,10 @@ struct SparseCholesky::Impl {
   }
 
   static constexpr int kMaxBlock = 64;  ///< right-hand sides solved together at most
+  /// interleaved: X is written row by row, x[i * nc + c] (the right-hand sides of one row
+  /// together), instead of column by column.
   template <int kFixed>
-  void ownSolveN(const double* b, double* x, int nc_runtime) {
+  void ownSolveN(const double* b, double* x, int nc_runtime, bool interleaved = false) {
     const int nc = kFixed > 0 ? kFixed : nc_runtime;
     constexpr int kLocal = kFixed > 0 ? kFixed : kMaxBlock;
     const cholmod_factor* f = llt.factor();
@@ -191,6 +193,11 @@ struct SparseCholesky::Impl {
         for (int c = 0; c < nc; ++c) t[c] -= l * yi[c];
       }
       for (int c = 0; c < nc; ++c) yj[c] = t[c];
+    }
+    if (interleaved) {
+      for (int k = 0; k < n; ++k)
+        for (int c = 0; c < nc; ++c) x[static_cast<size_t>(perm[k]) * nc + c] = y[k * nc + c];
+      return;
     }
     for (int c = 0; c < nc; ++c)
       for (int k = 0; k < n; ++k) x[static_cast<size_t>(c) * n + perm[k]] = y[k * nc + c];
@@ -280,6 +287,18 @@ void SparseCholesky::solveInto(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) con
   }
   const double* r = impl_->solve(b.data(), b.rows(), b.cols(), impl_->matrix_ws);
   std::memcpy(x.data(), r, sizeof(double) * static_cast<size_t>(b.size()));
+}
+
+void SparseCholesky::solveInterleavedInto(const Eigen::MatrixXd& b, double* x) const {
+  const int nc = static_cast<int>(b.cols());
+  const size_t n = static_cast<size_t>(b.rows());
+  if (impl_->ownSolvable() && nc == 8) {
+    impl_->ownSolveN<8>(b.data(), x, 8, true);
+    return;
+  }
+  const Eigen::MatrixXd cols = solve(b);
+  for (size_t i = 0; i < n; ++i)
+    for (int c = 0; c < nc; ++c) x[i * nc + c] = cols(static_cast<Eigen::Index>(i), c);
 }
 
 Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& b) const {

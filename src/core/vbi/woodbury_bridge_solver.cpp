@@ -22,57 +22,55 @@ WoodburyBridgeSolver::WoodburyBridgeSolver(const SparseCholesky& factor,
   block_rhs_ = Eigen::MatrixXd::Zero(n_, kPrefetchColumns);
 }
 
-std::size_t WoodburyBridgeSolver::cacheBytes() const {
-  return chunks_.size() * sizeof(double) * static_cast<std::size_t>(n_) * kChunkColumns;
-}
+std::size_t WoodburyBridgeSolver::cacheBytes() const { return blocks_.size() * blockBytes(); }
 
-void WoodburyBridgeSolver::addChunk() {
-  const int slots = static_cast<int>(slot_dof_.size());
-  chunks_.emplace_back(n_, kChunkColumns);
-  const int grown = slots + kChunkColumns;
-  slot_dof_.resize(grown, -1);
-  slot_last_used_.resize(grown, 0);
-  // Free slots are taken from the back: the new chunk's first slot first.
-  std::vector<int> fresh;
-  for (int slot = grown - 1; slot >= slots; --slot) fresh.push_back(slot);
-  free_slots_.reserve(static_cast<size_t>(grown));  // releasing a slot then never allocates
-  free_slots_.insert(free_slots_.begin(), fresh.begin(), fresh.end());
+void WoodburyBridgeSolver::addBlock() {
+  const int block = static_cast<int>(blocks_.size());
+  blocks_.push_back(std::make_unique<double[]>(static_cast<std::size_t>(n_) * kPrefetchColumns));
+  block_live_.push_back(0);
+  const int slots = (block + 1) * kPrefetchColumns;
+  slot_dof_.resize(slots, -1);
+  slot_last_used_.resize(slots, 0);
+  free_blocks_.reserve(blocks_.size());  // releasing a block then never allocates
+  free_blocks_.push_back(block);
 }
 
 void WoodburyBridgeSolver::reserveColumns(int columns) {
-  while (static_cast<long>(chunks_.size()) * kChunkColumns < columns &&
-         cacheBytes() + chunkBytes() <= cache_budget_bytes_) {
-    addChunk();
+  while (static_cast<long>(blocks_.size()) * kPrefetchColumns < columns &&
+         cacheBytes() + blockBytes() <= cache_budget_bytes_) {
+    addBlock();
   }
 }
 
-int WoodburyBridgeSolver::freeSlot() {
+void WoodburyBridgeSolver::releaseSlot(int slot) {
+  slot_of_dof_[slot_dof_[slot]] = -1;
+  slot_dof_[slot] = -1;
+  --cached_;
+  const int block = slot / kPrefetchColumns;
+  if (--block_live_[block] == 0) free_blocks_.push_back(block);
+}
+
+int WoodburyBridgeSolver::freeBlock() {
   const int slots = static_cast<int>(slot_dof_.size());
-  auto release = [&](int slot) {
-    slot_of_dof_[slot_dof_[slot]] = -1;
-    slot_dof_[slot] = -1;
-    free_slots_.push_back(slot);
-    --cached_;
-  };
-  if (free_slots_.empty()) {
+  if (free_blocks_.empty()) {
     // Trains run towards +x and the rail's DOFs are numbered along it: a column behind every
     // wheel is not needed again by this train. The others are kept for the wheels that follow,
     // so each column is solved once per train, not once per wheel.
     for (int slot = 0; slot < slots; ++slot) {
-      if (slot_dof_[slot] >= 0 && slot_dof_[slot] < rear_dof_) release(slot);
+      if (slot_dof_[slot] >= 0 && slot_dof_[slot] < rear_dof_) releaseSlot(slot);
     }
   }
-  if (free_slots_.empty() && cacheBytes() + chunkBytes() > cache_budget_bytes_) {
+  if (free_blocks_.empty() && cacheBytes() + blockBytes() > cache_budget_bytes_) {
     // Over the memory budget (a long train on a long bridge): free the columns no wheel has
     // used for a few steps, to be solved again when the next wheel comes.
     for (int slot = 0; slot < slots; ++slot) {
-      if (slot_dof_[slot] >= 0 && step_ - slot_last_used_[slot] > kKeepSteps) release(slot);
+      if (slot_dof_[slot] >= 0 && step_ - slot_last_used_[slot] > kKeepSteps) releaseSlot(slot);
     }
   }
-  if (free_slots_.empty()) addChunk();  // no column moves
-  const int slot = free_slots_.back();
-  free_slots_.pop_back();
-  return slot;
+  if (free_blocks_.empty()) addBlock();
+  const int block = free_blocks_.back();
+  free_blocks_.pop_back();
+  return block;
 }
 
 int WoodburyBridgeSolver::column(int dof) {
@@ -82,24 +80,26 @@ int WoodburyBridgeSolver::column(int dof) {
     // column of `dof` will soon need those after it. Solving several right-hand sides at once
     // costs a fraction per column of solving them one by one (each entry of the factor is read
     // once for all). Always kPrefetchColumns right-hand sides (zero ones past the last DOF), so
-    // the solve's work space keeps its size.
-    int block[kPrefetchColumns];
+    // the solve's work space keeps its size; they are written straight into a block.
+    int cols[kPrefetchColumns];
     int nb = 0;
     for (int d = dof; d < n_ && nb < kPrefetchColumns; ++d) {
-      if (slot_of_dof_[d] < 0) block[nb++] = d;
+      if (slot_of_dof_[d] < 0) cols[nb++] = d;
     }
-    for (int c = 0; c < nb; ++c) block_rhs_(block[c], c) = 1.0;
-    factor_.solveInto(block_rhs_, block_cols_);
+    const int block = freeBlock();
+    for (int c = 0; c < nb; ++c) block_rhs_(cols[c], c) = 1.0;
+    factor_.solveInterleavedInto(block_rhs_, blocks_[block].get());
     for (int c = 0; c < nb; ++c) {
-      block_rhs_(block[c], c) = 0.0;
-      const int s = freeSlot();
-      std::copy_n(block_cols_.col(c).data(), n_, columnData(s));
-      slot_dof_[s] = block[c];
-      slot_of_dof_[block[c]] = s;
+      block_rhs_(cols[c], c) = 0.0;
+      const int s = block * kPrefetchColumns + c;
+      slot_dof_[s] = cols[c];
+      slot_of_dof_[cols[c]] = s;
       // Prefetched columns are kept until used (or for kPrefetchGrace steps).
       slot_last_used_[s] = step_ + (c == 0 ? 0 : kPrefetchGrace);
       ++cached_;
     }
+    block_live_[block] = nb;
+    if (nb == 0) free_blocks_.push_back(block);  // (cannot happen: dof itself is uncached)
     column_solves_ += nb;
     ++block_solves_;
     slot = slot_of_dof_[dof];
@@ -147,7 +147,7 @@ void WoodburyBridgeSolver::solveWith(const Eigen::VectorXd& b,
       for (int c = 0; c < na; ++c) s_active_(a, c) = s(active_[a], active_[c]);
   }
   const Eigen::MatrixXd& sa = all_active ? s : s_active_;
-  // Slots after every miss is solved: a miss may grow the pool, never move a cached column.
+  // Slots after every miss is solved: a miss may grow the cache, never move a cached column.
   for (Term& t : terms_) t.slot = column(t.dof);
   const std::vector<InterpolationRow>& vr = v_rows ? *v_rows : rows;
   const int nv = v_rows ? static_cast<int>(vr.size()) : na;
@@ -161,7 +161,7 @@ void WoodburyBridgeSolver::solveWith(const Eigen::VectorXd& b,
     nz_.setZero(nv, na);
     for (const Term& ti : v_terms_) {
       for (const Term& tj : terms_) {
-        nz_(ti.wheel, tj.wheel) += ti.w * tj.w * columnData(tj.slot)[ti.dof];
+        nz_(ti.wheel, tj.wheel) += ti.w * tj.w * value(tj.slot, ti.dof);
       }
     }
   } else {
@@ -179,7 +179,7 @@ void WoodburyBridgeSolver::solveWith(const Eigen::VectorXd& b,
           const Term& ti = terms_[qi];
           for (int qj = term_begin_[b2]; qj < term_begin_[b2 + 1]; ++qj) {
             const Term& tj = terms_[qj];
-            acc += ti.w * tj.w * columnData(tj.slot)[ti.dof];
+            acc += ti.w * tj.w * value(tj.slot, ti.dof);
           }
         }
         nz_(a, b2) = acc;

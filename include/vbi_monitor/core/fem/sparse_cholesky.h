@@ -41,6 +41,11 @@ class SparseCholesky {
   /// X = A^-1 B, without a heap allocation once X has B's shape and a solve of that many
   /// columns has been made.
   void solveInto(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) const;
+  /// X = A^-1 B written row by row into x (rows x cols doubles): x[i * cols + j] = X(i, j), the
+  /// solutions of one row side by side. Without a heap allocation for 8 right-hand sides on a
+  /// simplicial factor (the column blocks of the factor-once solver); the same values as
+  /// solveInto.
+  void solveInterleavedInto(const Eigen::MatrixXd& b, double* x) const;
   int rows() const { return rows_; }
 
  private:

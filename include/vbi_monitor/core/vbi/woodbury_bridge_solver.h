@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "vbi_monitor/core/fem/sparse_cholesky.h"
@@ -33,7 +34,7 @@ class WoodburyBridgeSolver : public BridgeSolver {
   }
   Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const override { return factor_.solve(b); }
   CouplingSolver mode() const override { return CouplingSolver::kFactorOnce; }
-  /// Grows the cache to `columns` (in whole chunks, within the memory budget).
+  /// Grows the cache to `columns` (in whole blocks, within the memory budget).
   void reserveColumns(int columns) override;
   int cachedColumns() const override { return cached_; }
   long columnSolves() const override { return column_solves_; }
@@ -43,7 +44,6 @@ class WoodburyBridgeSolver : public BridgeSolver {
   /// viaduct under four cars needs about 45 MB, under HSLM-A1's 50 axles about 220 MB).
   static constexpr std::size_t kDefaultCacheBudgetBytes = std::size_t{512} << 20;
   std::size_t cacheBytes() const;  ///< memory of the column cache now
-  static constexpr int kChunkColumns = 64;      ///< the cache grows by this many columns
   static constexpr int kPrefetchColumns = 8;    ///< columns solved together on a cache miss
   static constexpr long kPrefetchGrace = 2000;  ///< steps a prefetched column waits for use
   static constexpr long kKeepSteps = 4;         ///< steps an unused column is kept
@@ -53,30 +53,40 @@ class WoodburyBridgeSolver : public BridgeSolver {
   void solveWith(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
                  const Eigen::MatrixXd& s, const std::vector<InterpolationRow>* v_rows,
                  const Eigen::VectorXd& h, Eigen::VectorXd& d);
-  /// Slot (of the column cache) holding column `dof` of Khat_b^-1, solved (with the next ones) on a
-  /// miss.
+  /// Slot (of the column cache) holding column `dof` of Khat_b^-1, solved (with the next ones,
+  /// into one block) on a miss.
   int column(int dof);
-  /// A free slot: frees the columns no wheel used for kKeepSteps steps, grows the pool if none.
-  int freeSlot();
-
-  double* columnData(int slot) { return chunks_[slot / kChunkColumns].col(slot % kChunkColumns).data(); }
-  void addChunk();
-  std::size_t chunkBytes() const { return sizeof(double) * static_cast<std::size_t>(n_) * kChunkColumns; }
+  /// A block with no column in it: frees the columns behind every wheel, then (over the memory
+  /// budget) those no wheel used for kKeepSteps steps, and grows the cache if none is free.
+  int freeBlock();
+  void addBlock();
+  void releaseSlot(int slot);
+  std::size_t blockBytes() const {
+    return sizeof(double) * static_cast<std::size_t>(n_) * kPrefetchColumns;
+  }
+  /// Entry `row` of the cached column in `slot`. The cache is a list of blocks of
+  /// kPrefetchColumns columns (the columns solved together), stored row by row: the entries of
+  /// one row for the block's columns side by side, so the few entries a pair of wheels needs
+  /// (consecutive DOFs under each) share cache lines.
+  double value(int slot, int row) const {
+    return blocks_[slot / kPrefetchColumns][static_cast<std::size_t>(row) * kPrefetchColumns +
+                                           slot % kPrefetchColumns];
+  }
 
   int n_;
   std::size_t cache_budget_bytes_;
   SparseCholesky factor_;
-  // The column cache, in chunks so that growing it moves no column: columnData(slot) = column
-  // slot_dof_[slot] of Khat_b^-1 (-1: free).
-  std::vector<Eigen::MatrixXd> chunks_;
+  // The column cache: slot = block * kPrefetchColumns + lane holds column slot_dof_[slot] of
+  // Khat_b^-1 (-1: free). Blocks are allocated one by one, so growing the cache moves nothing.
+  std::vector<std::unique_ptr<double[]>> blocks_;
+  std::vector<int> block_live_;   // columns held by each block
+  std::vector<int> free_blocks_;  // blocks holding none
   int rear_dof_ = 0;  // the smallest DOF under a wheel in this step
   std::vector<int> slot_of_dof_;  // n_, -1 if not cached
   std::vector<int> slot_dof_;
   std::vector<long> slot_last_used_;
-  std::vector<int> free_slots_;
   int cached_ = 0;
   Eigen::MatrixXd block_rhs_;  // n_ x kPrefetchColumns, zero between misses
-  Eigen::MatrixXd block_cols_;  // their solutions
   long step_ = 0;
   long column_solves_ = 0;
   long block_solves_ = 0;
