@@ -1,0 +1,87 @@
+// The EN 1991-2 deck-acceleration check of each passage seen by a live sensor stream: the
+// samples from ENTERED to FREE_DECAY_ENDED, their peak |a| raw and band-limited, the verdict.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "vbi_monitor/core/monitoring/passage_manager.h"
+
+namespace vbi {
+
+struct PassageDesignCheckOptions {
+  double deck_acceleration_limit = 3.5;  ///< m/s^2 (EN 1990 A2.4.4.2.1: 3.5 ballasted, 5.0 not)
+  int filter_order = 4;                  ///< Butterworth low-pass, run forward and backward
+  /// s of samples kept before a passage's ENTERED event arrives (the event topic and the
+  /// sample topic are not ordered against each other).
+  double pre_buffer = 2.0;
+  /// s, longest record of one passage (bounds the memory; a longer passage is cut and says so).
+  double max_duration = 3600.0;
+};
+
+/// One passage's figures (SI units; accelerations as magnitudes, after the record's mean is
+/// taken off: the deck starts and ends at rest, so a constant, e.g. gravity in an IMU's
+/// specific force or a sensor bias, is the mean).
+struct PassageDesignCheckResult {
+  std::uint32_t passage_id = 0;
+  std::string train_id;
+  double band_hz = 0.0;                 ///< max(30 Hz, 1.5 f1, f3)
+  double peak_acceleration = 0.0;       ///< m/s^2, unfiltered
+  double peak_acceleration_band = 0.0;  ///< m/s^2, band-limited (zero phase)
+  double time_of_peak = 0.0;            ///< s (stream time) of the band-limited peak
+  double limit = 0.0;                   ///< m/s^2
+  bool passed = false;                  ///< peak_acceleration_band <= limit
+  long samples = 0;
+  double start = 0.0, end = 0.0;        ///< s, the record's first and last sample
+  std::string note;                     ///< e.g. band at or above Nyquist, record cut
+};
+
+/// Collects the deck acceleration of every passage on the bridge and judges it at the end.
+/// Not thread-safe; one instance per sensor.
+class PassageDesignCheck {
+ public:
+  /// Throws std::invalid_argument naming the option unless the limit is positive and finite,
+  /// the order is 1..16, pre_buffer >= 0 and max_duration > 0.
+  explicit PassageDesignCheck(const PassageDesignCheckOptions& o = {});
+
+  /// The model's eigenfrequencies (Hz, ascending): f1 and f3 set the band.
+  void setModelFrequencies(const std::vector<double>& frequencies_hz);
+  /// The band of the code from the model's f1, f3 (30 Hz while there is no model).
+  double bandHz() const;
+
+  /// One acceleration sample (m/s^2) at stream time t (s); samples go forward in time.
+  /// Completes the passages whose end this sample has reached (appended to `done`).
+  void push(double t, double acceleration, std::vector<PassageDesignCheckResult>& done);
+  /// ENTERED opens a record, FREE_DECAY_ENDED sets its end (completed by the first sample at
+  /// or after it, or now if the stream is already past it), INTERRUPTED drops it.
+  void onPassageEvent(PassageEventType type, std::uint32_t passage_id, const std::string& train_id,
+                      double t, std::vector<PassageDesignCheckResult>& done);
+  /// The figures of a finished record: uniform samples a (m/s^2) from t0 with step dt.
+  PassageDesignCheckResult judge(const std::vector<double>& a, double t0, double dt) const;
+
+  std::size_t open() const { return records_.size(); }
+  const PassageDesignCheckOptions& options() const { return o_; }
+
+ private:
+  struct Record {
+    std::string train_id;
+    double end = 0.0;
+    bool end_known = false;
+    bool cut = false;
+    std::vector<std::pair<double, double>> samples;  ///< (t s, a m/s^2)
+  };
+  void finish(std::uint32_t id, Record& r, std::vector<PassageDesignCheckResult>& done) const;
+
+  PassageDesignCheckOptions o_;
+  std::vector<double> frequencies_;
+  std::deque<std::pair<double, double>> recent_;  ///< the last pre_buffer seconds
+  std::map<std::uint32_t, Record> records_;
+  double last_t_ = 0.0;
+  bool any_sample_ = false;
+};
+
+}  // namespace vbi

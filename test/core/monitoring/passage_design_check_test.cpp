@@ -1,0 +1,106 @@
+// The live deck-acceleration check of a passage: the band-limited peak of a synthetic record
+// (5 Hz deck vibration + an 80 Hz component the code's band removes), the verdict at the limit,
+// the record from ENTERED to FREE_DECAY_ENDED out of the sample stream, bad options.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "vbi_monitor/core/monitoring/passage_design_check.h"
+
+namespace vbi {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDt = 1e-3;  // s, 1 kHz
+
+// 2 s of 2 m/s^2 at 5 Hz plus 1.5 m/s^2 at 80 Hz (whole periods: zero mean).
+double signal(double t) { return 2.0 * std::sin(2 * kPi * 5 * t) + 1.5 * std::sin(2 * kPi * 80 * t); }
+
+TEST(PassageDesignCheck, BandLimitedPeakIsTheDeckVibrationAndTheVerdictFlipsAtTheLimit) {
+  PassageDesignCheck c;
+  c.setModelFrequencies({5.0, 12.0, 20.0});  // band max(30, 7.5, 20) = 30 Hz
+  EXPECT_DOUBLE_EQ(c.bandHz(), 30.0);
+  std::vector<double> a;
+  for (int i = 0; i < 2000; ++i) a.push_back(signal(i * kDt));
+  const PassageDesignCheckResult r = c.judge(a, 10.0, kDt);
+  EXPECT_EQ(r.samples, 2000);
+  EXPECT_GT(r.peak_acceleration, 3.0);  // the 80 Hz part is in the raw peak
+  EXPECT_NEAR(r.peak_acceleration_band, 2.0, 0.02 * 2.0);
+  EXPECT_GE(r.time_of_peak, 10.0);
+  EXPECT_LE(r.time_of_peak, 12.0);
+  EXPECT_DOUBLE_EQ(r.limit, 3.5);
+  EXPECT_TRUE(r.passed);  // the raw peak (> 3) would be near the limit; the band's is not
+
+  PassageDesignCheckOptions o;
+  o.deck_acceleration_limit = r.peak_acceleration_band * 1.001;
+  PassageDesignCheck above(o);
+  above.setModelFrequencies({5.0, 12.0, 20.0});
+  EXPECT_TRUE(above.judge(a, 10.0, kDt).passed);
+  o.deck_acceleration_limit = r.peak_acceleration_band * 0.999;
+  PassageDesignCheck below(o);
+  below.setModelFrequencies({5.0, 12.0, 20.0});
+  EXPECT_FALSE(below.judge(a, 10.0, kDt).passed);
+}
+
+TEST(PassageDesignCheck, BandFollowsTheModel) {
+  PassageDesignCheck c;
+  EXPECT_DOUBLE_EQ(c.bandHz(), 30.0);  // no model yet
+  c.setModelFrequencies({24.0, 40.0, 52.0});
+  EXPECT_DOUBLE_EQ(c.bandHz(), 52.0);  // f3
+  c.setModelFrequencies({24.0});
+  EXPECT_DOUBLE_EQ(c.bandHz(), 36.0);  // 1.5 f1
+}
+
+TEST(PassageDesignCheck, RecordsFromEnteredToFreeDecayEndedOffTheStream) {
+  PassageDesignCheck c;
+  c.setModelFrequencies({5.0, 12.0, 20.0});
+  std::vector<PassageDesignCheckResult> done;
+  const double g = 9.81;  // an IMU's specific force at rest: the record's mean, taken off
+  // 0.5 s at rest before the entry, the passage over [1, 3) s, rest after it.
+  int n = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const double t = i * kDt;
+    const bool on = t >= 1.0 && t < 3.0;
+    // ENTERED arrives 0.2 s late (the event topic is not ordered against the samples).
+    if (i == 1200) c.onPassageEvent(PassageEventType::kEntered, 7, "hslm_a1", 1.0, done);
+    if (i == 3100) c.onPassageEvent(PassageEventType::kFreeDecayEnded, 7, "hslm_a1", 3.0 - kDt / 2, done);
+    c.push(t, g + (on ? signal(t - 1.0) : 0.0), done);
+    if (on) ++n;
+  }
+  ASSERT_EQ(done.size(), 1u);
+  const PassageDesignCheckResult& r = done[0];
+  EXPECT_EQ(r.passage_id, 7u);
+  EXPECT_EQ(r.train_id, "hslm_a1");
+  EXPECT_EQ(r.samples, n);
+  EXPECT_NEAR(r.start, 1.0, 1e-9);
+  EXPECT_NEAR(r.peak_acceleration_band, 2.0, 0.04);
+  EXPECT_TRUE(r.passed);
+  EXPECT_EQ(c.open(), 0u);
+
+  // An interrupted passage gives nothing.
+  c.onPassageEvent(PassageEventType::kEntered, 8, "x", 5.0, done);
+  c.push(5.001, 1.0, done);
+  c.onPassageEvent(PassageEventType::kInterrupted, 8, "x", 5.002, done);
+  c.onPassageEvent(PassageEventType::kFreeDecayEnded, 8, "x", 5.003, done);
+  c.push(5.1, 1.0, done);
+  EXPECT_EQ(done.size(), 1u);
+}
+
+TEST(PassageDesignCheck, RefusesBadOptionsNamingThem) {
+  PassageDesignCheckOptions o;
+  o.deck_acceleration_limit = -1;
+  try {
+    PassageDesignCheck c(o);
+    FAIL() << "accepted a negative limit";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("deck_acceleration_limit = -1"), std::string::npos) << e.what();
+  }
+  o = {};
+  o.filter_order = 0;
+  EXPECT_THROW(PassageDesignCheck{o}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vbi
