@@ -45,6 +45,11 @@ AnalysisNode::AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   frame_id_ = stringParam(pnh_, "frame_id", "");
   frame_known_ = !frame_id_.empty();
   monitor_ = vbi::FreeDecayMonitor(o_);
+  vbi::PassageDesignCheckOptions d;
+  // EN 1990 A2.4.4.2.1: 3.5 m/s^2 for ballasted track, 5.0 for direct fastening.
+  d.deck_acceleration_limit = numberParam(pnh_, "deck_acceleration_limit", 3.5,
+                                          Range{0, 1000, false, true}, "m/s^2");
+  design_ = vbi::PassageDesignCheck(d);
 
   const std::string base = "sensors/" + o_.sensor + "/";
   if (o_.quantity == "velocity") {
@@ -55,6 +60,10 @@ AnalysisNode::AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   // Deep enough for every passage the simulator's bounds admit to be reported at once.
   event_sub_ = nh_.subscribe("passage_events", 5000, &AnalysisNode::onEvent, this);
   modal_sub_ = nh_.subscribe("modal_frequencies", 1, &AnalysisNode::onModal, this);
+  design_imu_sub_ = nh_.subscribe(base + "imu", 10000, &AnalysisNode::onDesignImu, this);
+  passage_sub_ = nh_.subscribe("passages", 1000, &AnalysisNode::onPassage, this);
+  // Latched, as analysis/modal_comparison: a late subscriber still gets the last verdict.
+  design_pub_ = nh_.advertise<vbi_monitor::DesignCheck>("analysis/design_check", 10, true);
   // Latched: a late subscriber (or a bag record started after it) still gets the last result.
   comparison_pub_ = nh_.advertise<vbi_monitor::ModalComparison>("analysis/modal_comparison", 10, true);
   analyse_now_srv_ = pnh_.advertiseService("analyse_now", &AnalysisNode::onAnalyseNow, this);
@@ -143,6 +152,9 @@ void AnalysisNode::onEvent(const ros::MessageEvent<vbi_monitor::PassageEvent con
   results_.clear();
   const long ignored = monitor_.eventsIgnored();
   monitor_.onPassageEvent(type, m->passage_id, m->header.stamp.toSec(), m->detail, results_);
+  design_done_.clear();
+  design_.onPassageEvent(type, m->passage_id, m->train_id, m->header.stamp.toSec(), design_done_);
+  publishDesignChecks();
   if (monitor_.eventsIgnored() != ignored) {
     ROS_WARN_THROTTLE(1.0, "vbi_analysis: event not believed: %s (counted on diagnostics)",
                       monitor_.lastIgnoredEvent().c_str());
@@ -152,6 +164,44 @@ void AnalysisNode::onEvent(const ros::MessageEvent<vbi_monitor::PassageEvent con
 
 void AnalysisNode::onModal(const vbi_monitor::ModalFrequencies::ConstPtr& m) {
   monitor_.setModel(m->frequencies, m->descriptions, sensorAmplitudes(*m, o_.sensor));
+  design_.setModelFrequencies(m->frequencies);
+}
+
+void AnalysisNode::onDesignImu(const sensor_msgs::Imu::ConstPtr& m) {
+  // Only the sensor's own frame (the analysis's, see onSample); counted there, not twice.
+  if (frame_known_ && m->header.frame_id != frame_id_) return;
+  design_done_.clear();
+  design_.push(m->header.stamp.toSec(), m->linear_acceleration.z, design_done_);
+  publishDesignChecks();
+}
+
+void AnalysisNode::onPassage(const vbi_monitor::TrainPassage::ConstPtr& m) {
+  passage_speeds_[m->passage_id] = m->speed;
+  // Bounded: the oldest ids go first (a passage never judged, e.g. refused, is not kept).
+  while (passage_speeds_.size() > 10000) passage_speeds_.erase(passage_speeds_.begin());
+}
+
+void AnalysisNode::publishDesignChecks() {
+  for (const auto& r : design_done_) {
+    const auto it = passage_speeds_.find(r.passage_id);
+    const double speed = it == passage_speeds_.end() ? 0.0 : it->second;
+    if (it != passage_speeds_.end()) passage_speeds_.erase(it);
+    design_pub_.publish(designCheckMessage(r, speed, o_.sensor, frame_id_));
+    const char* verdict = r.passed ? "PASS" : "FAIL";
+    if (r.passed) {
+      ROS_INFO("vbi_analysis: design check of passage %u (%s, %.1f m/s) at '%s': %s, peak deck "
+               "acceleration %.3g m/s^2 in %.3g Hz (raw %.3g) at %.3f s, limit %.3g m/s^2%s%s",
+               r.passage_id, r.train_id.c_str(), speed, o_.sensor.c_str(), verdict,
+               r.peak_acceleration_band, r.band_hz, r.peak_acceleration, r.time_of_peak, r.limit,
+               r.note.empty() ? "" : "; ", r.note.c_str());
+    } else {
+      ROS_WARN("vbi_analysis: design check of passage %u (%s, %.1f m/s) at '%s': %s, peak deck "
+               "acceleration %.3g m/s^2 in %.3g Hz (raw %.3g) at %.3f s, limit %.3g m/s^2%s%s",
+               r.passage_id, r.train_id.c_str(), speed, o_.sensor.c_str(), verdict,
+               r.peak_acceleration_band, r.band_hz, r.peak_acceleration, r.time_of_peak, r.limit,
+               r.note.empty() ? "" : "; ", r.note.c_str());
+    }
+  }
 }
 
 void AnalysisNode::publishResult(const vbi::FreeDecayWindowResult& r) {

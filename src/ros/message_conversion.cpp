@@ -351,6 +351,26 @@ std::vector<double> sensorAmplitudes(const vbi_monitor::ModalFrequencies& m,
   return a;
 }
 
+vbi_monitor::DesignCheck designCheckMessage(const vbi::PassageDesignCheckResult& r, double speed_mps,
+                                            const std::string& sensor, const std::string& frame_id) {
+  vbi_monitor::DesignCheck m;
+  m.header.stamp = ros::Time(std::max(0.0, r.end));
+  m.header.frame_id = frame_id;
+  m.passage_id = r.passage_id;
+  m.train_id = r.train_id;
+  m.speed = speed_mps;
+  m.sensor = sensor;
+  m.band_hz = r.band_hz;
+  m.peak_acceleration = r.peak_acceleration;
+  m.peak_acceleration_band = r.peak_acceleration_band;
+  m.time_of_peak = ros::Time(std::max(0.0, r.time_of_peak));
+  m.limit = r.limit;
+  m.passed = r.passed;
+  m.samples = static_cast<uint32_t>(r.samples);
+  m.note = r.note;
+  return m;
+}
+
 vbi_monitor::ModalComparison comparisonMessage(const vbi::FreeDecayWindowResult& r,
                                                const vbi::FreeDecayMonitorOptions& o,
                                                const std::string& frame_id) {

@@ -22,9 +22,11 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "vbi_monitor/AnalyseNow.h"
 #include "vbi_monitor/BridgeState.h"
+#include "vbi_monitor/DesignCheck.h"
 #include "vbi_monitor/ModalComparison.h"
 #include "vbi_monitor/ResetSimulation.h"
 #include "vbi_monitor/SchedulePassage.h"
@@ -1160,4 +1162,42 @@ TEST(State, TheSimulatorPublishesItsWheelsAndTheSensorDisplacements) {
   EXPECT_LT(s->wheel_position[0], 25.0);
   EXPECT_NEAR(s->wheel_contact_force[0], 5750.0 * 9.81, 0.2 * 5750.0 * 9.81);
   EXPECT_LT(s->sensor_displacement[0], 0.0);  // the beam sags under the mass
+}
+
+// 12. A library HSLM train sent by name: one design check of the passage, finite figures, the
+// code's band, the verdict the peak and the limit give.
+TEST(DesignCheck, OnePassageGivesOneVerdictOfTheBandLimitedPeak) {
+  std::vector<vbi_monitor::DesignCheck> got;
+  ros::NodeHandle nh;
+  ros::Subscriber s = nh.subscribe<vbi_monitor::DesignCheck>(
+      "/dc/analysis/design_check", 10,
+      [&](const vbi_monitor::DesignCheck::ConstPtr& m) { got.push_back(*m); });
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(privateDouble("timeout", 45.0));
+  while (ros::ok() && got.empty() && ros::WallTime::now() < end) {
+    ros::spinOnce();
+    ros::WallDuration(0.01).sleep();
+  }
+  ASSERT_EQ(got.size(), 1u) << "no design check published";
+  // No second one: the passage is judged once.
+  const ros::WallTime more = ros::WallTime::now() + ros::WallDuration(1.0);
+  while (ros::ok() && ros::WallTime::now() < more) {
+    ros::spinOnce();
+    ros::WallDuration(0.01).sleep();
+  }
+  ASSERT_EQ(got.size(), 1u);
+  const vbi_monitor::DesignCheck& d = got[0];
+  EXPECT_EQ(d.train_id, "hslm_a1");
+  EXPECT_NEAR(d.speed, 66.6666666667, 1e-6);
+  EXPECT_EQ(d.sensor, "midspan");
+  EXPECT_EQ(d.header.frame_id, "dc/midspan");
+  EXPECT_GE(d.band_hz, 30.0);
+  EXPECT_NEAR(d.band_hz, 67.4, 1.0) << "f3 of the 15 m span";  // max(30, 1.5 f1, f3)
+  EXPECT_TRUE(std::isfinite(d.peak_acceleration));
+  EXPECT_TRUE(std::isfinite(d.peak_acceleration_band));
+  EXPECT_GT(d.peak_acceleration_band, 0.0);
+  EXPECT_LE(d.peak_acceleration_band, d.peak_acceleration * 1.01);
+  EXPECT_DOUBLE_EQ(d.limit, 3.5);
+  EXPECT_EQ(d.passed, d.peak_acceleration_band <= d.limit);
+  EXPECT_GT(d.samples, 1000u);  // ~7 s at 200 Hz
+  EXPECT_TRUE(d.note.empty()) << d.note;
 }

@@ -16,7 +16,9 @@
 #include "vbi_monitor/AnalysisConfig.h"
 #include "vbi_monitor/ModalFrequencies.h"
 #include "vbi_monitor/PassageEvent.h"
+#include "vbi_monitor/TrainPassage.h"
 #include "vbi_monitor/core/monitoring/free_decay_monitor.h"
+#include "vbi_monitor/core/monitoring/passage_design_check.h"
 #include "vbi_monitor/core/monitoring/sequence_gap_counter.h"
 
 namespace vbi_ros {
@@ -36,6 +38,12 @@ class AnalysisNode {
   void onSample(const std::string& publisher, const std_msgs::Header& header, double value);
   void onEvent(const ros::MessageEvent<vbi_monitor::PassageEvent const>& e);
   void onModal(const vbi_monitor::ModalFrequencies::ConstPtr& m);
+  /// The deck acceleration for the design check (sensors/<sensor>/imu, whatever ~quantity).
+  void onDesignImu(const sensor_msgs::Imu::ConstPtr& m);
+  /// The scheduler's passages: each one's speed, for its design check.
+  void onPassage(const vbi_monitor::TrainPassage::ConstPtr& m);
+  /// Publishes and logs the finished passages' design checks (a warning on FAIL).
+  void publishDesignChecks();
   /// Publishes and logs the results, in order; shuts down after ~exit_after analysed windows.
   void publish(const std::vector<vbi::FreeDecayWindowResult>& results);
   /// Publishes one result's messages (comparison, and the filtered windows and spectrum of an
@@ -57,6 +65,12 @@ class AnalysisNode {
   long windows_failed_ = 0;     ///< of those, not within the tolerance
   int exit_code_ = 0;
   ros::Subscriber sample_sub_, event_sub_, modal_sub_;
+  /// EN 1991-2 deck acceleration of each passage against ~deck_acceleration_limit.
+  vbi::PassageDesignCheck design_;
+  std::vector<vbi::PassageDesignCheckResult> design_done_;  ///< scratch
+  std::map<std::uint32_t, double> passage_speeds_;          ///< m/s by passage id (bounded)
+  ros::Subscriber design_imu_sub_, passage_sub_;
+  ros::Publisher design_pub_;
   ros::ServiceServer analyse_now_srv_;
   ros::Publisher comparison_pub_, highpass_pub_, lowpass_pub_, spectrum_pub_;
   diagnostic_updater::Updater updater_;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "vbi_monitor/BridgeState.h"
+#include "vbi_monitor/DesignCheck.h"
 #include "vbi_monitor/ModalComparison.h"
 #include "vbi_monitor/ModalFrequencies.h"
 #include "vbi_monitor/PassageEvent.h"
@@ -22,6 +23,7 @@
 #include "vbi_monitor/core/monitoring/bridge_snapshot.h"
 #include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/free_decay_monitor.h"
+#include "vbi_monitor/core/monitoring/passage_design_check.h"
 #include "vbi_monitor/core/monitoring/passage_manager.h"
 #include "vbi_monitor/core/io/scenario.h"
 #include "vbi_monitor/core/io/train_library.h"
@@ -93,6 +95,9 @@ std::vector<double> sensorAmplitudes(const vbi_monitor::ModalFrequencies& m,
 vbi_monitor::ModalComparison comparisonMessage(const vbi::FreeDecayWindowResult& r,
                                                const vbi::FreeDecayMonitorOptions& o,
                                                const std::string& frame_id);
+/// One passage's deck-acceleration check; stamped at the record's last sample, sensor's frame.
+vbi_monitor::DesignCheck designCheckMessage(const vbi::PassageDesignCheckResult& r, double speed_mps,
+                                            const std::string& sensor, const std::string& frame_id);
 /// One filtered signal of an analysed window; stamped at the window's start, sensor's frame.
 vbi_monitor::SignalWindow signalWindowMessage(const vbi::FreeDecayWindowResult& r,
                                               const vbi::FilteredWindow& w,
