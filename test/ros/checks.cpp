@@ -280,6 +280,10 @@ TEST(BadInput, BadParametersStopEachNodeWithTheParameterNamed) {
               "_train_library:=" + privateString("train_library") + " _random:=true");
   EXPECT_EQ(e.code, 2) << e.output;
   EXPECT_NE(e.output.find("/bad_scheduler/random must be a dictionary"), std::string::npos) << e.output;
+  e = runNode(VBI_ANALYSIS_EXE, "bad_analysis_limit", "_deck_acceleration_limit:=-1");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("/bad_analysis_limit/deck_acceleration_limit = -1 is out of range"),
+            std::string::npos) << e.output;
   ros::param::set("/bad_simulator_ckpt/checkpoint", std::string("garbage"));
   e = runNode(VBI_SIMULATOR_EXE, "bad_simulator_ckpt",
               "_scenario:=" + privateString("scenario") + " _max_duration:=0.05 _linger:=0");
