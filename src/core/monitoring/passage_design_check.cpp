@@ -1,6 +1,7 @@
 #include "vbi_monitor/core/monitoring/passage_design_check.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -23,6 +24,7 @@ PassageDesignCheck::PassageDesignCheck(const PassageDesignCheckOptions& o) : o_(
   if (!(o.max_duration > 0.0) || !std::isfinite(o.max_duration)) {
     bad("max_duration", o.max_duration, "> 0 s, finite");
   }
+  if (o.max_open < 1) bad("max_open", o.max_open, ">= 1");
 }
 
 void PassageDesignCheck::setModelFrequencies(const std::vector<double>& f) { frequencies_ = f; }
@@ -33,48 +35,55 @@ double PassageDesignCheck::bandHz() const {
   return designCheckBandHz(f1, f3);
 }
 
+void PassageDesignCheck::trim() {
+  // Keep the last pre_buffer seconds, and everything from the oldest open entry on, but never
+  // more than max_duration.
+  double keep_from = last_t_ - o_.pre_buffer;
+  for (const auto& [id, r] : records_) keep_from = std::min(keep_from, r.start);
+  keep_from = std::max(keep_from, last_t_ - o_.max_duration);
+  while (!buffer_.empty() && buffer_.front().first < keep_from) buffer_.pop_front();
+}
+
 void PassageDesignCheck::push(double t, double a, std::vector<PassageDesignCheckResult>& done) {
   if (!std::isfinite(t) || !std::isfinite(a) || (any_sample_ && t <= last_t_)) return;
+  // The records whose end this sample is past are complete (it is not theirs).
+  for (auto it = records_.begin(); it != records_.end();) {
+    if (it->second.end_known && t > it->second.end) {
+      finish(it->first, it->second, done);
+      it = records_.erase(it);
+    } else {
+      ++it;
+    }
+  }
   any_sample_ = true;
   last_t_ = t;
-  recent_.emplace_back(t, a);
-  while (!recent_.empty() && recent_.front().first < t - o_.pre_buffer) recent_.pop_front();
-  for (auto it = records_.begin(); it != records_.end();) {
-    Record& r = it->second;
-    if (r.end_known && t > r.end) {  // this sample is past the end: the record is complete
-      finish(it->first, r, done);
-      it = records_.erase(it);
-      continue;
-    }
-    if (!r.samples.empty() && t - r.samples.front().first > o_.max_duration) {
-      r.cut = true;
-    } else {
-      r.samples.emplace_back(t, a);
-    }
-    ++it;
-  }
+  buffer_.emplace_back(t, a);
+  trim();
 }
 
 void PassageDesignCheck::onPassageEvent(PassageEventType type, std::uint32_t id,
                                         const std::string& train_id, double t,
                                         std::vector<PassageDesignCheckResult>& done) {
+  if (!std::isfinite(t)) return;
   if (type == PassageEventType::kEntered) {
+    if (!records_.count(id) && records_.size() >= static_cast<std::size_t>(o_.max_open)) {
+      auto oldest = records_.begin();
+      for (auto it = records_.begin(); it != records_.end(); ++it) {
+        if (it->second.start < oldest->second.start) oldest = it;
+      }
+      records_.erase(oldest);
+      ++dropped_;
+    }
     Record r;
     r.train_id = train_id;
-    // Samples already here from the entry on (the event may arrive after them).
-    for (const auto& s : recent_) {
-      if (s.first >= t) r.samples.push_back(s);
-    }
+    r.start = t;  // the buffer holds pre_buffer s: samples that came before the event count
     records_[id] = std::move(r);
   } else if (type == PassageEventType::kFreeDecayEnded) {
     auto it = records_.find(id);
     if (it == records_.end()) return;  // its ENTERED was not seen: nothing to judge
     it->second.end = t;
     it->second.end_known = true;
-    if (any_sample_ && last_t_ >= t) {
-      // The stream is already at the end: what came after it is not the passage's.
-      auto& s = it->second.samples;
-      while (!s.empty() && s.back().first > t) s.pop_back();
+    if (any_sample_ && last_t_ >= t) {  // the stream is already at the end
       finish(id, it->second, done);
       records_.erase(it);
     }
@@ -83,18 +92,22 @@ void PassageDesignCheck::onPassageEvent(PassageEventType type, std::uint32_t id,
   }
 }
 
-void PassageDesignCheck::finish(std::uint32_t id, Record& r,
+void PassageDesignCheck::finish(std::uint32_t id, const Record& r,
                                 std::vector<PassageDesignCheckResult>& done) const {
-  const auto& s = r.samples;
   std::vector<double> a;
-  a.reserve(s.size());
-  for (const auto& p : s) a.push_back(p.second);
-  const double dt = s.size() >= 2 ? (s.back().first - s.front().first) / (s.size() - 1.0) : 0.0;
-  PassageDesignCheckResult res = judge(a, s.empty() ? 0.0 : s.front().first, dt);
+  double t0 = 0.0, t1 = 0.0;
+  for (const auto& p : buffer_) {
+    if (p.first < r.start || p.first > r.end) continue;
+    if (a.empty()) t0 = p.first;
+    t1 = p.first;
+    a.push_back(p.second);
+  }
+  const double dt = a.size() >= 2 ? (t1 - t0) / (a.size() - 1.0) : 0.0;
+  PassageDesignCheckResult res = judge(a, t0, dt);
   res.passage_id = id;
   res.train_id = r.train_id;
-  if (r.cut) {
-    res.note += (res.note.empty() ? "" : "; ") + std::string("record cut at max_duration");
+  if (r.end - r.start > o_.max_duration) {
+    res.note += (res.note.empty() ? "" : "; ") + std::string("record cut to its last max_duration");
   }
   done.push_back(std::move(res));
 }

@@ -88,6 +88,24 @@ TEST(PassageDesignCheck, RecordsFromEnteredToFreeDecayEndedOffTheStream) {
   EXPECT_EQ(done.size(), 1u);
 }
 
+TEST(PassageDesignCheck, MemoryStaysBoundedUnderABurstOfEntries) {
+  PassageDesignCheckOptions o;
+  o.max_open = 10;
+  o.max_duration = 5.0;
+  PassageDesignCheck c(o);
+  std::vector<PassageDesignCheckResult> done;
+  for (std::uint32_t id = 1; id <= 1000; ++id) {
+    c.onPassageEvent(PassageEventType::kEntered, id, "burst", 0.0, done);
+  }
+  EXPECT_EQ(c.open(), 10u);
+  EXPECT_EQ(c.dropped(), 990);
+  for (int i = 0; i < 20000; ++i) c.push(i * kDt, 0.0, done);  // 20 s, never ended
+  EXPECT_LE(c.buffered(), 5001u);  // one stream of max_duration, whatever the open records
+  c.onPassageEvent(PassageEventType::kFreeDecayEnded, 1000, "burst", 19.0, done);
+  ASSERT_EQ(done.size(), 1u);
+  EXPECT_NE(done[0].note.find("max_duration"), std::string::npos) << done[0].note;
+}
+
 TEST(PassageDesignCheck, RefusesBadOptionsNamingThem) {
   PassageDesignCheckOptions o;
   o.deck_acceleration_limit = -1;

@@ -19,8 +19,11 @@ struct PassageDesignCheckOptions {
   /// s of samples kept before a passage's ENTERED event arrives (the event topic and the
   /// sample topic are not ordered against each other).
   double pre_buffer = 2.0;
-  /// s, longest record of one passage (bounds the memory; a longer passage is cut and says so).
+  /// s, longest record of one passage (bounds the memory: one stream of this length is kept; a
+  /// longer passage keeps its last max_duration and says so).
   double max_duration = 3600.0;
+  /// Passages recorded at once; an ENTERED beyond it drops the oldest open one (counted).
+  int max_open = 100;
 };
 
 /// One passage's figures (SI units; accelerations as magnitudes, after the record's mean is
@@ -45,7 +48,7 @@ struct PassageDesignCheckResult {
 class PassageDesignCheck {
  public:
   /// Throws std::invalid_argument naming the option unless the limit is positive and finite,
-  /// the order is 1..16, pre_buffer >= 0 and max_duration > 0.
+  /// the order is 1..16, pre_buffer >= 0, max_duration > 0 and max_open >= 1.
   explicit PassageDesignCheck(const PassageDesignCheckOptions& o = {});
 
   /// The model's eigenfrequencies (Hz, ascending): f1 and f3 set the band.
@@ -64,22 +67,29 @@ class PassageDesignCheck {
   PassageDesignCheckResult judge(const std::vector<double>& a, double t0, double dt) const;
 
   std::size_t open() const { return records_.size(); }
+  /// Open records dropped for max_open.
+  long dropped() const { return dropped_; }
+  /// Samples held (the stream from the oldest open entry, or the last pre_buffer seconds).
+  std::size_t buffered() const { return buffer_.size(); }
   const PassageDesignCheckOptions& options() const { return o_; }
 
  private:
   struct Record {
     std::string train_id;
-    double end = 0.0;
+    double start = 0.0;  ///< s, ENTERED
+    double end = 0.0;    ///< s, FREE_DECAY_ENDED once end_known
     bool end_known = false;
-    bool cut = false;
-    std::vector<std::pair<double, double>> samples;  ///< (t s, a m/s^2)
   };
-  void finish(std::uint32_t id, Record& r, std::vector<PassageDesignCheckResult>& done) const;
+  /// The buffered samples in [r.start, r.end] judged, appended to done.
+  void finish(std::uint32_t id, const Record& r, std::vector<PassageDesignCheckResult>& done) const;
+  void trim();
 
   PassageDesignCheckOptions o_;
   std::vector<double> frequencies_;
-  std::deque<std::pair<double, double>> recent_;  ///< the last pre_buffer seconds
+  /// (t s, a m/s^2): one stream shared by every open record, so memory does not grow with them.
+  std::deque<std::pair<double, double>> buffer_;
   std::map<std::uint32_t, Record> records_;
+  long dropped_ = 0;
   double last_t_ = 0.0;
   bool any_sample_ = false;
 };
