@@ -187,6 +187,8 @@ void AnalysisNode::publishDesignChecks() {
     const double speed = it == passage_speeds_.end() ? 0.0 : it->second;
     if (it != passage_speeds_.end()) passage_speeds_.erase(it);
     design_pub_.publish(designCheckMessage(r, speed, o_.sensor, frame_id_));
+    ++design_checks_;
+    design_checks_failed_ += !r.passed;
     const char* verdict = r.passed ? "PASS" : "FAIL";
     if (r.passed) {
       ROS_INFO("vbi_analysis: design check of passage %u (%s, %.1f m/s) at '%s': %s, peak deck "
@@ -301,6 +303,9 @@ void AnalysisNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("last verdict", m.last_verdict);
   stat.add("last discard reason", m.last_discard_reason);
   stat.add("model frequencies", m.model_frequencies);
+  stat.add("design checks published", design_checks_);
+  stat.add("design checks failed (deck acceleration over the limit)", design_checks_failed_);
+  stat.add("design check passages dropped (too many open)", design_.dropped());
 }
 
 void AnalysisNode::onReconfigure(vbi_monitor::AnalysisConfig& c, uint32_t) {

@@ -71,6 +71,7 @@ class AnalysisNode {
   std::map<std::uint32_t, double> passage_speeds_;          ///< m/s by passage id (bounded)
   ros::Subscriber design_imu_sub_, passage_sub_;
   ros::Publisher design_pub_;
+  long design_checks_ = 0, design_checks_failed_ = 0;
   ros::ServiceServer analyse_now_srv_;
   ros::Publisher comparison_pub_, highpass_pub_, lowpass_pub_, spectrum_pub_;
   diagnostic_updater::Updater updater_;
