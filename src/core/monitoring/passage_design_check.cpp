@@ -1,0 +1,145 @@
+#include "vbi_monitor/core/monitoring/passage_design_check.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "vbi_monitor/core/monitoring/speed_sweep.h"
+
+namespace vbi {
+
+PassageDesignCheck::PassageDesignCheck(const PassageDesignCheckOptions& o) : o_(o) {
+  auto bad = [](const std::string& what, double v, const std::string& range) {
+    std::ostringstream os;
+    os << "PassageDesignCheckOptions." << what << " = " << v << ": accepted " << range;
+    throw std::invalid_argument(os.str());
+  };
+  if (!(o.deck_acceleration_limit > 0.0) || !std::isfinite(o.deck_acceleration_limit)) {
+    bad("deck_acceleration_limit", o.deck_acceleration_limit, "> 0 m/s^2, finite");
+  }
+  if (o.filter_order < 1 || o.filter_order > 16) bad("filter_order", o.filter_order, "1..16");
+  if (!(o.pre_buffer >= 0.0) || !std::isfinite(o.pre_buffer)) bad("pre_buffer", o.pre_buffer, ">= 0 s");
+  if (!(o.max_duration > 0.0) || !std::isfinite(o.max_duration)) {
+    bad("max_duration", o.max_duration, "> 0 s, finite");
+  }
+  if (o.max_open < 1) bad("max_open", o.max_open, ">= 1");
+}
+
+void PassageDesignCheck::setModelFrequencies(const std::vector<double>& f) { frequencies_ = f; }
+
+double PassageDesignCheck::bandHz() const {
+  const double f1 = frequencies_.empty() ? 0.0 : frequencies_[0];
+  const double f3 = frequencies_.size() < 3 ? 0.0 : frequencies_[2];
+  return designCheckBandHz(f1, f3);
+}
+
+void PassageDesignCheck::trim() {
+  // Keep the last pre_buffer seconds, and everything from the oldest open entry on, but never
+  // more than max_duration.
+  double keep_from = last_t_ - o_.pre_buffer;
+  for (const auto& [id, r] : records_) keep_from = std::min(keep_from, r.start);
+  keep_from = std::max(keep_from, last_t_ - o_.max_duration);
+  while (!buffer_.empty() && buffer_.front().first < keep_from) buffer_.pop_front();
+}
+
+void PassageDesignCheck::push(double t, double a, std::vector<PassageDesignCheckResult>& done) {
+  if (!std::isfinite(t) || !std::isfinite(a) || (any_sample_ && t <= last_t_)) return;
+  // The records whose end this sample is past are complete (it is not theirs).
+  for (auto it = records_.begin(); it != records_.end();) {
+    if (it->second.end_known && t > it->second.end) {
+      finish(it->first, it->second, done);
+      it = records_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  any_sample_ = true;
+  last_t_ = t;
+  buffer_.emplace_back(t, a);
+  trim();
+}
+
+void PassageDesignCheck::onPassageEvent(PassageEventType type, std::uint32_t id,
+                                        const std::string& train_id, double t,
+                                        std::vector<PassageDesignCheckResult>& done) {
+  if (!std::isfinite(t)) return;
+  if (type == PassageEventType::kEntered) {
+    if (!records_.count(id) && records_.size() >= static_cast<std::size_t>(o_.max_open)) {
+      auto oldest = records_.begin();
+      for (auto it = records_.begin(); it != records_.end(); ++it) {
+        if (it->second.start < oldest->second.start) oldest = it;
+      }
+      records_.erase(oldest);
+      ++dropped_;
+    }
+    Record r;
+    r.train_id = train_id;
+    r.start = t;  // the buffer holds pre_buffer s: samples that came before the event count
+    records_[id] = std::move(r);
+  } else if (type == PassageEventType::kFreeDecayEnded) {
+    auto it = records_.find(id);
+    if (it == records_.end()) return;  // its ENTERED was not seen: nothing to judge
+    it->second.end = t;
+    it->second.end_known = true;
+    if (any_sample_ && last_t_ >= t) {  // the stream is already at the end
+      finish(id, it->second, done);
+      records_.erase(it);
+    }
+  } else if (type == PassageEventType::kInterrupted) {
+    records_.erase(id);
+  }
+}
+
+void PassageDesignCheck::finish(std::uint32_t id, const Record& r,
+                                std::vector<PassageDesignCheckResult>& done) const {
+  std::vector<double> a;
+  double t0 = 0.0, t1 = 0.0;
+  for (const auto& p : buffer_) {
+    if (p.first < r.start || p.first > r.end) continue;
+    if (a.empty()) t0 = p.first;
+    t1 = p.first;
+    a.push_back(p.second);
+  }
+  const double dt = a.size() >= 2 ? (t1 - t0) / (a.size() - 1.0) : 0.0;
+  PassageDesignCheckResult res = judge(a, t0, dt);
+  res.passage_id = id;
+  res.train_id = r.train_id;
+  if (r.end - r.start > o_.max_duration) {
+    res.note += (res.note.empty() ? "" : "; ") + std::string("record cut to its last max_duration");
+  }
+  done.push_back(std::move(res));
+}
+
+PassageDesignCheckResult PassageDesignCheck::judge(const std::vector<double>& a_in, double t0,
+                                                   double dt) const {
+  PassageDesignCheckResult res;
+  res.band_hz = bandHz();
+  res.limit = o_.deck_acceleration_limit;
+  res.samples = static_cast<long>(a_in.size());
+  res.start = t0;
+  res.end = a_in.empty() ? t0 : t0 + dt * (a_in.size() - 1.0);
+  if (a_in.size() < 2 || !(dt > 0.0)) {
+    res.note = "fewer than 2 samples: nothing to judge";
+    res.passed = false;
+    return res;
+  }
+  Eigen::VectorXd a = Eigen::Map<const Eigen::VectorXd>(a_in.data(), static_cast<Eigen::Index>(a_in.size()));
+  a.array() -= a.mean();  // gravity / bias: the deck starts and ends at rest
+  res.peak_acceleration = a.cwiseAbs().maxCoeff();
+  Eigen::VectorXd band;
+  if (res.band_hz < 0.5 / dt) {
+    band = bandLimitedAcceleration(a, dt, res.band_hz, o_.filter_order);
+  } else {
+    band = a;  // the stream holds nothing above its Nyquist frequency: already in the band
+    res.note = "band at or above half the sample rate: the raw record is in the band";
+  }
+  Eigen::Index k = 0;
+  res.peak_acceleration_band = band.cwiseAbs().maxCoeff(&k);
+  res.time_of_peak = t0 + dt * static_cast<double>(k);
+  res.passed = res.peak_acceleration_band <= res.limit;
+  return res;
+}
+
+}  // namespace vbi
