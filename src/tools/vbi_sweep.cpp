@@ -1,5 +1,6 @@
 // vbi_sweep: the EN 1991-2 dynamic check of a scenario's bridge, every train over every speed as
-// moving forces (SpeedSweep), written as CSV with a console summary; or --merge of slices.
+// moving forces or sprung axles (SpeedSweep), written as CSV with a console summary; or --merge
+// of slices.
 #include <unistd.h>
 
 #include <chrono>
@@ -69,6 +70,9 @@ int sweep(const vbi::SweepArguments& args) {
   for (const auto& n : train_names) trains.push_back(vbi::hslmSweepTrain(n));
   vbi::SweepSettings settings;
   settings.after_last_axle = args.after_last_axle.value_or(check.after_last_axle);
+  settings.vehicle_model =
+      args.vehicle_model == "sprung" ? vbi::SweepVehicleModel::kSprung : vbi::SweepVehicleModel::kForce;
+  settings.sprung_axle = check.sprung_axle;
 
   const auto t0 = std::chrono::steady_clock::now();
   const vbi::SpeedSweep sw(scenario, std::move(trains), std::move(speeds), settings);
@@ -84,6 +88,18 @@ int sweep(const vbi::SweepArguments& args) {
   write(args.output, vbi::sweepCsv(sw, which, results));
   if (!args.quiet) {
     std::ostream& log = args.output.empty() ? std::cerr : std::cout;
+    // The CSV has no model column: one file is one vehicle model, named here.
+    if (settings.vehicle_model == vbi::SweepVehicleModel::kSprung) {
+      char model[240];
+      std::snprintf(model, sizeof(model),
+                    "vehicle model: sprung (each axle a %.6g kg wheelset on %.6g N/m, %.6g N s/m "
+                    "under the rest of its mass P / g)\n",
+                    settings.sprung_axle.wheel_mass, settings.sprung_axle.stiffness,
+                    settings.sprung_axle.damping);
+      log << model;
+    } else {
+      log << "vehicle model: force (each axle a moving force)\n";
+    }
     log << vbi::sweepSummary(sw, which, results, check.deck_acceleration_limit);
     const double setup = std::chrono::duration<double>(t1 - t0).count();
     const double runs = std::chrono::duration<double>(t2 - t1).count();

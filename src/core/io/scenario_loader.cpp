@@ -340,7 +340,8 @@ void parseSensors(const YamlMap& top, Scenario& s) {
 }
 
 DesignCheckSpec parseDesignCheck(const YamlMap& dc) {
-  dc.requireOnly({"deck_acceleration_limit", "trains", "speeds_kmh", "after_last_axle"});
+  dc.requireOnly(
+      {"deck_acceleration_limit", "trains", "speeds_kmh", "after_last_axle", "sprung_axle"});
   DesignCheckSpec d;
   // EN 1990 A2.4.4.2.1: 3.5 m/s^2 on ballasted track, 5.0 m/s^2 on direct-fastened track.
   d.deck_acceleration_limit =
@@ -365,6 +366,18 @@ DesignCheckSpec parseDesignCheck(const YamlMap& dc) {
     }
   }
   d.after_last_axle = dc.number("after_last_axle", 1.0, Range::closed(0.0, 600.0), "s");
+  if (dc.has("sprung_axle")) {
+    const YamlMap sa = dc.map("sprung_axle");
+    sa.requireOnly({"wheel_mass", "stiffness", "damping"});
+    const SprungAxleSpec def;
+    // The wheel mass below the lightest HSLM axle's P / g (17 t at 170 kN) is checked per train
+    // by the sweep, which knows the loads.
+    d.sprung_axle.wheel_mass =
+        sa.number("wheel_mass", def.wheel_mass, Range{0.0, 1e5, false, false}, "kg");
+    d.sprung_axle.stiffness =
+        sa.number("stiffness", def.stiffness, Range{0.0, 1e10, false, true}, "N/m");
+    d.sprung_axle.damping = sa.number("damping", def.damping, Range::closed(0.0, 1e8), "N s/m");
+  }
   return d;
 }
 

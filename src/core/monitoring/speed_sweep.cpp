@@ -49,6 +49,10 @@ std::vector<double> speedRangeKmh(double from, double to, double step) {
   return v;
 }
 
+const char* sweepVehicleModelName(SweepVehicleModel m) {
+  return m == SweepVehicleModel::kSprung ? "sprung" : "force";
+}
+
 double designCheckBandHz(double f1_hz, double f3_hz) {
   return std::max({30.0, 1.5 * f1_hz, f3_hz});
 }
@@ -99,6 +103,25 @@ SpeedSweep::SpeedSweep(const Scenario& scenario, std::vector<SweepTrain> trains,
     }
   }
   std::sort(speeds_.begin(), speeds_.end());
+  if (settings_.vehicle_model == SweepVehicleModel::kSprung) {
+    const SprungAxleSpec& sa = settings_.sprung_axle;
+    if (!(scenario_.gravity > 0.0)) {
+      throw ConfigError(src + ": gravity: the sprung axles' masses are P / g: need gravity > 0");
+    }
+    if (!(sa.wheel_mass > 0.0) || !(sa.stiffness > 0.0) || !(sa.damping >= 0.0)) {
+      throw std::invalid_argument(
+          "speed sweep: sprung axle: need wheel_mass > 0 kg, stiffness > 0 N/m, damping >= 0");
+    }
+    for (const auto& t : trains_)
+      for (double p : t.axle_loads)
+        if (!(p / scenario_.gravity > sa.wheel_mass)) {
+          std::ostringstream os;
+          os << src << ": design_check.sprung_axle.wheel_mass = " << sa.wheel_mass
+             << " kg: must be below the axle load's mass P / g = " << p / scenario_.gravity
+             << " kg of train '" << t.name << "'";
+          throw ConfigError(os.str());
+        }
+  }
   if (scenario_.sensors.empty()) {
     throw ConfigError(src + ": sensors: the speed sweep needs at least one sensor");
   }
@@ -190,8 +213,15 @@ std::vector<SensorPeaks> SpeedSweep::run(const SweepCase& c) const {
   const double v = c.speed_kmh / 3.6;
   VbiSimulation sim(model_, rail_line_, integrator_, std::make_unique<WoodburyBridgeSolver>(factor_),
                     scenario_.gravity);
+  const SprungAxleSpec& sa = settings_.sprung_axle;
   for (size_t j = 0; j < t.axle_offsets.size(); ++j) {
-    sim.addVehicle(makeMovingForce(t.axle_loads[j]), rail_start_ - t.axle_offsets[j], v);
+    const double p = t.axle_loads[j];
+    // Sprung: the axle's whole mass P / g, a wheelset under the rest, so its weight is P.
+    sim.addVehicle(settings_.vehicle_model == SweepVehicleModel::kSprung
+                       ? makeSprungMass(p / scenario_.gravity - sa.wheel_mass, sa.wheel_mass,
+                                        sa.stiffness, sa.damping)
+                       : makeMovingForce(p),
+                   rail_start_ - t.axle_offsets[j], v);
   }
   std::vector<InterpolationRow> rows;
   for (const LinePoint& p : sensor_points_) rows.push_back(sim.model().interpolate(p));

@@ -300,5 +300,64 @@ TEST(SpeedSweep, SummaryNamesWorstCaseResonanceAndVerdict) {
   EXPECT_NE(sweepSummary(sw, all, results, 1e-6).find("verdict FAIL"), std::string::npos);
 }
 
+/// The 15 m span (f1 = 7.49 Hz, 1.35 %) of the shipped scenario, coarser (10 elements, 1 ms).
+SpeedSweep spanSweep15(SweepVehicleModel model, std::vector<double> speeds) {
+  static const Scenario s = parseScenario(spanYaml(15.0, 7.49, 10, 1e-3, 0.0135), "span15.yaml");
+  SweepSettings settings;
+  settings.after_last_axle = 0.5;
+  settings.vehicle_model = model;
+  return SpeedSweep(s, {hslmSweepTrain("hslm_a7")}, std::move(speeds), settings);
+}
+
+std::vector<double> bandPeaks(const SpeedSweep& sw, int jobs = 1) {
+  std::vector<size_t> all(sw.cases().size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+  std::vector<double> out;
+  for (const auto& r : sw.runCases(all, jobs)) out.push_back(r[0].max_abs_acceleration_band);
+  return out;
+}
+
+TEST(SpeedSweepInteraction, SprungAxlesLowerTheResonancePeakAndAgreeAwayFromIt) {
+  // HSLM-A7 (D = 24 m): second resonance f1 D / 2 = 323.6 km/h; 250 km/h is away from it.
+  const std::vector<double> speeds{250.0, 315.0, 325.0, 335.0};
+  const SpeedSweep forces = spanSweep15(SweepVehicleModel::kForce, speeds);
+  const SpeedSweep sprung = spanSweep15(SweepVehicleModel::kSprung, speeds);
+  const std::vector<double> f = bandPeaks(forces), s = bandPeaks(sprung);
+  for (size_t i = 0; i < speeds.size(); ++i)
+    std::printf("[measured] A7 %g km/h midspan band-limited: forces %.3f, sprung %.3f m/s^2\n",
+                speeds[i], f[i], s[i]);
+  const double peak_f = *std::max_element(f.begin() + 1, f.end());
+  const double peak_s = *std::max_element(s.begin() + 1, s.end());
+  EXPECT_LT(peak_s, 0.95 * peak_f);
+  EXPECT_NEAR(s[0] / f[0], 1.0, 0.3);
+  // The static displacement stays the crawling train's (the same loads).
+  EXPECT_EQ(forces.staticDisplacement(0, 0), sprung.staticDisplacement(0, 0));
+}
+
+TEST(SpeedSweepInteraction, SprungOutputIsTheSameBytesWhateverTheNumberOfJobs) {
+  static const Scenario s = parseScenario(spanYaml(10.0, 8.0, 8, 2e-3, 0.015), "small.yaml");
+  SweepSettings settings;
+  settings.after_last_axle = 0.1;
+  settings.vehicle_model = SweepVehicleModel::kSprung;
+  const SpeedSweep sw(s, {hslmSweepTrain("hslm_a1")}, {200.0, 300.0}, settings);
+  std::vector<size_t> all{0, 1};
+  EXPECT_EQ(sweepCsv(sw, all, sw.runCases(all, 1)), sweepCsv(sw, all, sw.runCases(all, 2)));
+}
+
+TEST(SpeedSweepInteraction, WheelHeavierThanTheAxleIsRefusedNamingTheKey) {
+  static const Scenario s = parseScenario(spanYaml(10.0, 8.0, 8, 2e-3, 0.015), "small.yaml");
+  SweepSettings settings;
+  settings.vehicle_model = SweepVehicleModel::kSprung;
+  settings.sprung_axle.wheel_mass = 20000.0;  // above 170 kN / g
+  try {
+    SpeedSweep(s, {hslmSweepTrain("hslm_a1")}, {200.0}, settings);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("design_check.sprung_axle.wheel_mass = 20000"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace vbi

@@ -41,6 +41,9 @@ TEST(SweepArguments, ParsesEveryFlag) {
   EXPECT_EQ(a.output, "o.csv");
   EXPECT_EQ(*a.after_last_axle, 2.5);
   EXPECT_TRUE(a.quiet);
+  EXPECT_EQ(a.vehicle_model, "force");
+  EXPECT_EQ(parseSweepArguments({"s.yaml"}).vehicle_model, "force");
+  EXPECT_EQ(parseSweepArguments({"s.yaml", "--vehicle-model", "sprung"}).vehicle_model, "sprung");
   EXPECT_EQ(parseSweepArguments({"s.yaml", "--trains", "all-hslm"}).trains.size(), 10u);
   const SweepArguments m = parseSweepArguments({"--merge", "a.csv", "b.csv", "--output", "all.csv"});
   EXPECT_EQ(m.merge_inputs, (std::vector<std::string>{"a.csv", "b.csv"}));
@@ -55,8 +58,7 @@ TEST(SweepArguments, BadInputIsNamedClearly) {
   expectError({"s.yaml", "--speeds", "100:abc:5"}, {"--speeds", "TO is not a number"});
   expectError({"s.yaml", "--speeds", "420:100:5"}, {"--speeds '420:100:5'", "from <= to"});
   expectError({"s.yaml", "--speeds", "100:420:0"}, {"step > 0"});
-  expectError({"s.yaml", "--vehicle-model", "sprung"}, {"sprung", "not available yet", "force"});
-  expectError({"s.yaml", "--vehicle-model", "bogie"}, {"'bogie'", "accepted: force"});
+  expectError({"s.yaml", "--vehicle-model", "bogie"}, {"'bogie'", "accepted: force, sprung"});
   expectError({"s.yaml", "--jobs", "0"}, {"--jobs '0'", "1..1024"});
   expectError({"s.yaml", "--slice", "3/2"}, {"--slice '3'", "1..2"});
   expectError({"s.yaml", "--slice", "0/2"}, {"--slice '0'", "1..2"});

@@ -84,8 +84,17 @@ struct SensorSpec {
   double x = 0.0;
 };
 
-/// design_check: the EN 1991-2 dynamic check of the deck that vbi_sweep runs (moving forces of
-/// the HSLM-A trains over a range of speeds).
+/// design_check.sprung_axle: each axle of vbi_sweep's `--vehicle-model sprung`, a wheelset on a
+/// primary suspension under the rest of the axle load's mass (P / g - wheel_mass). The defaults
+/// are chosen as typical of a high-speed coach (not from EN 1991-2, which gives moving forces).
+struct SprungAxleSpec {
+  double wheel_mass = 2000.0;  ///< kg, the wheelset
+  double stiffness = 1.2e6;    ///< N/m, primary suspension
+  double damping = 3.0e4;      ///< N s/m, primary suspension
+};
+
+/// design_check: the EN 1991-2 dynamic check of the deck that vbi_sweep runs (the HSLM-A trains
+/// over a range of speeds, as moving forces or sprung axles).
 struct DesignCheckSpec {
   /// m/s^2, peak band-limited deck acceleration: 3.5 ballasted track, 5.0 direct fastening.
   double deck_acceleration_limit = 3.5;
@@ -95,6 +104,7 @@ struct DesignCheckSpec {
   double speed_from_kmh = 0.0, speed_to_kmh = 0.0, speed_step_kmh = 0.0;
   /// s each run goes on after the last axle has left the bridge (free vibration).
   double after_last_axle = 1.0;
+  SprungAxleSpec sprung_axle;  ///< used by --vehicle-model sprung only
 };
 
 /// structure.reduction: step the bridge reduced, the rail line kept physical and the structure

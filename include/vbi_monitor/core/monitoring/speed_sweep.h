@@ -1,7 +1,8 @@
 // The EN 1991-2 dynamic check of a deck as a speed sweep: every (train, speed) run of moving
 // forces over a scenario's bridge, from rest, with the peaks the code asks for at each sensor
 // (displacement, dynamic increment against the crawling train's static displacement, deck
-// acceleration limited to the band max(30 Hz, 1.5 f1, f3)). The bridge's effective matrix is
+// acceleration limited to the band max(30 Hz, 1.5 f1, f3)); or the same with each axle a sprung
+// mass (vehicle-bridge interaction). The bridge's effective matrix is
 // factored once; runs share that factor and may run on several threads at once.
 #pragma once
 
@@ -58,12 +59,25 @@ struct SensorPeaks {
   double time_of_max_acceleration = 0.0;   ///< s from the start of the run, band-limited peak
 };
 
+/// How each axle of a train is modelled in the runs.
+enum class SweepVehicleModel {
+  kForce,   ///< a moving force P (no inertia): what EN 1991-2 asks
+  kSprung,  ///< a sprung axle: body P / g - wheel_mass on a suspension over a wheel (interaction)
+};
+
+/// "force" / "sprung".
+const char* sweepVehicleModelName(SweepVehicleModel m);
+
 struct SweepSettings {
   /// s each run goes on after the last axle has left the bridge.
   double after_last_axle = 1.0;
   int filter_order = 4;
   /// m, spacing of the crawling train's positions (and of the tabulated influence lines).
   double crawl_step = 0.01;
+  SweepVehicleModel vehicle_model = SweepVehicleModel::kForce;
+  /// The sprung axle's wheel and suspension (kSprung only). The static displacement and the
+  /// dynamic increment stay the crawling train's of the same axle loads.
+  SprungAxleSpec sprung_axle;
 };
 
 class SpeedSweep {
@@ -85,6 +99,7 @@ class SpeedSweep {
   double f1Hz() const { return frequencies_[0]; }
   double f3Hz() const { return frequencies_[2]; }
   double bandHz() const { return band_hz_; }
+  const SweepSettings& settings() const { return settings_; }
   /// The run's time (s): the leading axle at the rail line's start at t = 0, until the last
   /// axle has left the bridge plus after_last_axle.
   double duration(const SweepCase& c) const;
