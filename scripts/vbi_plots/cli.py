@@ -271,8 +271,34 @@ def cmd_sweep(args):
                          % (args.sensor, csv.path, ", ".join(csv.sensors)))
     else:
         sensor = args.sensor
-    title = "%s: EN 1991-2 dynamic check, moving forces (vbi_sweep)" % os.path.basename(csv.path)
-    figures.sweep(args.out, csv, sensor, args.limit, args.f1, title)
+    if args.compare is None:
+        if args.train is not None:
+            raise InputError("--train: only with --compare (without it every train is drawn)")
+        title = ("%s: EN 1991-2 dynamic check (vbi_sweep)" % os.path.basename(csv.path))
+        figures.sweep(args.out, csv, sensor, args.limit, args.f1, title)
+        return
+    other = SweepCsv(args.compare)
+    if sensor not in other.sensors:
+        raise InputError("sensor '%s' is not in '%s' (sensors: %s)"
+                         % (sensor, other.path, ", ".join(other.sensors)))
+    common = [t for t in csv.trains(sensor) if t in other.rows[sensor]]
+    if args.train is None:
+        if len(common) != 1:
+            raise InputError("--train: give one of the trains in both '%s' and '%s' (%s)"
+                             % (csv.path, other.path, ", ".join(common) or "none in common"))
+        train = common[0]
+    elif args.train not in common:
+        raise InputError("--train '%s' is not in both '%s' and '%s' (in both: %s)"
+                         % (args.train, csv.path, other.path, ", ".join(common) or "none"))
+    else:
+        train = args.train
+    labels = args.labels.split(",")
+    if len(labels) != 2 or not all(labels):
+        raise InputError("--labels '%s': two names, comma-separated (CSV first, --compare second)"
+                         % args.labels)
+    title = "EN 1991-2 dynamic check (vbi_sweep): %s against %s" % (labels[0], labels[1])
+    figures.sweep_compare(args.out, [csv, other], labels, sensor, train, args.limit, args.f1,
+                          title)
 
 
 def positive_float(text):
@@ -434,6 +460,14 @@ def build_parser():
                    help="deck acceleration limit in m/s^2 (default 3.5, ballasted track)")
     w.add_argument("--f1", type=positive_float, metavar="HZ",
                    help="first eigenfrequency in Hz, to mark v = f1 D / k")
+    w.add_argument("--compare", metavar="CSV2",
+                   help="a second vbi_sweep CSV (e.g. --vehicle-model sprung) drawn with the first "
+                        "on the same axes for one train")
+    w.add_argument("--train", metavar="NAME",
+                   help="with --compare: the train (default: the one train both CSVs have)")
+    w.add_argument("--labels", default="moving forces,sprung axles", metavar="A,B",
+                   help="with --compare: legend names of CSV and CSV2 "
+                        "(default 'moving forces,sprung axles')")
     w.add_argument("--out", required=True, metavar="PNG", help="figure to write")
     w.set_defaults(func=cmd_sweep)
     return p

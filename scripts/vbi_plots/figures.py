@@ -295,3 +295,45 @@ def sweep(out, csv, sensor, limit, f1, title):
         ax.grid(True, alpha=0.3)
     fig.suptitle(title, fontsize=10)
     save(fig, out)
+
+
+def sweep_compare(out, csvs, labels, sensor, train, limit, f1, title):
+    """Two vbi_sweep CSVs of one train (e.g. moving forces and sprung axles) on the same axes:
+    the peak band-limited deck acceleration and the dynamic increment against speed, with the
+    limit and v = f1 D / k marked, and the resonance peak of each named."""
+    fig, axes = plt.subplots(2, 1, figsize=(9, 7.5), sharex=True)
+    styles = [dict(color="k", lw=1.6, marker="o", ms=3), dict(color="tab:orange", lw=1.6, ls="--",
+                                                              marker="s", ms=3)]
+    name = train.replace("hslm_a", "HSLM-A") if train.startswith("hslm_a") else train
+    peaks = []
+    for csv, label, style in zip(csvs, labels, styles):
+        speeds, cols = csv.rows[sensor][train]
+        a = cols["max_abs_acceleration_band"]
+        axes[0].plot(speeds, a, label=label, **style)
+        axes[1].plot(speeds, cols["dynamic_increment"], label=label, **style)
+        i = int(np.argmax(a))
+        peaks.append("%s %.2f m/s² at %g km/h" % (label, a[i], speeds[i]))
+    speeds = csvs[0].rows[sensor][train][0]
+    d = READERS_COACH.get(train)
+    if f1 and d:
+        for k in (1, 2, 3, 4, 5, 6):
+            v = 3.6 * f1 * d / k
+            if speeds[0] <= v <= speeds[-1]:
+                for ax in axes:
+                    ax.axvline(v, color="tab:gray", lw=0.8, ls=":")
+                axes[0].text(v, 1.0, " k=%d" % k, transform=axes[0].get_xaxis_transform(),
+                             fontsize=7, va="bottom", color="tab:gray")
+    axes[0].axhline(limit, color="tab:red", ls="--", lw=1.2, label="limit %.1f m/s²" % limit)
+    axes[0].set_ylabel("peak deck acceleration,\nband-limited (m/s²)")
+    band = (" up to %.1f Hz" % csvs[0].band_hz) if csvs[0].band_hz else ""
+    marks = ("; v = f1 D / k dotted (f1 = %.3f Hz)" % f1) if (f1 and d) else ""
+    axes[0].set_title("%s, %s%s%s\npeak: %s" % (name, sensor, band, marks, "; ".join(peaks)),
+                      loc="left", fontsize=9)
+    axes[0].legend(fontsize=8, loc="upper left")
+    axes[1].set_ylabel("dynamic increment\nmax|y_dyn| / max|y_stat| - 1")
+    axes[1].legend(fontsize=8, loc="upper left")
+    axes[1].set_xlabel("speed (km/h)")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    fig.suptitle(title, fontsize=10)
+    save(fig, out)

@@ -132,6 +132,13 @@ check_error "sensor 'midspan'" spectrum "$TMP/sprung_decay.csv" --sensor midspan
   done
 } >"$TMP/sweep.csv"
 check_png "$TMP/sweep.png" sweep "$TMP/sweep.csv" --limit 3.5 --f1 7.493 --out "$TMP/sweep.png"
+sed 's/,0\.5,/,0.4,/' "$TMP/sweep.csv" >"$TMP/sweep_sprung.csv"
+check_png "$TMP/sweep_compare.png" sweep "$TMP/sweep.csv" --compare "$TMP/sweep_sprung.csv" \
+  --train hslm_a4 --f1 7.493 --out "$TMP/sweep_compare.png"
+check_error "--train: give one of the trains" sweep "$TMP/sweep.csv" --compare "$TMP/sweep_sprung.csv" \
+  --out "$TMP/bad.png"
+check_error "--train 'hslm_a9' is not in both" sweep "$TMP/sweep.csv" \
+  --compare "$TMP/sweep_sprung.csv" --train hslm_a9 --out "$TMP/bad.png"
 check_error "not a vbi_sweep CSV" sweep "$TMP/malformed.csv" --out "$TMP/bad.png"
 check_error "sensor 'nosuch'" sweep "$TMP/sweep.csv" --sensor nosuch --out "$TMP/bad.png"
 [ ! -e "$TMP/bad.png" ] || fail "a failed run wrote $TMP/bad.png"

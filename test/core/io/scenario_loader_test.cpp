@@ -294,6 +294,17 @@ TEST(ScenarioLoader, DesignCheckSectionIsReadWithItsDefaults) {
   EXPECT_EQ(d.design_check->after_last_axle, 1.0);
   EXPECT_TRUE(d.design_check->trains.empty());
   EXPECT_EQ(d.design_check->speed_step_kmh, 0.0);
+  EXPECT_EQ(d.design_check->sprung_axle.wheel_mass, 2000.0);
+  EXPECT_EQ(d.design_check->sprung_axle.stiffness, 1.2e6);
+  EXPECT_EQ(d.design_check->sprung_axle.damping, 3.0e4);
+  const SprungAxleSpec sa =
+      parseScenario(kValid + "design_check:\n  sprung_axle: {wheel_mass: 1800, stiffness: 2e6, "
+                             "damping: 4e4}\n",
+                    "ok.yaml")
+          .design_check->sprung_axle;
+  EXPECT_EQ(sa.wheel_mass, 1800.0);
+  EXPECT_EQ(sa.stiffness, 2e6);
+  EXPECT_EQ(sa.damping, 4e4);
   const Scenario s = parseScenario(
       kValid + "design_check:\n  deck_acceleration_limit: 5.0\n  trains: hslm_a4,hslm_a1\n"
                "  speeds_kmh: {from: 100, to: 420, step: 5}\n  after_last_axle: 2\n",
@@ -319,6 +330,10 @@ TEST(ScenarioLoader, BadDesignCheckIsNamedWithTheValueAndTheAcceptedRange) {
   expectError(kValid + "design_check: {speeds_kmh: {from: 100, to: 300, step: 0}}\n",
               {"design_check.speeds_kmh.step"});
   expectError(kValid + "design_check: {after_last_axle: -2}\n", {"design_check.after_last_axle"});
+  expectError(kValid + "design_check: {sprung_axle: {stiffness: 0}}\n",
+              {"design_check.sprung_axle.stiffness", "N/m"});
+  expectError(kValid + "design_check: {sprung_axle: {mass: 2000}}\n",
+              {"design_check.sprung_axle", "mass", "wheel_mass"});
   expectError(kValid + "design_check: {limit: 3.5}\n",
               {"design_check", "limit", "deck_acceleration_limit"});
 }

@@ -65,6 +65,7 @@ TEST(VbiSweepCli, SameBytesWithOneOrFourJobsAndSlicesMergeIntoThem) {
   ASSERT_EQ(one.code, 0) << one.out;
   EXPECT_NE(one.out.find("verdict"), std::string::npos) << one.out;
   EXPECT_NE(one.out.find("runs/s"), std::string::npos) << one.out;
+  EXPECT_NE(one.out.find("vehicle model: force"), std::string::npos) << one.out;
   EXPECT_EQ(one.out.find("[#"), std::string::npos) << "progress bar without a terminal";
   ASSERT_EQ(run(sc + " --jobs 4 -q --output " + dir + "/sw4.csv").code, 0);
   const std::string whole = slurp(dir + "/sw1.csv");
@@ -82,15 +83,29 @@ TEST(VbiSweepCli, SameBytesWithOneOrFourJobsAndSlicesMergeIntoThem) {
   EXPECT_EQ(slurp(dir + "/merged.csv"), whole);
 }
 
+TEST(VbiSweepCli, SprungAxlesRunAndTheSummaryNamesTheModel) {
+  const std::string sc = smallScenario(), dir = ::testing::TempDir();
+  const Result r = run(sc + " --trains hslm_a1 --speeds 250:250:1 --vehicle-model sprung --jobs 1 "
+                       "--output " + dir + "/sprung.csv");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("vehicle model: sprung (each axle a 2000 kg wheelset on 1.2e+06 N/m, "
+                       "30000 N s/m"),
+            std::string::npos)
+      << r.out;
+  const std::string csv = slurp(dir + "/sprung.csv");
+  EXPECT_EQ(csv.rfind("train,speed_kmh,sensor,max_abs_displacement,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2);
+}
+
 TEST(VbiSweepCli, BadInputIsNamedWithExitCodeTwoOrOne) {
   const std::string sc = smallScenario();
   Result r = run(sc + " --speeds 300:100:5");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("vbi_sweep: --speeds '300:100:5'"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("usage: vbi_sweep"), std::string::npos) << r.out;
-  r = run(sc + " --vehicle-model sprung");
+  r = run(sc + " --vehicle-model bogie");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("not available yet"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("accepted: force, sprung"), std::string::npos) << r.out;
   r = run(sc + " --trains hslm_b1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("unknown train 'hslm_b1'"), std::string::npos) << r.out;
