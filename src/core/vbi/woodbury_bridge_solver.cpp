@@ -26,7 +26,9 @@ std::size_t WoodburyBridgeSolver::cacheBytes() const { return blocks_.size() * b
 
 void WoodburyBridgeSolver::addBlock() {
   const int block = static_cast<int>(blocks_.size());
-  blocks_.push_back(std::make_unique<double[]>(static_cast<std::size_t>(n_) * kPrefetchColumns));
+  // Not zeroed: a block is written whole by its solve before it is read, and memory reserved for
+  // a long train becomes resident only as the train reaches it.
+  blocks_.emplace_back(new double[static_cast<std::size_t>(n_) * kPrefetchColumns]);
   block_live_.push_back(0);
   const int slots = (block + 1) * kPrefetchColumns;
   slot_dof_.resize(slots, -1);
