@@ -85,8 +85,10 @@ std::string mergeSweepCsv(const std::vector<std::pair<std::string, std::string>>
   if (files.empty()) throw std::runtime_error("--merge: no input file");
   const std::string header = sweepCsvHeader();
   std::map<CaseKey, std::pair<std::string, std::string>> cases;  // -> (rows, file)
-  for (const auto& [name, text] : files) {
-    std::istringstream in(text);
+  for (const auto& file : files) {
+    // Not a structured binding: C++17 lambdas (the close() below) cannot capture one.
+    const std::string& name = file.first;
+    std::istringstream in(file.second);
     std::string line;
     if (!std::getline(in, line) || line + "\n" != header) {
       throw std::runtime_error(name + ":1: not a vbi_sweep CSV (expected the header '" +
