@@ -35,27 +35,27 @@ class BridgeSolver {
   /// structure); s: contact stiffness (n_wheels x n_wheels); h: contact load (n_wheels). d must
   /// not alias b; it is resized to b's size (no heap allocation once it has it, in the
   /// factor-once strategy, once the wheels' column cache has warmed up).
-  virtual void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
-                         const Eigen::MatrixXd& s, const Eigen::VectorXd& h,
-                         Eigen::VectorXd& d) = 0;
+  void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
+                 const Eigen::MatrixXd& s, const Eigen::VectorXd& h, Eigen::VectorXd& d) {
+    solveWith(b, rows, s, nullptr, h, d);
+  }
   /// The general form (Khat_b + N^T S V) d = b + N^T h with a second row set V (v_rows, m rows;
   /// s: n_wheels x m) that need not be N, so the contact term need not be symmetric: the
   /// consistent contact kinematics put N, dN/dx and d2N/dx2 in V. V's rows may sit at any DOFs;
   /// in the VBI they sit at the DOFs of N's rows (a wheel's shape functions and their
   /// derivatives live on the same element), so V K^-1 N^T reads the same columns of K^-1 as
   /// N K^-1 N^T. With v_rows = rows and a symmetric s this is the form above (to rounding).
-  virtual void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
-                         const Eigen::MatrixXd& s, const std::vector<InterpolationRow>& v_rows,
-                         const Eigen::VectorXd& h, Eigen::VectorXd& d) = 0;
+  void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
+                 const Eigen::MatrixXd& s, const std::vector<InterpolationRow>& v_rows,
+                 const Eigen::VectorXd& h, Eigen::VectorXd& d) {
+    solveWith(b, rows, s, &v_rows, h, d);
+  }
   Eigen::VectorXd solve(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
                         const Eigen::MatrixXd& s, const Eigen::VectorXd& h) {
     Eigen::VectorXd d;
     solveInto(b, rows, s, h, d);
     return d;
   }
-  /// Makes room for `columns` cached columns of Khat_b^-1 now, so steps do not allocate when the
-  /// wheels reach them (a strategy without a cache ignores it).
-  virtual void reserveColumns(int /*columns*/) {}
   Eigen::VectorXd solve(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
                         const Eigen::MatrixXd& s, const std::vector<InterpolationRow>& v_rows,
                         const Eigen::VectorXd& h) {
@@ -63,6 +63,9 @@ class BridgeSolver {
     solveInto(b, rows, s, v_rows, h, d);
     return d;
   }
+  /// Makes room for `columns` cached columns of Khat_b^-1 now, so steps do not allocate when the
+  /// wheels reach them (a strategy without a cache ignores it).
+  virtual void reserveColumns(int /*columns*/) {}
   /// One forward/backward solve with the factor of Khat_b alone (the floor of a step's cost).
   virtual Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const = 0;
 
@@ -76,6 +79,11 @@ class BridgeSolver {
   /// Symbolic analyses (orderings) of the coupled matrix made so far (0 for a strategy that
   /// never factors it).
   virtual long symbolicAnalyses() const { return 0; }
+ protected:
+  /// The step of both forms, one per strategy: V = N if v_rows is null.
+  virtual void solveWith(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
+                         const Eigen::MatrixXd& s, const std::vector<InterpolationRow>* v_rows,
+                         const Eigen::VectorXd& h, Eigen::VectorXd& d) = 0;
 };
 
 /// The strategy `mode` for the effective matrix Khat_b (symmetric positive definite).

@@ -17,17 +17,6 @@ class RefactoringBridgeSolver : public BridgeSolver {
   /// std::runtime_error if it is not SPD).
   explicit RefactoringBridgeSolver(const SparseMatrix& effective_matrix);
 
-  void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
-                 const Eigen::MatrixXd& s, const Eigen::VectorXd& h, Eigen::VectorXd& d) override {
-    solveWith(b, rows, s, nullptr, h, d);
-  }
-  /// The non-symmetric form: assembled the same way, factored by LU (UMFPACK) on a kept
-  /// symbolic analysis of a symmetric pattern.
-  void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
-                 const Eigen::MatrixXd& s, const std::vector<InterpolationRow>& v_rows,
-                 const Eigen::VectorXd& h, Eigen::VectorXd& d) override {
-    solveWith(b, rows, s, &v_rows, h, d);
-  }
   Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const override { return factor_.solve(b); }
   CouplingSolver mode() const override { return CouplingSolver::kRefactorEveryStep; }
   long symbolicAnalyses() const override { return analyses_; }
@@ -42,7 +31,7 @@ class RefactoringBridgeSolver : public BridgeSolver {
   /// (K + N^T S V) d = b + N^T h; V = N (and a Cholesky factor) if v_rows is null.
   void solveWith(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
                  const Eigen::MatrixXd& s, const std::vector<InterpolationRow>* v_rows,
-                 const Eigen::VectorXd& h, Eigen::VectorXd& d);
+                 const Eigen::VectorXd& h, Eigen::VectorXd& d) override;
   /// A new symbolic analysis (for LU if `lu`) on the pattern of K plus the contact couplings
   /// N_i^T s(i, k) V_k, made symmetric, and those of the kLookaheadDofs DOFs after each DOF.
   void analyze(const std::vector<InterpolationRow>& rows, const Eigen::MatrixXd& s,

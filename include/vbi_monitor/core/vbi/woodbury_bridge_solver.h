@@ -23,15 +23,6 @@ class WoodburyBridgeSolver : public BridgeSolver {
   explicit WoodburyBridgeSolver(const SparseCholesky& factor,
                                 std::size_t cache_budget_bytes = kDefaultCacheBudgetBytes);
 
-  void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
-                 const Eigen::MatrixXd& s, const Eigen::VectorXd& h, Eigen::VectorXd& d) override {
-    solveWith(b, rows, s, nullptr, h, d);
-  }
-  void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
-                 const Eigen::MatrixXd& s, const std::vector<InterpolationRow>& v_rows,
-                 const Eigen::VectorXd& h, Eigen::VectorXd& d) override {
-    solveWith(b, rows, s, &v_rows, h, d);
-  }
   Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const override { return factor_.solve(b); }
   CouplingSolver mode() const override { return CouplingSolver::kFactorOnce; }
   /// Grows the cache to `columns` (in whole blocks, within the memory budget).
@@ -52,7 +43,7 @@ class WoodburyBridgeSolver : public BridgeSolver {
   /// The step (K + N^T S V) d = b + N^T h; V = N if v_rows is null.
   void solveWith(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
                  const Eigen::MatrixXd& s, const std::vector<InterpolationRow>* v_rows,
-                 const Eigen::VectorXd& h, Eigen::VectorXd& d);
+                 const Eigen::VectorXd& h, Eigen::VectorXd& d) override;
   /// Slot (of the column cache) holding column `dof` of Khat_b^-1, solved (with the next ones,
   /// into one block) on a miss.
   int column(int dof);
