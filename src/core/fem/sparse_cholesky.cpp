@@ -56,6 +56,102 @@ struct SparseCholesky::Impl {
   // The permuted right-hand sides of own solves: one, and several (kept apart, so alternating
   // counts do not reallocate).
   Eigen::VectorXd work_one, work_many;
+  // The simplicial factor's elimination tree (parent of each pivot, -1 for a root), the length
+  // of each pivot's path to its root, and the pivot of each DOF; built after each
+  // factorisation.
+  std::vector<int> parent, path_length, pivot_of;
+
+  void buildTree() {
+    parent.clear();
+    path_length.clear();
+    pivot_of.clear();
+    if (!ownSolvable()) return;
+    const cholmod_factor* f = llt.factor();
+    const int n = static_cast<int>(f->n);
+    const int* perm = static_cast<const int*>(f->Perm);
+    const int* lp = static_cast<const int*>(f->p);
+    const int* li = static_cast<const int*>(f->i);
+    const int* lnz = static_cast<const int*>(f->nz);
+    parent.assign(n, -1);
+    path_length.assign(n, 1);
+    pivot_of.assign(n, 0);
+    // A column's first entry below the diagonal is its parent (rows sorted, as CHOLMOD keeps a
+    // simplicial factor's pattern).
+    for (int j = 0; j < n; ++j) {
+      if (lnz[j] > 1) parent[j] = li[lp[j] + 1];
+      pivot_of[perm[j]] = j;
+    }
+    for (int j = n - 1; j >= 0; --j) {
+      if (parent[j] >= 0) path_length[j] = path_length[parent[j]] + 1;
+    }
+  }
+  /// True if column j and j + 1 are eliminated together (the same pattern below j + 1:
+  /// consecutive columns of a band, mostly), as CHOLMOD does.
+  static bool paired(int j, int n, const int* lp, const int* li, const int* lnz) {
+    return j + 1 < n && lnz[j + 1] == lnz[j] - 1 && lnz[j] > 1 && li[lp[j] + 1] == j + 1;
+  }
+  /// L z = y in place (unit L: the diagonal entries, which hold D, are not used).
+  void forwardInPlace(double* y) const {
+    const cholmod_factor* f = llt.factor();
+    const int n = static_cast<int>(f->n);
+    const int* lp = static_cast<const int*>(f->p);
+    const int* li = static_cast<const int*>(f->i);
+    const int* lnz = static_cast<const int*>(f->nz);
+    const double* lx = static_cast<const double*>(f->x);
+    for (int j = 0; j < n;) {
+      if (paired(j, n, lp, li, lnz)) {
+        const double y0 = y[j];
+        const double y1 = y[j + 1] - lx[lp[j] + 1] * y0;
+        y[j + 1] = y1;
+        const int len = lnz[j + 1] - 1;
+        const int* rows = li + lp[j + 1] + 1;
+        const double* l0 = lx + lp[j] + 2;
+        const double* l1 = lx + lp[j + 1] + 1;
+        for (int q = 0; q < len; ++q) y[rows[q]] -= l0[q] * y0 + l1[q] * y1;
+        j += 2;
+      } else {
+        const double yj = y[j];
+        const int end = lp[j] + lnz[j];
+        for (int p = lp[j] + 1; p < end; ++p) y[li[p]] -= lx[p] * yj;
+        j += 1;
+      }
+    }
+  }
+  /// w = D^-1 z, then L^T x = w in place.
+  void backwardInPlace(double* y) const {
+    const cholmod_factor* f = llt.factor();
+    const int n = static_cast<int>(f->n);
+    const int* lp = static_cast<const int*>(f->p);
+    const int* li = static_cast<const int*>(f->i);
+    const int* lnz = static_cast<const int*>(f->nz);
+    const double* lx = static_cast<const double*>(f->x);
+    for (int j = 0; j < n; ++j) y[j] /= lx[lp[j]];
+    for (int j = n - 1; j >= 0;) {
+      if (j >= 1 && paired(j - 1, n, lp, li, lnz)) {
+        const int j0 = j - 1;
+        const int len = lnz[j] - 1;
+        const int* rows = li + lp[j] + 1;
+        const double* l0 = lx + lp[j0] + 2;
+        const double* l1 = lx + lp[j] + 1;
+        double s0 = 0.0, s1 = 0.0;
+        for (int q = 0; q < len; ++q) {
+          const double yi = y[rows[q]];
+          s0 += l0[q] * yi;
+          s1 += l1[q] * yi;
+        }
+        const double y1 = y[j] - s1;
+        y[j] = y1;
+        y[j0] = y[j0] - s0 - lx[lp[j0] + 1] * y1;
+        j -= 2;
+      } else {
+        double yj = y[j];
+        const int end = lp[j] + lnz[j];
+        for (int p = lp[j] + 1; p < end; ++p) yj -= lx[p] * y[li[p]];
+        y[j] = yj;
+        j -= 1;
+      }
+    }
+  }
 
   /// True if the factor is a real simplicial LDL^T, solved by ownSolve().
   bool ownSolvable() const {
@@ -222,10 +318,13 @@ struct SparseCholesky::Impl {
 };
 
 SparseCholesky::SparseCholesky(Kind kind) : impl_(std::make_unique<Impl>()), kind_(kind) {
-  if (kind == Kind::kSimplicial) impl_->llt.setMode(Eigen::CholmodLDLt);
+  if (kind != Kind::kAuto) impl_->llt.setMode(Eigen::CholmodLDLt);
 }
 SparseCholesky::SparseCholesky(const SparseCholesky& other) : SparseCholesky(other.kind_) {
   impl_->llt.copyFactorOf(other.impl_->llt);
+  impl_->parent = other.impl_->parent;
+  impl_->path_length = other.impl_->path_length;
+  impl_->pivot_of = other.impl_->pivot_of;
   rows_ = other.rows_;
 }
 SparseCholesky::~SparseCholesky() = default;
@@ -240,6 +339,15 @@ void SparseCholesky::compute(const Eigen::SparseMatrix<double>& a) {
 void SparseCholesky::analyzePattern(const Eigen::SparseMatrix<double>& a) {
   rows_ = static_cast<int>(a.rows());
   impl_->freeWorkspace();
+  if (kind_ == Kind::kSimplicialNestedDissection) {
+    cholmod_common& c = impl_->llt.cholmod();
+    c.nmethods = 1;
+    c.method[0].ordering = CHOLMOD_METIS;
+    c.postorder = 1;
+    impl_->llt.analyzePattern(a);
+    if (impl_->llt.info() == Eigen::Success) return;
+    c.nmethods = 0;  // no METIS in this CHOLMOD: its default choice
+  }
   impl_->llt.analyzePattern(a);
 }
 
@@ -250,6 +358,7 @@ void SparseCholesky::refactor(const Eigen::SparseMatrix<double>& a) {
         "CHOLMOD: matrix is not positive definite (is the structure supported against rigid-body "
         "motion?)");
   }
+  impl_->buildTree();
 }
 
 Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
@@ -299,6 +408,72 @@ void SparseCholesky::solveInterleavedInto(const Eigen::MatrixXd& b, double* x) c
   const Eigen::MatrixXd cols = solve(b);
   for (size_t i = 0; i < n; ++i)
     for (int c = 0; c < nc; ++c) x[i * nc + c] = cols(static_cast<Eigen::Index>(i), c);
+}
+
+namespace {
+void requireTree(const std::vector<int>& parent) {
+  if (parent.empty()) {
+    throw std::logic_error("SparseCholesky: the solve's halves need a simplicial LDL^T factor");
+  }
+}
+}  // namespace
+
+void SparseCholesky::forwardInto(const Eigen::VectorXd& b, Eigen::VectorXd& z) const {
+  requireTree(impl_->parent);
+  checkRows(b.size(), rows_);
+  z.resize(rows_);
+  const int* perm = static_cast<const int*>(impl_->llt.factor()->Perm);
+  for (int k = 0; k < rows_; ++k) z[k] = b[perm[k]];
+  impl_->forwardInPlace(z.data());
+}
+
+void SparseCholesky::backwardInto(Eigen::VectorXd& z, Eigen::VectorXd& x) const {
+  requireTree(impl_->parent);
+  checkRows(z.size(), rows_);
+  x.resize(rows_);
+  impl_->backwardInPlace(z.data());
+  const int* perm = static_cast<const int*>(impl_->llt.factor()->Perm);
+  for (int k = 0; k < rows_; ++k) x[perm[k]] = z[k];
+}
+
+int SparseCholesky::pivotOf(int dof) const {
+  requireTree(impl_->parent);
+  return impl_->pivot_of[dof];
+}
+
+const std::vector<int>& SparseCholesky::eliminationParent() const { return impl_->parent; }
+
+int SparseCholesky::pathLength(int k) const {
+  requireTree(impl_->parent);
+  return impl_->path_length[k];
+}
+
+double SparseCholesky::pivot(int k) const {
+  requireTree(impl_->parent);
+  const cholmod_factor* f = impl_->llt.factor();
+  return static_cast<const double*>(f->x)[static_cast<const int*>(f->p)[k]];
+}
+
+int SparseCholesky::forwardUnit(int k, double* values, double* work) const {
+  requireTree(impl_->parent);
+  const cholmod_factor* f = impl_->llt.factor();
+  const int* lp = static_cast<const int*>(f->p);
+  const int* li = static_cast<const int*>(f->i);
+  const int* lnz = static_cast<const int*>(f->nz);
+  const double* lx = static_cast<const double*>(f->x);
+  // Only the pivots on the path from k receive updates (a column's rows are its ancestors), so
+  // the forward solve of e_k visits them alone, in ascending order.
+  work[k] = 1.0;
+  int t = 0;
+  for (int j = k; j >= 0; j = impl_->parent[j]) {
+    const double xj = work[j];
+    work[j] = 0.0;
+    values[t++] = xj;
+    if (xj == 0.0) continue;
+    const int end = lp[j] + lnz[j];
+    for (int p = lp[j] + 1; p < end; ++p) work[li[p]] -= lx[p] * xj;
+  }
+  return t;
 }
 
 Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& b) const {

@@ -93,7 +93,7 @@ SpeedSweep::SpeedSweep(const Scenario& scenario, std::vector<SweepTrain> trains,
       settings_(settings),
       model_(scenario.buildModel()),
       integrator_(scenario.makeIntegrator()),
-      factor_(SparseCholesky::Kind::kSimplicial) {
+      factor_(SparseCholesky::Kind::kSimplicialNestedDissection) {
   const std::string& src = scenario_.source;
   if (trains_.empty()) throw std::invalid_argument("speed sweep: no train");
   if (speeds_.empty()) throw std::invalid_argument("speed sweep: no speed");

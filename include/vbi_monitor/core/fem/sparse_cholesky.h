@@ -3,6 +3,7 @@
 
 #include <Eigen/Sparse>
 #include <memory>
+#include <vector>
 
 namespace vbi {
 
@@ -15,6 +16,11 @@ class SparseCholesky {
     kAuto,        ///< CHOLMOD chooses simplicial LDL^T or supernodal LL^T from the fill
     kSimplicial,  ///< simplicial LDL^T always, solved here: no allocation per solve (CHOLMOD 3's
                   ///< simplicial solve reallocates work space at every call)
+    /// kSimplicial on a nested-dissection ordering (METIS; CHOLMOD's default ordering if METIS
+    /// is missing): more fill than the minimum-degree ordering, but a short elimination tree, so
+    /// a right-hand side with a few nonzeros stays sparse through the forward solve (the
+    /// factor-once coupling solver's columns, forwardUnit()).
+    kSimplicialNestedDissection,
   };
   explicit SparseCholesky(Kind kind = Kind::kAuto);
   ~SparseCholesky();
@@ -47,6 +53,26 @@ class SparseCholesky {
   /// solveInto.
   void solveInterleavedInto(const Eigen::MatrixXd& b, double* x) const;
   int rows() const { return rows_; }
+
+  // The two halves of a solve, for solvers that work between them (a simplicial factor only;
+  // std::logic_error otherwise). With P A P^T = L D L^T (L unit lower triangular):
+  // A^-1 = P^T L^-T D^-1 L^-1 P.
+  /// z = L^-1 P b (elimination order), without a heap allocation once z has b's size.
+  void forwardInto(const Eigen::VectorXd& b, Eigen::VectorXd& z) const;
+  /// x = P^T L^-T D^-1 z; z is overwritten. Without a heap allocation once x has z's size.
+  void backwardInto(Eigen::VectorXd& z, Eigen::VectorXd& x) const;
+  /// Position of `dof` in the elimination order.
+  int pivotOf(int dof) const;
+  /// Elimination-tree parent of pivot k (-1 for a root). The nonzeros of L^-1 e_k lie on the
+  /// path from k to its root, in ascending order.
+  const std::vector<int>& eliminationParent() const;
+  /// Number of pivots on the path from pivot k to its root (k included).
+  int pathLength(int k) const;
+  /// D of pivot k.
+  double pivot(int k) const;
+  /// L^-1 e_k along the path from pivot k to its root: values[t] is the entry at the t-th pivot
+  /// of the path (values[0] = 1). `work` is n zeros and is left so. Returns the path length.
+  int forwardUnit(int k, double* values, double* work) const;
 
  private:
   struct Impl;

@@ -15,10 +15,10 @@ namespace vbi {
 enum class CouplingSolver {
   /// Factor Khat_b once; the wheels enter through the Woodbury identity
   /// (K + N^T S N)^-1 = K^-1 - Z (I + S N Z)^-1 S N K^-1, Z = K^-1 N^T (and the same with V
-  /// for the second N in the general form K + N^T S V). Only the small matrix
-  /// N Z (n_wheels x n_wheels, from columns of K^-1 at the DOFs under the wheels, cached as the
-  /// wheels move) and N y are needed; the correction is one more solve: two triangular-solve
-  /// pairs a step plus the new columns (WoodburyBridgeSolver).
+  /// for the second N in the general form K + N^T S V). Only the small matrix N Z
+  /// (n_wheels x n_wheels) and N y are needed, and both come from the sparse columns
+  /// W = L^-1 P N^T of the factor P K P^T = L D L^T: one triangular-solve pair a step, the
+  /// correction applied between its halves (WoodburyBridgeSolver).
   kFactorOnce,
   /// Assemble and factor Khat_b + N^T S N numerically at every step on a kept symbolic analysis,
   /// as a finite-element package does for a user element: the baseline
@@ -43,7 +43,7 @@ class BridgeSolver {
   /// s: n_wheels x m) that need not be N, so the contact term need not be symmetric: the
   /// consistent contact kinematics put N, dN/dx and d2N/dx2 in V. V's rows may sit at any DOFs;
   /// in the VBI they sit at the DOFs of N's rows (a wheel's shape functions and their
-  /// derivatives live on the same element), so V K^-1 N^T reads the same columns of K^-1 as
+  /// derivatives live on the same element), so V K^-1 N^T reads the same columns as
   /// N K^-1 N^T. With v_rows = rows and a symmetric s this is the form above (to rounding).
   void solveInto(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
                  const Eigen::MatrixXd& s, const std::vector<InterpolationRow>& v_rows,
@@ -63,16 +63,16 @@ class BridgeSolver {
     solveInto(b, rows, s, v_rows, h, d);
     return d;
   }
-  /// Makes room for `columns` cached columns of Khat_b^-1 now, so steps do not allocate when the
-  /// wheels reach them (a strategy without a cache ignores it).
+  /// Makes room for `columns` cached columns (of L^-1, the factor-once strategy's) now, so steps
+  /// do not allocate when the wheels reach them (a strategy without a cache ignores it).
   virtual void reserveColumns(int /*columns*/) {}
   /// One forward/backward solve with the factor of Khat_b alone (the floor of a step's cost).
   virtual Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const = 0;
 
   virtual CouplingSolver mode() const = 0;
-  /// Columns of Khat_b^-1 held in a cache (0 for a strategy without one).
+  /// Columns held in a cache (0 for a strategy without one).
   virtual int cachedColumns() const { return 0; }
-  /// Columns of Khat_b^-1 solved for so far.
+  /// Columns solved for so far.
   virtual long columnSolves() const { return 0; }
   /// Block solves made for the columns (each solves several columns at once).
   virtual long blockSolves() const { return 0; }

@@ -1,5 +1,5 @@
 // The factor-once coupling solver: Khat_b is factored once and the wheels enter each step as a
-// low-rank (Woodbury) correction built from cached columns of Khat_b^-1.
+// low-rank (Woodbury) correction, worked out between the two halves of one solve.
 #pragma once
 
 #include <cstddef>
@@ -11,89 +11,86 @@
 
 namespace vbi {
 
+/// With P Khat P^T = L D L^T (a nested-dissection ordering, so the elimination tree is short):
+///     z = L^-1 P (b + N^T h)                         forward half of a solve
+///     W = L^-1 P N^T                                 sparse: on the tree paths of the wheels' DOFs
+///     N Khat^-1 N^T = W^T D^-1 W,  N y = W^T D^-1 z  the small system's terms, from W alone
+///     c = (I + S N Z)^-1 S N y
+///     d = P^T L^-T D^-1 (z - W c)                    backward half
+/// so a coupled step costs one solve (a forward and a backward half) plus work on W, whose
+/// columns L^-1 e_k are kept once computed (a column is as long as the pivot's path to the
+/// root of the tree). The form with a second row set V is the same with W_V = L^-1 P V^T.
 class WoodburyBridgeSolver : public BridgeSolver {
  public:
-  /// Factors the effective matrix (throws std::runtime_error if it is not SPD).
-  /// Columns of Khat_b^-1 are kept for every wheel still to pass while they fit in
-  /// cache_budget_bytes; beyond it, only those used in the last few steps.
+  /// Factors the effective matrix (throws std::runtime_error if it is not SPD). Columns of L^-1
+  /// are kept while they fit in cache_budget_bytes; past it, all are dropped and computed again
+  /// as the wheels need them.
   explicit WoodburyBridgeSolver(const SparseMatrix& effective_matrix,
                                 std::size_t cache_budget_bytes = kDefaultCacheBudgetBytes);
-  /// With a copy of a factor of the effective matrix made once (a simplicial SparseCholesky),
-  /// e.g. one factor shared by the runs of a speed sweep: no factorisation here.
+  /// With a copy of a factor of the effective matrix made once (a simplicial SparseCholesky,
+  /// best kSimplicialNestedDissection), e.g. one factor shared by the runs of a speed sweep: no
+  /// factorisation here.
   explicit WoodburyBridgeSolver(const SparseCholesky& factor,
                                 std::size_t cache_budget_bytes = kDefaultCacheBudgetBytes);
 
   Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const override { return factor_.solve(b); }
   CouplingSolver mode() const override { return CouplingSolver::kFactorOnce; }
-  /// Grows the cache to `columns` (in whole blocks, within the memory budget).
+  /// Makes room for `columns` more columns of L^-1 (within the memory budget).
   void reserveColumns(int columns) override;
-  int cachedColumns() const override { return cached_; }
+  int cachedColumns() const override { return static_cast<int>(cached_.size()); }
   long columnSolves() const override { return column_solves_; }
-  long blockSolves() const override { return block_solves_; }
+  long blockSolves() const override { return column_solves_; }
 
-  /// Memory the column cache may take before it frees columns wheels still need: 512 MiB (the
-  /// viaduct under four cars needs about 45 MB, under HSLM-A1's 50 axles about 220 MB).
+  /// Memory the columns may take: 512 MiB.
   static constexpr std::size_t kDefaultCacheBudgetBytes = std::size_t{512} << 20;
-  std::size_t cacheBytes() const;  ///< memory of the column cache now
-  static constexpr int kPrefetchColumns = 8;    ///< columns solved together on a cache miss
-  static constexpr long kPrefetchGrace = 2000;  ///< steps a prefetched column waits for use
-  static constexpr long kKeepSteps = 4;         ///< steps an unused column is kept
+  /// Columns for every DOF are reserved at once if they take at most this (every vertical-plane
+  /// model: the case study's take 1.2 MB), so no step allocates.
+  static constexpr std::size_t kEagerBytes = std::size_t{64} << 20;
+  std::size_t cacheBytes() const { return sizeof(double) * pool_.capacity(); }
+  /// Entries in all columns of L^-1 (the sum of the pivots' path lengths).
+  long totalColumnEntries() const { return total_entries_; }
 
  private:
   /// The step (K + N^T S V) d = b + N^T h; V = N if v_rows is null.
   void solveWith(const Eigen::VectorXd& b, const std::vector<InterpolationRow>& rows,
                  const Eigen::MatrixXd& s, const std::vector<InterpolationRow>* v_rows,
                  const Eigen::VectorXd& h, Eigen::VectorXd& d) override;
-  /// Slot (of the column cache) holding column `dof` of Khat_b^-1, solved (with the next ones,
-  /// into one block) on a miss.
-  int column(int dof);
-  /// A block with no column in it: frees the columns behind every wheel, then (over the memory
-  /// budget) those no wheel used for kKeepSteps steps, and grows the cache if none is free.
-  int freeBlock();
-  void addBlock();
-  void releaseSlot(int slot);
-  std::size_t blockBytes() const {
-    return sizeof(double) * static_cast<std::size_t>(n_) * kPrefetchColumns;
-  }
-  /// Entry `row` of the cached column in `slot`. The cache is a list of blocks of
-  /// kPrefetchColumns columns (the columns solved together), stored row by row: the entries of
-  /// one row for the block's columns side by side, so the few entries a pair of wheels needs
-  /// (consecutive DOFs under each) share cache lines.
-  double value(int slot, int row) const {
-    return blocks_[slot / kPrefetchColumns][static_cast<std::size_t>(row) * kPrefetchColumns +
-                                           slot % kPrefetchColumns];
-  }
+  void setUp();
+  /// Room for `entries` entries in the step's lists.
+  void reserveLists(long entries);
+  /// Offset in pool_ of L^-1 e_k (k a pivot), computed on first use.
+  long column(int k);
+  /// Appends the sparse L^-1 P row^T (entries on the union of its DOFs' tree paths) to
+  /// list_index_ / list_value_; returns the list's end.
+  int appendList(const InterpolationRow& row);
+  /// sum over list a's entries of value * x[index] / D.
+  double dotScaled(int a, const double* x) const;
 
   int n_;
   std::size_t cache_budget_bytes_;
   SparseCholesky factor_;
-  // The column cache: slot = block * kPrefetchColumns + lane holds column slot_dof_[slot] of
-  // Khat_b^-1 (-1: free). Blocks are allocated one by one, so growing the cache moves nothing.
-  std::vector<std::unique_ptr<double[]>> blocks_;
-  std::vector<int> block_live_;   // columns held by each block
-  std::vector<int> free_blocks_;  // blocks holding none
-  int rear_dof_ = 0;  // the smallest DOF under a wheel in this step
-  std::vector<int> slot_of_dof_;  // n_, -1 if not cached
-  std::vector<int> slot_dof_;
-  std::vector<long> slot_last_used_;
-  int cached_ = 0;
-  Eigen::MatrixXd block_rhs_;  // n_ x kPrefetchColumns, zero between misses
-  long step_ = 0;
+  const std::vector<int>* parent_ = nullptr;  // the factor's elimination tree
+  Eigen::VectorXd inverse_pivot_;             // 1 / D
+  long total_entries_ = 0;
+  int longest_path_ = 0;
+  // The columns of L^-1 computed so far, back to back: column k at offset_[k] (-1: not yet),
+  // of length factor_.pathLength(k), its t-th entry at the t-th pivot of k's path.
+  std::vector<double> pool_;
+  std::vector<long> offset_;
+  std::vector<int> cached_;  // pivots with a column in pool_
   long column_solves_ = 0;
-  long block_solves_ = 0;
-  // Per-step work space, kept so a step does not allocate.
-  struct Term {
-    int slot;
-    int dof;
-    double w;
-    int wheel;  // index into active_
-  };
-  std::vector<Term> terms_;
-  std::vector<int> active_;  // wheels with contact stiffness (Term::wheel indexes this)
-  std::vector<int> term_begin_;  // terms_ of active wheel a: [term_begin_[a], term_begin_[a + 1])
+  // Per-step work space, kept so a step does not allocate once warmed up.
+  Eigen::VectorXd unit_work_;  // n zeros: forwardUnit's
+  Eigen::VectorXd work_;       // n zeros: the dense accumulator of a list
+  std::vector<int> mark_;  // n: list id that last touched a pivot
+  int mark_id_ = 0;
+  std::vector<int> list_index_;    // sparse lists of W (and W_V) back to back: pivots ...
+  std::vector<double> list_value_;  // ... and entries
+  std::vector<int> list_begin_;    // list a: [list_begin_[a], list_begin_[a + 1])
+  Eigen::VectorXd scaled_;         // n zeros: one list scaled by 1 / D, scattered
+  std::vector<int> active_;        // wheels with contact stiffness (list a = wheel active_[a])
   Eigen::MatrixXd s_active_;
-  std::vector<Term> v_terms_;  // of V's rows (wheel = row of V), when V is not N
-  Eigen::VectorXd rhs_, y_, ny_, sny_, c_;
+  Eigen::VectorXd rhs_, z_, ny_, sny_, c_;
   Eigen::MatrixXd nz_, small_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
