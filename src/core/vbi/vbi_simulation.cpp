@@ -230,9 +230,10 @@ int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed
 }
 
 void VbiSimulation::reserveColumnsForVehicles() {
-  // The factor-once cache keeps the columns of K^-1 from the rearmost wheel forward: two DOFs
-  // per rail node between the outermost wheels, plus each wheel's element and a prefetch block
-  // ahead of it. Sized here, when a vehicle comes, so that no step allocates.
+  // The factor-once solver keeps a column of L^-1 for each rail DOF a wheel has been on: two
+  // DOFs per rail node between the outermost wheels, plus each wheel's element and a margin
+  // ahead of it. Sized here, when a vehicle comes, so that no step allocates (a model whose
+  // columns all fit in WoodburyBridgeSolver::kEagerBytes has them reserved at once).
   if (vehicles_.empty()) return;
   double x_min = 0.0, x_max = 0.0;
   int wheels = 0;
@@ -335,16 +336,20 @@ void VbiSimulation::step() {
   const double alpha = ti.alpha();
   const double t1 = t_ + ti.dt();
 
-  // Bridge right-hand side from its history (no external load besides the wheels).
-  ti.history(d_, v_, a_, hm_, hc_, hk_);
-  history_load_.evaluate(hm_, hc_, hk_, alpha != 0.0, rhs_b_);
-
-  // Vehicles: their step right-hand sides, condensed to the wheels.
   int nw_total = 0, nw_consistent = 0;
   for (const auto& mv : vehicles_) {
     nw_total += mv.model.numWheels();
     if (mv.consistent_kinematics) nw_consistent += mv.model.numWheels();
   }
+  // Bridge right-hand side from its history (no external load besides the wheels), from the
+  // state's products with M, C, K (recomputed if the state was set since the last step). The
+  // history vectors themselves only for the consistent contact kinematics, which read them
+  // under the wheels.
+  if (load_version_ != version_) history_load_.reset(d_, v_, a_);
+  history_load_.evaluate(ti, rhs_b_);
+  if (nw_consistent > 0) ti.history(d_, v_, a_, hm_, hc_, hk_);
+
+  // Vehicles: their step right-hand sides, condensed to the wheels.
   rows_.clear();
   rows_.reserve(nw_total);
   rows_dx_.clear();
@@ -396,6 +401,8 @@ void VbiSimulation::step() {
   ti.update(d1_, d_, v_, a_);
   d_.swap(d1_);
   ++version_;
+  history_load_.advance(d_, v_, a_, ti);
+  load_version_ = version_;
 
   off = 0;
   off_consistent = 0;

@@ -124,7 +124,7 @@ TEST(StepCost, FactorOnceStepsAllocateNothingOnceWarmedUp) {
 
 TEST(StepCost, EachColumnIsSolvedOncePerTrainNotOncePerWheel) {
   // A 40 m beam of 160 elements (321 nodes, 640 free DOFs once pinned at both ends) crossed by
-  // a train of eight moving masses 3 m apart: the wheels that follow reuse the columns of K^-1
+  // a train of eight moving masses 3 m apart: the wheels that follow reuse the columns of L^-1
   // that the leading wheel needed. Solving per wheel would take about eight times as many.
   StructuralModel model;
   const int line = model.addLine("beam", 0.0, 40.0, 160, BeamSection{2.0e10, 1.0, 2000.0});
@@ -139,8 +139,7 @@ TEST(StepCost, EachColumnIsSolvedOncePerTrainNotOncePerWheel) {
   const long solved = sim.bridgeSolver().columnSolves();
   const int dofs = model.numDofs();
   EXPECT_GE(solved, dofs - 8) << "every DOF under the rail was needed once";
-  EXPECT_LE(solved, dofs + 8 * WoodburyBridgeSolver::kPrefetchColumns)
-      << "columns solved again for the wheels that follow";
+  EXPECT_LE(solved, dofs) << "columns solved again for the wheels that follow";
 }
 
 TEST(StepCost, RefactorBaselineKeepsItsSymbolicAnalysis) {
@@ -169,9 +168,9 @@ TEST(StepCost, FactorOnceGivesTheRefactorBaselinesHistories) {
   // Both strategies solve the same coupled system directly and differ in rounding only: every
   // displacement and contact force agrees to 1e-9 of the peak of its quantity (over all sensors,
   // or all wheels). Velocities and accelerations are Newmark differences, v = 2 (d_n+1 - d_n) /
-  // dt - v_n, a = 4 (d_n+1 - d_n) / dt^2 - ..., which magnify the displacements' rounding: 1e-7
-  // (the two strategies of the code before the step was rewritten differed by 1.5e-9 and 2e-8
-  // of the peak velocity and acceleration on the sprung mass).
+  // dt - v_n, a = 4 (d_n+1 - d_n) / dt^2 - ..., which magnify the displacements' rounding
+  // relative to their peaks by up to 4 / (omega dt)^2 (8000 for the case study's first mode at
+  // dt = 1 ms): 5e-7 (measured: at most 9e-8, the case study's acceleration).
   for (const std::string& name : kScenarios) {
     Scenario s = shipped(name);
     // The case study through its first spans (the whole run is long with a refactor per step).
@@ -209,7 +208,7 @@ TEST(StepCost, FactorOnceGivesTheRefactorBaselinesHistories) {
       }
     }
     EXPECT_LT(worst[0], 1e-9) << name << ": " << worst_column[0];
-    EXPECT_LT(worst[1], 1e-7) << name << ": " << worst_column[1];
+    EXPECT_LT(worst[1], 5e-7) << name << ": " << worst_column[1];
     std::printf("[measured] %s, factor-once vs refactor, of the peak: %.1e (%s), rates "
                 "%.1e (%s)\n",
                 name.c_str(), worst[0], worst_column[0].c_str(), worst[1],

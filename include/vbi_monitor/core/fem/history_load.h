@@ -1,17 +1,27 @@
 // The structure's step right-hand side from its history, M h_m + C h_c + K h_k (HHT-alpha and
-// Newmark both have this form), in one pass over the rows.
+// Newmark both have this form), from the products of the state with M, C and K kept from step
+// to step: one pass over the matrices a step.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/StdVector>
 #include <Eigen/Sparse>
+#include <vector>
+
+#include "vbi_monitor/core/fem/time_integrator.h"
 
 namespace vbi {
 
-/// Keeps row-major copies of a structure's M, C and K, so each entry of the result is a gather
-/// sum_j A_ij h_j over row i, kept in a register: Eigen's column-major product scatters, loading
-/// and storing the result for every entry (a third of a coupled step went there). The sums are
-/// taken in the order Eigen's `r = M h_m; r += C h_c; r += K h_k` takes them (each row: M's
-/// entries by ascending column, then C's, then K's), so the result is the same to the last bit.
+/// The history vectors h_m, h_c, h_k are linear in the state (d, v, a), and so are the Newmark
+/// updates of v and a from a new d. So M h_m = h_m(M d, M v, M a), and M v_{n+1}, M a_{n+1}
+/// follow from M d_{n+1} and the products at n by the same updates: a step needs the products
+/// of the new displacement alone, M d, C d, K d, one pass over the union of the matrices'
+/// patterns (three values an entry, one gather of d). Three separate products read three
+/// patterns and gather three vectors: they took twice the time of a triangular-solve pair on the
+/// case study. Rounding: the rates' products are updated, not recomputed; their difference
+/// from the products of the rates stays at rounding level (the updates are stable under
+/// HHT-alpha, marginally so under Newmark average acceleration), and every kRefreshSteps steps
+/// they are recomputed.
 class HistoryLoad {
  public:
   HistoryLoad() = default;
@@ -19,14 +29,34 @@ class HistoryLoad {
   HistoryLoad(const Eigen::SparseMatrix<double>& mass, const Eigen::SparseMatrix<double>& damping,
               const Eigen::SparseMatrix<double>& stiffness);
 
-  /// r = M h_m + C h_c (+ K h_k if with_stiffness: Newmark has no stiffness term). r is resized
-  /// to the size of the matrices (no allocation once it has that size); it may not alias h_*.
-  void evaluate(const Eigen::VectorXd& h_m, const Eigen::VectorXd& h_c,
-                const Eigen::VectorXd& h_k, bool with_stiffness, Eigen::VectorXd& r) const;
+  /// Products with this state from scratch (three passes).
+  void reset(const Eigen::VectorXd& d, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
+  /// The state after a step of `integrator`: d its new displacement, v and a the rates the
+  /// integrator's update gave (used only to refresh). One pass.
+  void advance(const Eigen::VectorXd& d, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+               const TimeIntegrator& integrator);
+  /// r = M h_m + C h_c + K h_k of `integrator` at the state last given (resized to the
+  /// matrices' size; no allocation once it has it).
+  void evaluate(const TimeIntegrator& integrator, Eigen::VectorXd& r) const;
+
+  /// Steps between two recomputations of the rates' products.
+  static constexpr long kRefreshSteps = 1000;
 
  private:
-  using RowMajorMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
-  RowMajorMatrix m_, c_, k_;
+  /// p_m = M x, p_c = C x, p_k = K x in one pass over the merged pattern.
+  void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& p_m, Eigen::VectorXd& p_c,
+                Eigen::VectorXd& p_k) const;
+
+  int n_ = 0;
+  // The union of the three patterns, row by row, with each matrix's value (0 where it has
+  // none).
+  std::vector<int> outer_, inner_;
+  std::vector<double> m_, c_, k_;  // (only while building values_)
+  // Entry p's values of M, C, K and a zero at 4 p .. 4 p + 3 (16-byte aligned).
+  std::vector<double, Eigen::aligned_allocator<double>> values_;
+  // Products of the state: M d, M v, M a, C d, C v, C a, K d (and K v, K a as scratch).
+  Eigen::VectorXd md_, mv_, ma_, cd_, cv_, ca_, kd_, scratch_, md_old_, cd_old_;
+  long steps_since_refresh_ = 0;
 };
 
 }  // namespace vbi

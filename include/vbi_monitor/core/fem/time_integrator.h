@@ -39,6 +39,16 @@ class TimeIntegrator {
     h_k = alpha_ * d;
   }
 
+  /// The same right-hand side from the products of the state with the matrices (md = M d,
+  /// mv = M v, ..., kd = K d): r = M hM + C hC + K hK, entry by entry.
+  void historyLoad(const Eigen::VectorXd& md, const Eigen::VectorXd& mv, const Eigen::VectorXd& ma,
+                   const Eigen::VectorXd& cd, const Eigen::VectorXd& cv, const Eigen::VectorXd& ca,
+                   const Eigen::VectorXd& kd, Eigen::VectorXd& r) const {
+    const double c_cd = (1.0 + alpha_) * a1_, c_cv = alpha_ - (1.0 + alpha_) * a4_,
+                 c_ca = -(1.0 + alpha_) * a5_;
+    r.noalias() = a0_ * md + a2_ * mv + a3_ * ma + c_cd * cd + c_cv * cv + c_ca * ca + alpha_ * kd;
+  }
+
   /// Newmark updates: given d_{n+1} and the state at n, overwrite v and a with v_{n+1}, a_{n+1}.
   template <class V>
   void update(const V& d_new, const V& d_old, Eigen::Ref<Eigen::VectorXd> v,

@@ -222,6 +222,7 @@ class VbiSimulation {
   RailIrregularity irregularity_;
   std::unique_ptr<BridgeSolver> solver_;
   HistoryLoad history_load_;  // M h_m + C h_c + K h_k of the step
+  long load_version_ = -1;    // version_ of the state history_load_ holds the products of
   Eigen::VectorXd d_, v_, a_;
   double t_ = 0.0;
   long steps_ = 0;
