@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "vbi_monitor/core/fem/sparse_cholesky.h"
 #include "vbi_monitor/core/vbi/vbi_simulation.h"
 
 namespace vbi_bench {
@@ -73,10 +74,39 @@ inline double meanSolveBaseSeconds(StepCase& c, int solves = 200, int repeats = 
   return best;
 }
 
+/// Wall time (s) of one solve with a minimum-degree (AMD) simplicial factor of the case's
+/// effective matrix: the fastest full solve for these models. The factor-once solver factors on
+/// a nested-dissection ordering instead (more fill, a short elimination tree), so its own base
+/// solve is slower; a step is also counted against this one, so that a slower base solve cannot
+/// flatter the ratio. 0 for a reduced bridge (its matrices are the reduction's).
+inline double meanMinimumDegreeSolveSeconds(StepCase& c, int solves = 200, int repeats = 5) {
+  c.reset();
+  const vbi::VbiSimulation& sim = c.sim();
+  if (sim.reduction()) return 0.0;
+  vbi::SparseCholesky amd(vbi::SparseCholesky::Kind::kSimplicial);
+  amd.compute(vbi::effectiveMatrix(sim.model(), sim.integrator()));
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(sim.stateSize());
+  Eigen::VectorXd x(b.size());
+  double best = 0.0;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < solves; ++i) {
+      amd.solveInto(b, x);
+      benchmark::DoNotOptimize(x.data());
+      benchmark::ClobberMemory();
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    const double mean = std::chrono::duration<double>(t1 - t0).count() / solves;
+    if (r == 0 || mean < best) best = mean;
+  }
+  return best;
+}
+
 /// Times one VbiSimulation::step() per iteration. Counters: rtf (simulated s per wall s), dofs
 /// (stepped: the reduced coordinates for a reduced bridge, then also full_dofs),
 /// wheels, column solves per step (factor-once mode), base_solves_per_step (this step time over
-/// the time of one base solve of the same model, measured in the same run right after the steps)
+/// the time of one base solve of the same model, measured in the same run right after the steps;
+/// amd_base_solves_per_step: the same against a minimum-degree factor's solve)
 /// and, if baseline_step_seconds is given, "<baseline_name>" = baseline step time / this step time.
 inline void runStepBenchmark(benchmark::State& state, StepCase& c,
                              const std::function<double()>& baseline_step_seconds = nullptr,
@@ -135,6 +165,10 @@ inline void runStepBenchmark(benchmark::State& state, StepCase& c,
   }
   if (iters > 0 && wall > 0.0) {
     state.counters["base_solves_per_step"] = (wall / iters) / meanSolveBaseSeconds(c);
+    if (c.sim().bridgeSolver().mode() == vbi::CouplingSolver::kFactorOnce) {
+      const double amd = meanMinimumDegreeSolveSeconds(c);
+      if (amd > 0.0) state.counters["amd_base_solves_per_step"] = (wall / iters) / amd;
+    }
   }
   if (baseline_step_seconds && iters > 0 && wall > 0.0) {
     const double base = baseline_step_seconds();
