@@ -93,7 +93,7 @@ SpeedSweep::SpeedSweep(const Scenario& scenario, std::vector<SweepTrain> trains,
       settings_(settings),
       model_(scenario.buildModel()),
       integrator_(scenario.makeIntegrator()),
-      factor_(SparseCholesky::Kind::kSimplicialNestedDissection) {
+      factor_(SparseCholesky::Kind::kSimplicial) {
   const std::string& src = scenario_.source;
   if (trains_.empty()) throw std::invalid_argument("speed sweep: no train");
   if (speeds_.empty()) throw std::invalid_argument("speed sweep: no speed");
@@ -199,7 +199,9 @@ SpeedSweep::SpeedSweep(const Scenario& scenario, std::vector<SweepTrain> trains,
   }
 
   // The one factorisation of the step's effective matrix; every run solves with a copy of it.
-  factor_.compute(effectiveMatrix(model_, integrator_));
+  // The factor the runs' own solvers would choose (a short tree for sprung axles).
+  factor_ = WoodburyBridgeSolver::factorFor(effectiveMatrix(model_, integrator_),
+                                            settings_.vehicle_model == SweepVehicleModel::kSprung);
 }
 
 double SpeedSweep::duration(const SweepCase& c) const {

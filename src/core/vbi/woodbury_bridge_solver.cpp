@@ -7,9 +7,36 @@ namespace vbi {
 WoodburyBridgeSolver::WoodburyBridgeSolver(const SparseMatrix& k, std::size_t cache_budget_bytes)
     : n_(static_cast<int>(k.rows())),
       cache_budget_bytes_(cache_budget_bytes),
-      factor_(SparseCholesky::Kind::kSimplicialNestedDissection) {
+      factor_(SparseCholesky::Kind::kSimplicial),
+      matrix_(std::make_unique<SparseMatrix>(k)) {
   factor_.compute(k);
   setUp();
+}
+
+void WoodburyBridgeSolver::chooseOrdering() {
+  // The minimum-degree factor has the least fill (the fastest full solve, all a train of moving
+  // forces needs), but on a long structure its elimination tree is a long chain and the
+  // wheels' columns are as long. With the first wheel that takes part, factor once more on a
+  // nested-dissection ordering if the tree is long.
+  const std::unique_ptr<SparseMatrix> k = std::move(matrix_);
+  if (!k || !longTree(factor_)) return;
+  factor_ = factorFor(*k, true);
+  setUp();
+}
+
+bool WoodburyBridgeSolver::longTree(const SparseCholesky& factor) {
+  long entries = 0;
+  for (int k = 0; k < factor.rows(); ++k) entries += factor.pathLength(k);
+  return entries > kShortPathPivots * static_cast<long>(factor.rows());
+}
+
+SparseCholesky WoodburyBridgeSolver::factorFor(const SparseMatrix& k, bool stiff_wheels) {
+  SparseCholesky amd(SparseCholesky::Kind::kSimplicial);
+  amd.compute(k);
+  if (!stiff_wheels || !longTree(amd)) return amd;
+  SparseCholesky nested(SparseCholesky::Kind::kSimplicialNestedDissection);
+  nested.compute(k);
+  return nested;
 }
 
 WoodburyBridgeSolver::WoodburyBridgeSolver(const SparseCholesky& factor,
@@ -19,6 +46,8 @@ WoodburyBridgeSolver::WoodburyBridgeSolver(const SparseCholesky& factor,
 }
 
 void WoodburyBridgeSolver::setUp() {
+  pool_ = {};
+  cached_.clear();
   parent_ = &factor_.eliminationParent();
   inverse_pivot_.resize(n_);
   total_entries_ = 0;
@@ -132,6 +161,7 @@ void WoodburyBridgeSolver::solveWith(const Eigen::VectorXd& b,
     }
   }
   const int na = static_cast<int>(active_.size());
+  if (na > 0 && matrix_) chooseOrdering();
   if (na == 0) {
     factor_.solveInto(rhs_, d);
     return;

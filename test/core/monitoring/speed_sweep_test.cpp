@@ -130,7 +130,7 @@ TEST(SpeedSweep, SharedFactorGivesTheSameStepsAsAFactorOfItsOwn) {
   const Scenario s = parseScenario(spanYaml(20.0, 5.0, 10, 1e-3, 0.01), "span.yaml");
   const StructuralModel model = s.buildModel();
   const TimeIntegrator ti = s.makeIntegrator();
-  SparseCholesky once(SparseCholesky::Kind::kSimplicialNestedDissection);
+  SparseCholesky once(SparseCholesky::Kind::kSimplicial);
   once.compute(effectiveMatrix(model, ti));
   const SparseCholesky copy(once);
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(model.numDofs(), -1.0, 2.0);

@@ -22,16 +22,25 @@ namespace vbi {
 /// root of the tree). The form with a second row set V is the same with W_V = L^-1 P V^T.
 class WoodburyBridgeSolver : public BridgeSolver {
  public:
-  /// Factors the effective matrix (throws std::runtime_error if it is not SPD). Columns of L^-1
-  /// are kept while they fit in cache_budget_bytes; past it, all are dropped and computed again
-  /// as the wheels need them.
+  /// Factors the effective matrix (throws std::runtime_error if it is not SPD) on a
+  /// minimum-degree ordering; when the first wheel with contact stiffness comes, on a
+  /// nested-dissection one instead if the first's elimination tree is long (its mean path over
+  /// kShortPathPivots pivots), once. Columns of L^-1 are kept while they fit in
+  /// cache_budget_bytes; past it, all are dropped and computed again as the wheels need them.
   explicit WoodburyBridgeSolver(const SparseMatrix& effective_matrix,
                                 std::size_t cache_budget_bytes = kDefaultCacheBudgetBytes);
-  /// With a copy of a factor of the effective matrix made once (a simplicial SparseCholesky,
-  /// best kSimplicialNestedDissection), e.g. one factor shared by the runs of a speed sweep: no
-  /// factorisation here.
+  /// With a copy of a factor of the effective matrix made once (a simplicial SparseCholesky:
+  /// kSimplicialNestedDissection for interacting vehicles, kSimplicial for moving forces), e.g.
+  /// one factor shared by the runs of a speed sweep: no factorisation here, ever.
   explicit WoodburyBridgeSolver(const SparseCholesky& factor,
                                 std::size_t cache_budget_bytes = kDefaultCacheBudgetBytes);
+
+  /// The factor this solver ends with for k: minimum degree, or nested dissection if there are
+  /// wheels with contact stiffness (stiff_wheels) and the minimum-degree tree is long. For a
+  /// factor shared by many runs (their results then the bits of a solver of its own).
+  static SparseCholesky factorFor(const SparseMatrix& k, bool stiff_wheels);
+  /// True if the factor's mean path to the root exceeds kShortPathPivots.
+  static bool longTree(const SparseCholesky& factor);
 
   Eigen::VectorXd solveBase(const Eigen::VectorXd& b) const override { return factor_.solve(b); }
   CouplingSolver mode() const override { return CouplingSolver::kFactorOnce; }
@@ -41,6 +50,8 @@ class WoodburyBridgeSolver : public BridgeSolver {
   long columnSolves() const override { return column_solves_; }
   long blockSolves() const override { return column_solves_; }
 
+  /// Mean path length (pivots) of an elimination tree that is short enough for the columns.
+  static constexpr long kShortPathPivots = 128;
   /// Memory the columns may take: 512 MiB.
   static constexpr std::size_t kDefaultCacheBudgetBytes = std::size_t{512} << 20;
   /// Columns for every DOF are reserved at once if they take at most this (every vertical-plane
@@ -56,6 +67,8 @@ class WoodburyBridgeSolver : public BridgeSolver {
                  const Eigen::MatrixXd& s, const std::vector<InterpolationRow>* v_rows,
                  const Eigen::VectorXd& h, Eigen::VectorXd& d) override;
   void setUp();
+  /// The nested-dissection factor instead, if the tree is long (see the constructor).
+  void chooseOrdering();
   /// Room for `entries` entries in the step's lists.
   void reserveLists(long entries);
   /// Offset in pool_ of L^-1 e_k (k a pivot), computed on first use.
@@ -69,6 +82,7 @@ class WoodburyBridgeSolver : public BridgeSolver {
   int n_;
   std::size_t cache_budget_bytes_;
   SparseCholesky factor_;
+  std::unique_ptr<SparseMatrix> matrix_;      // kept until the ordering is chosen
   const std::vector<int>* parent_ = nullptr;  // the factor's elimination tree
   Eigen::VectorXd inverse_pivot_;             // 1 / D
   long total_entries_ = 0;
