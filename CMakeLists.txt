@@ -79,6 +79,7 @@ find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 # eigen-analysis, scenario loading. No ROS header may appear in it.
 add_library(vbi_monitor_core
   src/core/fem/beam_element.cpp
+  src/core/fem/rail_bridge_model.cpp
   src/core/fem/structural_model.cpp
   src/core/fem/hexahedral_element.cpp
   src/core/vbi/vehicle_model.cpp

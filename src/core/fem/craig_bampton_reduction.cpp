@@ -193,7 +193,7 @@ int CraigBamptonReduction::reducedIndex(int full_dof) const {
 
 InterpolationRow CraigBamptonReduction::reduceRow(const InterpolationRow& full_row) const {
   InterpolationRow r = full_row;
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < InterpolationRow::kMaxTerms; ++k) {
     if (full_row.dof[k] < 0) continue;
     r.dof[k] = reducedIndex(full_row.dof[k]);
     if (r.dof[k] < 0) {
@@ -209,7 +209,7 @@ InterpolationRow CraigBamptonReduction::reduceRow(const InterpolationRow& full_r
 double CraigBamptonReduction::recover(const InterpolationRow& full_row,
                                       const Eigen::VectorXd& q) const {
   double s = 0.0;
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < InterpolationRow::kMaxTerms; ++k) {
     const int d = full_row.dof[k];
     if (d < 0) continue;
     double u = 0.0;

@@ -93,6 +93,7 @@ SolidBridgeModel::SolidBridgeModel(SolidMesh mesh, const SolidBridgeProperties& 
     line.sections.assign(r.node_x.size() - 1, p.rail);
     line.first_node = 0;
     rails_.push_back(std::move(line));
+    num_tracks_ = std::max(num_tracks_, r.track + 1);
     rail_first_dof_.push_back(ndof);
     ndof += 2 * static_cast<int>(r.node_x.size());
   }
@@ -229,13 +230,37 @@ InterpolationRow SolidBridgeModel::interpolate(const LinePoint& p, int derivativ
   const double xl = std::clamp(p.x - line.node_x[e], 0.0, le);
   InterpolationRow row;
   switch (derivative) {
-    case 0: row.weight = hermiteShapeFunctions(xl, le); break;
-    case 1: row.weight = hermiteShapeFunctionsDx(xl, le); break;
-    case 2: row.weight = hermiteShapeFunctionsDxx(xl, le); break;
+    case 0: row.weight.head<4>() = hermiteShapeFunctions(xl, le); break;
+    case 1: row.weight.head<4>() = hermiteShapeFunctionsDx(xl, le); break;
+    case 2: row.weight.head<4>() = hermiteShapeFunctionsDxx(xl, le); break;
     default: throw std::invalid_argument("interpolate: derivative must be 0, 1 or 2");
   }
   for (int k = 0; k < 4; ++k) row.dof[k] = reduced_[rail_first_dof_[p.line] + 2 * e + k];
   return row;
+}
+
+std::vector<int> SolidBridgeModel::lineDofs(int line) const {
+  const BeamLine& l = rail(line);
+  std::vector<int> dofs;
+  for (int j = 0; j < static_cast<int>(l.node_x.size()); ++j)
+    for (int which = 0; which < 2; ++which) {
+      const int d = railDof(line, j, which);
+      if (d >= 0) dofs.push_back(d);
+    }
+  std::sort(dofs.begin(), dofs.end());
+  return dofs;
+}
+
+std::vector<int> SolidBridgeModel::trackLines(int track) const {
+  std::vector<int> lines;
+  for (int r = 0; r < numLines(); ++r)
+    if (mesh_.rails[r].track == track) lines.push_back(r);
+  if (lines.empty()) {
+    std::ostringstream os;
+    os << "solid bridge: track " << track << " is out of range [0, " << num_tracks_ - 1 << "]";
+    throw std::out_of_range(os.str());
+  }
+  return lines;
 }
 
 int SolidBridgeModel::solidDof(int node, Axis axis) const {

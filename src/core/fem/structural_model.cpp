@@ -281,9 +281,9 @@ InterpolationRow StructuralModel::rowAt(const LinePoint& p, int derivative) cons
   const double xl = std::clamp(p.x - line.node_x[e], 0.0, le);
   InterpolationRow r;
   switch (derivative) {
-    case 0: r.weight = hermiteShapeFunctions(xl, le); break;
-    case 1: r.weight = hermiteShapeFunctionsDx(xl, le); break;
-    case 2: r.weight = hermiteShapeFunctionsDxx(xl, le); break;
+    case 0: r.weight.head<4>() = hermiteShapeFunctions(xl, le); break;
+    case 1: r.weight.head<4>() = hermiteShapeFunctionsDx(xl, le); break;
+    case 2: r.weight.head<4>() = hermiteShapeFunctionsDxx(xl, le); break;
     default: throw std::invalid_argument("interpolate: derivative must be 0, 1 or 2");
   }
   const auto g = elementGlobalDofs(p.line, e);

@@ -167,7 +167,7 @@ SpeedSweep::SpeedSweep(const Scenario& scenario, std::vector<SweepTrain> trains,
   for (size_t s = 0; s < sensor_points_.size(); ++s) {
     const InterpolationRow r = model_.interpolate(sensor_points_[s]);
     Eigen::VectorXd e = Eigen::VectorXd::Zero(model_.numDofs());
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < InterpolationRow::kMaxTerms; ++k)
       if (r.dof[k] >= 0) e[r.dof[k]] += r.weight[k];
     const Eigen::VectorXd g = stiffness.solve(e);
     std::vector<double> line(static_cast<size_t>(nx));

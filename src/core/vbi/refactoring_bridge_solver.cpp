@@ -25,7 +25,7 @@ void RefactoringBridgeSolver::analyze(const std::vector<InterpolationRow>& rows,
   auto windows = [this](const std::vector<InterpolationRow>& r) {
     std::vector<std::vector<int>> window(r.size());
     for (size_t i = 0; i < r.size(); ++i) {
-      for (int p = 0; p < 4; ++p) {
+      for (int p = 0; p < InterpolationRow::kMaxTerms; ++p) {
         const int d = r[i].dof[p];
         for (int a = d; d >= 0 && a <= std::min(n_ - 1, d + kLookaheadDofs); ++a) {
           window[i].push_back(a);
@@ -107,11 +107,11 @@ void RefactoringBridgeSolver::solveWith(const Eigen::VectorXd& b,
   size_t e = 0;
   for (int i = 0; i < nw; ++i) {
     rows[i].scatterAdd(h[i], rhs_);
-    for (int p = 0; p < 4; ++p) {
+    for (int p = 0; p < InterpolationRow::kMaxTerms; ++p) {
       if (rows[i].dof[p] < 0) continue;
       for (int k = 0; k < nv; ++k) {
         if (s(i, k) == 0.0) continue;
-        for (int q = 0; q < 4; ++q) {
+        for (int q = 0; q < InterpolationRow::kMaxTerms; ++q) {
           if (vr[k].dof[q] < 0) continue;
           values[contact_pos_[e++]] += rows[i].weight[p] * s(i, k) * vr[k].weight[q];
         }

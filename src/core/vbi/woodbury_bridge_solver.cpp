@@ -132,7 +132,7 @@ void WoodburyBridgeSolver::solveWith(const Eigen::VectorXd& b,
   terms_.clear();
   for (int a = 0; a < na; ++a) {
     const InterpolationRow& row = rows[active_[a]];
-    for (int p = 0; p < 4; ++p)
+    for (int p = 0; p < InterpolationRow::kMaxTerms; ++p)
       if (row.dof[p] >= 0) terms_.push_back({-1, row.dof[p], row.weight[p], a});
   }
   if (terms_.empty()) {
@@ -158,7 +158,7 @@ void WoodburyBridgeSolver::solveWith(const Eigen::VectorXd& b,
     // elements).
     v_terms_.clear();
     for (int k = 0; k < nv; ++k)
-      for (int p = 0; p < 4; ++p)
+      for (int p = 0; p < InterpolationRow::kMaxTerms; ++p)
         if (vr[k].dof[p] >= 0) v_terms_.push_back({-1, vr[k].dof[p], vr[k].weight[p], k});
     nz_.setZero(nv, na);
     for (const Term& ti : v_terms_) {

@@ -337,8 +337,8 @@ TEST(StructuralModel, DescribingAfterAssemblyThrows) {
 
 TEST(InterpolationRow, ScatterAddsScaledWeightsAtTheFreeDofsOnly) {
   InterpolationRow r;
-  r.dof = {{3, -1, 0, 2}};
-  r.weight << 0.5, 7.0, -0.25, 2.0;
+  r.dof = {{3, -1, 0, 2, -1, -1, -1, -1}};
+  r.weight.head<4>() << 0.5, 7.0, -0.25, 2.0;
   Eigen::VectorXd v(5);
   v << 1.0, 1.0, 1.0, 1.0, 1.0;
   r.scatterAdd(4.0, v);

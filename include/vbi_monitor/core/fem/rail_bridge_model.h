@@ -6,10 +6,13 @@
 
 #include <Eigen/Sparse>
 #include <array>
+#include <vector>
 
 #include "vbi_monitor/core/fem/beam_element.h"
 
 namespace vbi {
+
+struct BeamLine;
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
@@ -21,13 +24,16 @@ struct LinePoint {
 };
 
 /// Weights that interpolate a field (w, dw/dx or d2w/dx2) at a point from the reduced DOFs:
-/// value = sum_k weight[k] * u[dof[k]]; dof[k] < 0 marks a constrained (zero) DOF.
+/// value = sum_k weight[k] * u[dof[k]]; dof[k] < 0 marks a constrained (zero) or unused term.
+/// A beam element's row uses the first 4 terms; a wheelset on the two rails of a 3D track, the
+/// mean of both rails' rows, all 8.
 struct InterpolationRow {
-  std::array<int, 4> dof{{-1, -1, -1, -1}};
-  Vector4 weight = Vector4::Zero();
+  static constexpr int kMaxTerms = 8;
+  std::array<int, kMaxTerms> dof{{-1, -1, -1, -1, -1, -1, -1, -1}};
+  Eigen::Matrix<double, kMaxTerms, 1> weight = Eigen::Matrix<double, kMaxTerms, 1>::Zero();
   double dot(const Eigen::VectorXd& u) const {
     double s = 0.0;
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < kMaxTerms; ++k) {
       if (dof[k] >= 0) s += weight[k] * u[dof[k]];
     }
     return s;
@@ -35,14 +41,16 @@ struct InterpolationRow {
   /// Adds scale N^T value to v: v[dof[k]] += (scale * weight[k]) * value for the free DOFs (the
   /// product in that order, so a scaled load keeps the rounding of scale * N^T).
   void scatterAdd(double value, Eigen::VectorXd& v, double scale = 1.0) const {
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < kMaxTerms; ++k) {
       if (dof[k] >= 0) v[dof[k]] += scale * weight[k] * value;
     }
   }
 };
 
 /// An assembled bridge model as the coupling sees it. Lines are numbered from 0 to
-/// numLines() - 1; a wheel runs on one of them.
+/// numLines() - 1. A wheel runs on a track (numbered 0 to numTracks() - 1): one line of the
+/// vertical-plane model, or the two rails of a 3D track, where the planar vehicle's wheel is a
+/// wheelset and its contact row the mean of the two rails' rows.
 class RailBridgeModel {
  public:
   virtual ~RailBridgeModel() = default;
@@ -57,6 +65,23 @@ class RailBridgeModel {
   /// Interpolation of the vertical displacement w (derivative 0), dw/dx (1) or d2w/dx2 (2) at a
   /// point on a line; throws std::out_of_range off the line.
   virtual InterpolationRow interpolate(const LinePoint& p, int derivative = 0) const = 0;
+  /// Line l as a beam line (its nodes' x, its name); throws std::out_of_range for a bad index.
+  virtual const BeamLine& lineGeometry(int line) const = 0;
+  /// Reduced indices of the free DOFs (w, theta) of every node of a line, ascending.
+  virtual std::vector<int> lineDofs(int line) const = 0;
+
+  /// Tracks: by default every line is one (the vertical-plane model).
+  virtual int numTracks() const { return numLines(); }
+  /// The lines of track t (they share their nodes' x); throws std::out_of_range for a bad t.
+  virtual std::vector<int> trackLines(int track) const;
+  /// True if x (m) lies on every line of the track.
+  bool trackContains(int track, double x) const;
+  /// The wheel's row on track t at x: interpolate() on a one-line track (the same row, bit for
+  /// bit), else the mean of its lines' rows, line after line (4 terms each, so at most 2 lines).
+  /// Throws std::out_of_range off the track.
+  virtual InterpolationRow trackRow(int track, double x, int derivative = 0) const;
+  /// The DOFs of every line of the track, in trackLines() order.
+  std::vector<int> trackDofs(int track) const;
 
  protected:
   RailBridgeModel() = default;

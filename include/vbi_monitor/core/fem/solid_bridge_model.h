@@ -52,6 +52,12 @@ class SolidBridgeModel : public RailBridgeModel {
   int numLines() const override { return static_cast<int>(rails_.size()); }
   bool contains(const LinePoint& p) const override;
   InterpolationRow interpolate(const LinePoint& p, int derivative = 0) const override;
+  const BeamLine& lineGeometry(int line) const override { return rail(line); }
+  std::vector<int> lineDofs(int line) const override;
+  /// The mesh's tracks (solid_bridge.tracks, 0-based); track t runs on its two rails, the wheel
+  /// a wheelset whose row is the mean of both rails' rows.
+  int numTracks() const override { return num_tracks_; }
+  std::vector<int> trackLines(int track) const override;
 
   const SolidMesh& mesh() const { return mesh_; }
   const SolidBridgeProperties& properties() const { return properties_; }
@@ -79,6 +85,7 @@ class SolidBridgeModel : public RailBridgeModel {
   std::vector<int> rail_first_dof_;  // global DOF of each rail's first node
   std::vector<int> reduced_;         // global DOF -> reduced DOF or -1
   int num_free_ = 0;
+  int num_tracks_ = 0;
   SparseMatrix m_, c_, k_;
   Eigen::VectorXd nodal_mass_;
 };

@@ -86,6 +86,10 @@ class StructuralModel : public RailBridgeModel {
   /// Interpolation of w (derivative 0), dw/dx (1) or d2w/dx2 (2) at a point on a line (after
   /// assemble()).
   InterpolationRow interpolate(const LinePoint& p, int derivative = 0) const override;
+  /// Every line is a track: the row of interpolate() (no allocation a wheel and step).
+  InterpolationRow trackRow(int track, double x, int derivative = 0) const override {
+    return interpolate({track, x}, derivative);
+  }
   /// Reduced index of the vertical DOF of the node at p (throws if p is not a node or constrained;
   /// after assemble()).
   int nodeVerticalDof(const LinePoint& p) const;
@@ -97,7 +101,9 @@ class StructuralModel : public RailBridgeModel {
   int reducedIndex(int global_dof) const;
   /// Reduced indices of the free DOFs (w, theta) of every node of a line, ascending (after
   /// assemble()).
-  std::vector<int> lineDofs(int line) const;
+  std::vector<int> lineDofs(int line) const override;
+  /// lines()[line] (std::out_of_range for a bad index).
+  const BeamLine& lineGeometry(int line) const override { return lines_.at(line); }
 
  private:
   void requireLine(int line) const;
