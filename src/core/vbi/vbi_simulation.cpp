@@ -19,7 +19,7 @@ SparseMatrix effectiveMatrixOf(const SparseMatrix& m, const SparseMatrix& c, con
 }
 }  // namespace
 
-SparseMatrix effectiveMatrix(const StructuralModel& m, const TimeIntegrator& ti) {
+SparseMatrix effectiveMatrix(const RailBridgeModel& m, const TimeIntegrator& ti) {
   return effectiveMatrixOf(m.massMatrix(), m.dampingMatrix(), m.stiffnessMatrix(), ti);
 }
 
@@ -50,8 +50,31 @@ VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
                              const TimeIntegrator& integrator, CouplingSolver solver,
                              double gravity, RailIrregularity irregularity,
                              ContactKinematics kinematics)
-    : model_(std::move(model)),
-      rail_line_(rail_line),
+    : VbiSimulation(std::make_shared<const StructuralModel>(std::move(model)), rail_line,
+                    integrator, solver, gravity, std::move(irregularity), kinematics) {}
+
+VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
+                             const TimeIntegrator& integrator,
+                             std::unique_ptr<BridgeSolver> solver, double gravity,
+                             RailIrregularity irregularity, ContactKinematics kinematics)
+    : VbiSimulation(std::make_shared<const StructuralModel>(std::move(model)), rail_line,
+                    integrator, std::move(solver), gravity, std::move(irregularity),
+                    kinematics) {}
+
+VbiSimulation::VbiSimulation(StructuralModel model, CraigBamptonReduction reduction,
+                             int rail_line, const TimeIntegrator& integrator,
+                             CouplingSolver solver, double gravity, RailIrregularity irregularity,
+                             ContactKinematics kinematics)
+    : VbiSimulation(std::make_shared<const StructuralModel>(std::move(model)),
+                    std::move(reduction), rail_line, integrator, solver, gravity,
+                    std::move(irregularity), kinematics) {}
+
+VbiSimulation::VbiSimulation(std::shared_ptr<const RailBridgeModel> bridge, int track,
+                             const TimeIntegrator& integrator, CouplingSolver solver,
+                             double gravity, RailIrregularity irregularity,
+                             ContactKinematics kinematics)
+    : bridge_(std::move(bridge)),
+      rail_line_(track),
       integrator_(integrator),
       kinematics_(kinematics),
       gravity_(gravity),
@@ -59,12 +82,12 @@ VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
   start(nullptr, solver, gravity);
 }
 
-VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
+VbiSimulation::VbiSimulation(std::shared_ptr<const RailBridgeModel> bridge, int track,
                              const TimeIntegrator& integrator,
                              std::unique_ptr<BridgeSolver> solver, double gravity,
                              RailIrregularity irregularity, ContactKinematics kinematics)
-    : model_(std::move(model)),
-      rail_line_(rail_line),
+    : bridge_(std::move(bridge)),
+      rail_line_(track),
       integrator_(integrator),
       kinematics_(kinematics),
       gravity_(gravity),
@@ -73,41 +96,59 @@ VbiSimulation::VbiSimulation(StructuralModel model, int rail_line,
   start(std::move(solver), CouplingSolver::kFactorOnce, gravity);
 }
 
-VbiSimulation::VbiSimulation(StructuralModel model, CraigBamptonReduction reduction,
-                             int rail_line, const TimeIntegrator& integrator,
-                             CouplingSolver solver, double gravity, RailIrregularity irregularity,
+VbiSimulation::VbiSimulation(std::shared_ptr<const RailBridgeModel> bridge,
+                             CraigBamptonReduction reduction, int track,
+                             const TimeIntegrator& integrator, CouplingSolver solver,
+                             double gravity, RailIrregularity irregularity,
                              ContactKinematics kinematics)
-    : model_(std::move(model)),
+    : bridge_(std::move(bridge)),
       reduction_(std::move(reduction)),
-      rail_line_(rail_line),
+      rail_line_(track),
       integrator_(integrator),
       kinematics_(kinematics),
       gravity_(gravity),
       irregularity_(std::move(irregularity)) {
-  if (reduction_->numFullDofs() != model_.numDofs()) {
+  if (!bridge_) throw std::invalid_argument("VbiSimulation: no bridge model given");
+  if (reduction_->numFullDofs() != bridge_->numDofs()) {
     std::ostringstream os;
     os << "reduced bridge: the reduction is of " << reduction_->numFullDofs()
-       << " DOFs, the model has " << model_.numDofs();
+       << " DOFs, the model has " << bridge_->numDofs();
     throw std::invalid_argument(os.str());
   }
-  if (rail_line >= 0 && rail_line < static_cast<int>(model_.lines().size())) {
-    for (int d : model_.lineDofs(rail_line)) {
-      if (reduction_->reducedIndex(d) < 0) {
-        std::ostringstream os;
-        os << "reduced bridge: DOF " << d << " of rail line '" << model_.lines()[rail_line].name
-           << "' is not on the reduction's boundary (the rail must stay physical)";
-        throw std::invalid_argument(os.str());
+  if (track >= 0 && track < bridge_->numTracks()) {
+    for (int line : bridge_->trackLines(track)) {
+      for (int d : bridge_->lineDofs(line)) {
+        if (reduction_->reducedIndex(d) < 0) {
+          std::ostringstream os;
+          os << "reduced bridge: DOF " << d << " of rail line '"
+             << bridge_->lineGeometry(line).name
+             << "' is not on the reduction's boundary (the rail must stay physical)";
+          throw std::invalid_argument(os.str());
+        }
       }
     }
   }
   start(nullptr, solver, gravity);
 }
 
+const StructuralModel& VbiSimulation::model() const {
+  if (!plane_) {
+    throw std::logic_error(
+        "VbiSimulation::model(): the bridge stepped is not the vertical-plane StructuralModel "
+        "(a 3D model): use bridge()");
+  }
+  return *plane_;
+}
+
 void VbiSimulation::start(std::unique_ptr<BridgeSolver> given, CouplingSolver mode,
                           double gravity) {
-  if (rail_line_ < 0 || rail_line_ >= static_cast<int>(model_.lines().size())) {
-    throw std::invalid_argument("rail line index out of range");
+  if (!bridge_) throw std::invalid_argument("VbiSimulation: no bridge model given");
+  plane_ = dynamic_cast<const StructuralModel*>(bridge_.get());
+  if (rail_line_ < 0 || rail_line_ >= bridge_->numTracks()) {
+    throw std::invalid_argument(plane_ ? "rail line index out of range"
+                                       : "track index out of range");
   }
+  track_lines_ = bridge_->trackLines(rail_line_);
   if (kinematics_ == ContactKinematics::kConsistent && integrator_.alpha() != 0.0) {
     std::ostringstream os;
     os << "contact kinematics 'consistent' need Newmark (alpha = 0), not HHT-alpha (alpha "
@@ -134,13 +175,13 @@ void VbiSimulation::start(std::unique_ptr<BridgeSolver> given, CouplingSolver mo
 }
 
 const SparseMatrix& VbiSimulation::stepMass() const {
-  return reduction_ ? reduction_->massMatrix() : model_.massMatrix();
+  return reduction_ ? reduction_->massMatrix() : bridge_->massMatrix();
 }
 const SparseMatrix& VbiSimulation::stepDamping() const {
-  return reduction_ ? reduction_->dampingMatrix() : model_.dampingMatrix();
+  return reduction_ ? reduction_->dampingMatrix() : bridge_->dampingMatrix();
 }
 const SparseMatrix& VbiSimulation::stepStiffness() const {
-  return reduction_ ? reduction_->stiffnessMatrix() : model_.stiffnessMatrix();
+  return reduction_ ? reduction_->stiffnessMatrix() : bridge_->stiffnessMatrix();
 }
 
 const Eigen::VectorXd& VbiSimulation::physical(const Eigen::VectorXd& x,
@@ -173,11 +214,16 @@ void VbiSimulation::setBridgeState(const Eigen::VectorXd& d, const Eigen::Vector
   ++version_;
 }
 
+bool VbiSimulation::onTrack(double x) const {
+  for (int line : track_lines_)
+    if (!bridge_->contains({line, x})) return false;
+  return true;
+}
+
 InterpolationRow VbiSimulation::wheelRow(double x, int derivative) const {
-  const LinePoint p{rail_line_, x};
-  if (!model_.contains(p)) return InterpolationRow{};
-  if (reduction_) return reduction_->reduceRow(model_.interpolate(p, derivative));
-  return model_.interpolate(p, derivative);
+  if (!onTrack(x)) return InterpolationRow{};
+  if (reduction_) return reduction_->reduceRow(bridge_->trackRow(rail_line_, x, derivative));
+  return bridge_->trackRow(rail_line_, x, derivative);
 }
 
 void VbiSimulation::locateWheels(const MovingVehicle& mv, double t,
@@ -246,14 +292,15 @@ void VbiSimulation::reserveColumnsForVehicles() {
     }
   }
   // The wheels may still be short of the rail: count by the span and the shortest element.
-  const std::vector<double>& nodes = model_.lines()[rail_line_].node_x;
+  const std::vector<double>& nodes = bridge_->lineGeometry(track_lines_.front()).node_x;
   double h_min = nodes.back() - nodes.front();
   for (size_t i = 1; i < nodes.size(); ++i) h_min = std::min(h_min, nodes[i] - nodes[i - 1]);
   const long spanned =
       static_cast<long>(std::min(static_cast<double>(nodes.size()),
                                  std::ceil((x_max - x_min) / h_min) + 2.0));
-  solver_->reserveColumns(static_cast<int>(std::min<long>(2 * spanned + 12L * wheels + 16,
-                                                          model_.numDofs())));
+  const long lines = static_cast<long>(track_lines_.size());
+  solver_->reserveColumns(static_cast<int>(
+      std::min<long>(lines * (2 * spanned + 12L * wheels) + 16, bridge_->numDofs())));
 }
 
 void VbiSimulation::restOnRail(MovingVehicle& mv, const VehicleCondensation& rest) const {
@@ -320,7 +367,7 @@ bool VbiSimulation::removeVehicle(int id) {
 bool VbiSimulation::anyWheelOnRail() const {
   for (const auto& mv : vehicles_)
     for (int j = 0; j < mv.model.numWheels(); ++j)
-      if (model_.contains({rail_line_, mv.wheelPosition(j, t_)})) return true;
+      if (onTrack(mv.wheelPosition(j, t_))) return true;
   return false;
 }
 
@@ -491,7 +538,7 @@ void VbiSimulation::addConsistentContact(const MovingVehicle& mv, Condensations&
     // the structure through the wheels coupled to this one (a bar's pitch).
     const bool on1 = onStructure(rows_[off + j]), on0 = onStructure(mv.wheel_rows[j]);
     if (on1 != on0) {
-      const BeamLine& line = model_.lines()[rail_line_];
+      const BeamLine& line = bridge_->lineGeometry(track_lines_.front());
       const double x_end = on1 ? line.xStart() : line.xEnd();
       const double share =
           wheelRow(x_end, 0).dot(v_) + v * wheelRow(x_end, 1).dot(d_);

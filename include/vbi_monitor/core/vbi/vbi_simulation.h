@@ -13,6 +13,7 @@
 #include "vbi_monitor/core/vbi/rail_irregularity.h"
 #include "vbi_monitor/core/fem/craig_bampton_reduction.h"
 #include "vbi_monitor/core/fem/history_load.h"
+#include "vbi_monitor/core/fem/rail_bridge_model.h"
 #include "vbi_monitor/core/vbi/sensor.h"
 #include "vbi_monitor/core/fem/structural_model.h"
 #include "vbi_monitor/core/fem/time_integrator.h"
@@ -77,7 +78,7 @@ struct MovingVehicle {
 
 /// The bridge's effective matrix of a step, a M + b C + c K with the integrator's coefficients:
 /// what the bridge solver factors.
-SparseMatrix effectiveMatrix(const StructuralModel& model, const TimeIntegrator& integrator);
+SparseMatrix effectiveMatrix(const RailBridgeModel& model, const TimeIntegrator& integrator);
 
 class VbiSimulation {
  public:
@@ -106,6 +107,25 @@ class VbiSimulation {
                 RailIrregularity irregularity = {},
                 ContactKinematics kinematics = ContactKinematics::kAuto);
 
+  /// Any bridge model (the vertical-plane StructuralModel, the 3D SolidBridgeModel), shared and
+  /// not modified. track: the track the wheels run on (RailBridgeModel::trackLines; the
+  /// vertical-plane model's tracks are its lines, so track = rail line there); on a 3D track
+  /// each wheel is a wheelset on its two rails (RailBridgeModel::trackRow). Otherwise as above.
+  VbiSimulation(std::shared_ptr<const RailBridgeModel> bridge, int track,
+                const TimeIntegrator& integrator, CouplingSolver solver, double gravity,
+                RailIrregularity irregularity = {},
+                ContactKinematics kinematics = ContactKinematics::kAuto);
+  VbiSimulation(std::shared_ptr<const RailBridgeModel> bridge, int track,
+                const TimeIntegrator& integrator, std::unique_ptr<BridgeSolver> solver,
+                double gravity, RailIrregularity irregularity = {},
+                ContactKinematics kinematics = ContactKinematics::kAuto);
+  /// The reduced bridge of any model: every DOF of the track's lines must be on the reduction's
+  /// boundary (CraigBamptonReduction of the bridge's M, C, K).
+  VbiSimulation(std::shared_ptr<const RailBridgeModel> bridge, CraigBamptonReduction reduction,
+                int track, const TimeIntegrator& integrator, CouplingSolver solver,
+                double gravity, RailIrregularity irregularity = {},
+                ContactKinematics kinematics = ContactKinematics::kAuto);
+
   /// Adds a vehicle now, leading axle at x_front (m), in static equilibrium on the rail as it is.
   /// Returns its id.
   int addVehicle(VehicleModel vehicle, double x_front, double speed);
@@ -128,8 +148,19 @@ class VbiSimulation {
   long stepCount() const { return steps_; }
   const TimeIntegrator& integrator() const { return integrator_; }
   ContactKinematics contactKinematics() const { return kinematics_; }
-  const StructuralModel& model() const { return model_; }
+  /// The vertical-plane model stepped; throws std::logic_error if the bridge is not one (a 3D
+  /// SolidBridgeModel: see bridge()).
+  const StructuralModel& model() const;
+  /// True if the bridge is the vertical-plane StructuralModel (model() may be called).
+  bool isPlanar() const { return plane_ != nullptr; }
+  /// The bridge stepped, whatever its kind.
+  const RailBridgeModel& bridge() const { return *bridge_; }
+  const std::shared_ptr<const RailBridgeModel>& sharedBridge() const { return bridge_; }
+  /// The track the wheels run on (for the vertical-plane model, the rail line).
   int railLine() const { return rail_line_; }
+  int track() const { return rail_line_; }
+  /// The lines of that track (one, or a 3D track's two rails).
+  const std::vector<int>& trackLines() const { return track_lines_; }
   const RailIrregularity& irregularity() const { return irregularity_; }
   const BridgeSolver& bridgeSolver() const { return *solver_; }
 
@@ -154,8 +185,10 @@ class VbiSimulation {
   /// True if the stepped displacements and velocities are all finite.
   bool stateFinite() const { return d_.allFinite() && v_.allFinite(); }
   const std::vector<MovingVehicle>& vehicles() const { return vehicles_; }
-  /// True while any wheel is on the rail line.
+  /// True while any wheel is on the rail line (on every line of the track).
   bool anyWheelOnRail() const;
+  /// True if x (m) is on every line of the track the wheels run on.
+  bool onTrack(double x) const;
   /// Sets the stepped bridge state (e.g. an initial static deflection, or rest); sizes must match
   /// stateSize().
   void setBridgeState(const Eigen::VectorXd& d, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
@@ -213,9 +246,11 @@ class VbiSimulation {
   /// Sizes the coupling solver's column cache for the vehicles now on the model.
   void reserveColumnsForVehicles();
 
-  StructuralModel model_;
+  std::shared_ptr<const RailBridgeModel> bridge_;
+  const StructuralModel* plane_ = nullptr;  // bridge_ as the vertical-plane model, or null
   std::optional<CraigBamptonReduction> reduction_;
   int rail_line_;
+  std::vector<int> track_lines_;
   TimeIntegrator integrator_;
   ContactKinematics kinematics_;
   double gravity_;
