@@ -81,12 +81,12 @@ void RefactoringBridgeSolver::solveWith(const Eigen::VectorXd& b,
     contact_pos_.clear();
     bool covered = analyses_ > 0 && analysed_lu_ == lu;
     for (int i = 0; i < nw && covered; ++i)
-      for (int p = 0; p < 4 && covered; ++p) {
+      for (int p = 0; p < InterpolationRow::kMaxTerms && covered; ++p) {
         const int di = rows[i].dof[p];
         if (di < 0) continue;
         for (int k = 0; k < nv && covered; ++k) {
           if (s(i, k) == 0.0) continue;
-          for (int q = 0; q < 4 && covered; ++q) {
+          for (int q = 0; q < InterpolationRow::kMaxTerms && covered; ++q) {
             const int dk = vr[k].dof[q];
             if (dk < 0) continue;
             const long pos = find(di, dk);
