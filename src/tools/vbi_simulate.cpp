@@ -23,7 +23,8 @@ namespace {
 const char* kUsage =
     "usage: vbi_simulate SCENARIO.yaml [--output FILE.csv] [--dt S] [--duration S]\n"
     "                    [--vehicle-dofs] [--modes] [--modes-output FILE.csv]\n"
-    "                    [--solid-modes] [--solid-modes-vtu FILE.vtu] [--quiet]\n"
+    "                    [--solid-modes] [--solid-modes-vtu FILE.vtu] [--model 2d|3d]\n"
+    "                    [--quiet]\n"
     "  --output FILE.csv  write t, <sensor>.displacement/.velocity/.acceleration (m, m/s,\n"
     "                     m/s^2, positive up) and wheel<j>.contact_force (N, compression > 0)\n"
     "  --dt S             time step in s (overrides time.dt)\n"
@@ -39,6 +40,9 @@ const char* kUsage =
     "                     longitudinal, pier, ...), with the vertical amplitude at A2\n"
     "  --solid-modes-vtu FILE.vtu  write the 3D mesh with one vector field a mode (mode_<k>),\n"
     "                     for ParaView\n"
+    "  --model 2d|3d      the bridge stepped (overrides the scenario's model): 2d the\n"
+    "                     vertical-plane structure, 3d the solid_bridge (full, or reduced by\n"
+    "                     solid_bridge.reduction); with 3d, --modes are the 3D model's\n"
     "  --quiet            no progress output\n";
 
 double parsePositive(const char* flag, const char* text) {
@@ -117,7 +121,7 @@ void printSolidModes(const vbi::Scenario& sc, bool print, const std::string& vtu
 int main(int argc, char** argv) {
   std::string scenario_path, output, modes_output;
   double dt = 0.0, duration = 0.0;
-  std::string solid_vtu;
+  std::string solid_vtu, model_kind;
   bool quiet = false, modes = false, vehicle_dofs = false, solid_modes = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -149,6 +153,12 @@ int main(int argc, char** argv) {
       solid_modes = true;
     } else if (a == "--solid-modes-vtu") {
       solid_vtu = value();
+    } else if (a == "--model") {
+      model_kind = value();
+      if (model_kind != "2d" && model_kind != "3d") {
+        std::cerr << "vbi_simulate: --model '" << model_kind << "' must be 2d or 3d\n";
+        return 2;
+      }
     } else if (!a.empty() && a[0] == '-') {
       std::cerr << "vbi_simulate: unknown option '" << a << "'\n" << kUsage;
       return 2;
@@ -165,21 +175,46 @@ int main(int argc, char** argv) {
   }
 
   try {
-    vbi::ScenarioRunner runner(vbi::loadScenario(scenario_path), dt, duration);
+    vbi::Scenario loaded = vbi::loadScenario(scenario_path);
+    if (!model_kind.empty()) {
+      loaded.model = model_kind == "3d" ? vbi::BridgeModelKind::k3d : vbi::BridgeModelKind::k2d;
+      if (loaded.model == vbi::BridgeModelKind::k3d && !loaded.solid_bridge) {
+        throw vbi::ConfigError(scenario_path + ": --model 3d needs a solid_bridge section in the "
+                               "scenario (solid_bridge: {} is the paper's bridge)");
+      }
+    }
+    const auto setup_start = std::chrono::steady_clock::now();
+    vbi::ScenarioRunner runner(std::move(loaded), dt, duration);
+    const double setup_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
     runner.setRecordVehicleDofs(vehicle_dofs);
     const auto& sc = runner.scenario();
+    const vbi::SolidBridgeModel* solid = runner.solidModel();
     std::printf("scenario   %s (%s)\n", sc.name.c_str(), scenario_path.c_str());
+    if (solid) {
+      std::printf("solid      3D model: %d DOFs (%d nodes, %d solids, %d rails), train on track "
+                  "%d; set-up (mesh, assembly, reduction, factor, static start) %.2f s\n",
+                  solid->numDofs(), solid->mesh().numNodes(), solid->mesh().numElements(),
+                  solid->numLines(), runner.simulation().track() + 1, setup_s);
+      for (const auto& s : runner.sensors()) {
+        const Eigen::Vector3d& p = solid->mesh().nodes[s.node()];
+        std::printf("sensor     %-12s deck node %d at (%.3f, %.3f, %.3f) m, %s\n",
+                    s.name().c_str(), s.node(), p.x(), p.y(), p.z(),
+                    s.axis() == vbi::Axis::kY ? "lateral" : "vertical");
+      }
+    }
     std::printf("model      %d DOFs, %zu vehicle(s), %d wheel(s), %s, %s\n",
-                runner.simulation().model().numDofs(), runner.simulation().vehicles().size(),
+                runner.simulation().bridge().numDofs(), runner.simulation().vehicles().size(),
                 runner.numWheels(), runner.simulation().integrator().describe().c_str(),
                 sc.solver == vbi::CouplingSolver::kFactorOnce ? "factor once + Woodbury"
                                                               : "refactor every step");
     if (const vbi::CraigBamptonReduction* r = runner.simulation().reduction()) {
+      const vbi::ReductionSpec& spec = solid ? *sc.solid_bridge->reduction : *sc.reduction;
       std::printf("reduced    %s, %d DOFs stepped: %d kept physical (%s; %d with a static "
                   "constraint mode) + %d fixed-interface modes up to %g Hz (%.4f Hz highest)\n",
-                  sc.reduction->method.c_str(), r->numReducedDofs(), r->numBoundaryDofs(),
-                  sc.reduction->method == "modal" ? "the rail"
-                                                  : "the rail and the DOFs under its fasteners",
+                  spec.method.c_str(), r->numReducedDofs(), r->numBoundaryDofs(),
+                  spec.method == "modal" ? (solid ? "the rails" : "the rail")
+                                         : "the rail and the DOFs under its fasteners",
                   r->numConstraintModes(), r->numModes(), r->cutoffHz(),
                   r->modeFrequenciesHz()[r->numModes() - 1]);
     }
@@ -187,7 +222,12 @@ int main(int argc, char** argv) {
                 static_cast<long>(std::ceil(runner.duration() / sc.dt - 1e-9)));
     if (modes || !modes_output.empty()) {
       const vbi::ModalResult m = runner.eigenAnalysis();
-      const auto desc = vbi::describeModes(runner.simulation().model(), m);
+      std::vector<vbi::ModeDescription> desc;
+      if (solid) {
+        for (const auto& d : vbi::describeSolidModes(*solid, m)) desc.push_back({"", 0.0, 0, d.text});
+      } else {
+        desc = vbi::describeModes(runner.simulation().model(), m);
+      }
       if (!modes_output.empty()) writeModes(modes_output, runner, m, desc);
       if (modes) {
         std::printf("modes     ");

@@ -143,6 +143,53 @@ double Scenario::autoDuration(const StructuralModel& model) const {
   return (x_end + train->length() - train->first_axle_x) / train->speed;
 }
 
+const char* bridgeModelKindName(BridgeModelKind k) {
+  return k == BridgeModelKind::k3d ? "3d" : "2d";
+}
+
+void Scenario::requireModelDescribed() const {
+  if (model == BridgeModelKind::k3d && !solid_bridge) {
+    throw ConfigError(source + ": model: '3d' needs a solid_bridge section (solid_bridge: {} is "
+                               "the paper's bridge)");
+  }
+}
+
+std::pair<double, double> Scenario::bridgeExtent(const SolidBridgeModel& model) const {
+  return {model.mesh().bearing_lines.front()[0], model.mesh().bearing_lines.back()[1]};
+}
+
+double Scenario::autoDuration(const SolidBridgeModel& model) const {
+  if (!train || train->vehicles.empty()) return 0.0;
+  const double x_end = bridgeExtent(model).second;
+  return (x_end + train->length() - train->first_axle_x) / train->speed;
+}
+
+CraigBamptonReduction Scenario::buildSolidReduction(const SolidBridgeModel& model) const {
+  if (!solid_bridge || !solid_bridge->reduction) {
+    throw std::logic_error("buildSolidReduction: the scenario asks for no 3D reduction");
+  }
+  const ReductionSpec& r = *solid_bridge->reduction;
+  const bool cb = r.method == "craig_bampton";
+  // Every rail stays physical (the wheels act on them; the other track's too, so that its
+  // rails are not smeared into the structure's modes).
+  std::vector<int> rail_dofs;
+  for (int l = 0; l < model.numLines(); ++l) {
+    const std::vector<int> d = model.lineDofs(l);
+    rail_dofs.insert(rail_dofs.end(), d.begin(), d.end());
+  }
+  std::sort(rail_dofs.begin(), rail_dofs.end());
+  const std::vector<int> boundary =
+      cb ? couplingBoundary(model.massMatrix(), model.dampingMatrix(), model.stiffnessMatrix(),
+                            rail_dofs)
+         : rail_dofs;
+  try {
+    return CraigBamptonReduction(model.massMatrix(), model.dampingMatrix(),
+                                 model.stiffnessMatrix(), boundary, r.cutoff_hz, cb);
+  } catch (const std::exception& e) {
+    throw ConfigError(source + ": solid_bridge.reduction: " + e.what());
+  }
+}
+
 CraigBamptonReduction Scenario::buildReduction(const StructuralModel& model) const {
   if (!reduction) throw std::logic_error("buildReduction: the scenario asks for no reduction");
   const auto rail = model.findLine(rail_line);

@@ -327,7 +327,7 @@ TrainSpec parseTrain(const YamlMap& tm, const std::string& source) {
 void parseSensors(const YamlMap& top, Scenario& s) {
   if (!top.has("sensors")) return;
   for (const auto& sm : top.maps("sensors", true)) {
-    sm.requireOnly({"name", "line", "x"});
+    sm.requireOnly({"name", "line", "x", "y", "direction", "node_set"});
     SensorSpec sp;
     sp.name = sm.string("name");
     for (const auto& other : s.sensors)
@@ -335,6 +335,11 @@ void parseSensors(const YamlMap& top, Scenario& s) {
     const LineSpec& l = lineRef(sm, "line", s.lines);
     sp.line = l.name;
     sp.x = pointOnLine(sm, "x", l);
+    sp.y = sm.number("y", 0.0, Range::any(), "m");
+    sp.node_set = sm.string("node_set", "");
+    sp.direction = sm.choice("direction", {"vertical", "lateral"}, "vertical") == "lateral"
+                       ? SensorDirection::kLateral
+                       : SensorDirection::kVertical;
     s.sensors.push_back(sp);
   }
 }
@@ -427,7 +432,7 @@ void parseSolidBridge(const YamlMap& top, Scenario& s) {
   const YamlMap sb = top.map("solid_bridge");
   sb.requireOnly({"spans", "girder_overhang", "joint_gap", "girder", "track_layer", "tracks",
                   "rails", "bearings", "piers", "element_size", "max_dofs", "materials", "rail",
-                  "fasteners", "rayleigh_damping", "formulation"});
+                  "fasteners", "rayleigh_damping", "formulation", "train_track", "reduction"});
   SolidBridgeSpec spec;
   BoxGirderBridge& g = spec.geometry;
   SolidBridgeProperties& p = spec.properties;
@@ -522,6 +527,14 @@ void parseSolidBridge(const YamlMap& top, Scenario& s) {
       sb.choice("formulation", {"incompatible_modes", "full_integration"}, "incompatible_modes");
   p.formulation = f == "incompatible_modes" ? HexFormulation::kIncompatibleModes
                                             : HexFormulation::kFullIntegration;
+  if (sb.has("reduction")) spec.reduction = parseReduction(sb.map("reduction"));
+  if (sb.has("train_track")) {
+    const int n = static_cast<int>(g.tracks.size());
+    if (n == 0) sb.fail("train_track", "the bridge has no track (solid_bridge.tracks is empty)");
+    spec.train_track = sb.integer("train_track", 1, n) - 1;
+  } else if (g.tracks.empty() && top.string("model", "2d") == "3d") {
+    sb.fail("tracks", "model: '3d' needs a track for the train (solid_bridge.tracks is empty)");
+  }
   // The geometry is checked now (meshing is cheap next to the assembly), so an impossible bridge
   // is refused with the line of the key it names.
   try {
@@ -551,7 +564,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   const YamlMap top(parseYamlText(text, source), source, "");
   top.requireOnly({"name", "description", "gravity", "time", "integrator", "solver",
                    "eigen_analysis", "structure", "track", "train", "sensors", "design_check",
-                   "solid_bridge"});
+                   "solid_bridge", "model"});
   Scenario s;
   s.source = source;
   s.name = top.string("name");
@@ -567,6 +580,19 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   parseSensors(top, s);
   if (top.has("design_check")) s.design_check = parseDesignCheck(top.map("design_check"));
   parseSolidBridge(top, s);
+  s.model = top.choice("model", {"2d", "3d"}, "2d") == "3d" ? BridgeModelKind::k3d
+                                                             : BridgeModelKind::k2d;
+  if (s.model == BridgeModelKind::k2d) {
+    for (size_t i = 0; i < s.sensors.size(); ++i) {
+      if (s.sensors[i].direction == SensorDirection::kLateral) {
+        throw ConfigError(source + ": sensors[" + std::to_string(i) +
+                          "].direction: 'lateral' needs the 3D model (model: 3d)");
+      }
+    }
+  }
+  if (s.model == BridgeModelKind::k3d && !s.solid_bridge) {
+    top.fail("model", "'3d' needs a solid_bridge section (solid_bridge: {} is the paper's bridge)");
+  }
   return s;
 }
 

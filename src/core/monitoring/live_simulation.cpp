@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "vbi_monitor/core/fem/mode_description.h"
+#include "vbi_monitor/core/fem/solid_mode_description.h"
 
 namespace vbi {
 
@@ -48,7 +49,9 @@ LiveSimulation::LiveSimulation(Scenario scenario, const LiveSimulationOptions& o
     throw LiveSimulationOptionError("sensor_rate", os.str());
   }
 
-  const auto [scenario_start, scenario_end] = runner_->scenario().bridgeExtent(sim.model());
+  const auto [scenario_start, scenario_end] =
+      runner_->solidModel() ? runner_->scenario().bridgeExtent(*runner_->solidModel())
+                            : runner_->scenario().bridgeExtent(sim.model());
   bridge_start_ = o_.bridge_start.value_or(scenario_start);
   bridge_end_ = o_.bridge_end.value_or(scenario_end);
   check("bridge_end", bridge_end_, Range{bridge_start_, INFINITY, false, true}, "m");
@@ -135,11 +138,16 @@ SensorModes LiveSimulation::sensorModes() {
   SensorModes m;
   VbiSimulation& sim = runner_->simulation();
   const ModalResult modes = runner_->eigenAnalysis();
-  const auto desc = describeModes(sim.model(), modes);
+  std::vector<std::string> desc;
+  if (const SolidBridgeModel* solid = runner_->solidModel()) {
+    for (const auto& d : describeSolidModes(*solid, modes)) desc.push_back(d.text);
+  } else {
+    for (const auto& d : describeModes(sim.model(), modes)) desc.push_back(d.text);
+  }
   for (const auto& s : runner_->sensors()) m.sensor_names.push_back(s.name());
   for (int i = 0; i < modes.frequencies_hz.size(); ++i) {
     m.frequencies_hz.push_back(modes.frequencies_hz[i]);
-    m.descriptions.push_back(desc[i].text);
+    m.descriptions.push_back(desc[i]);
     const Eigen::VectorXd phi = modes.shapes.col(i);
     for (const auto& s : runner_->sensors()) {
       m.sensor_amplitudes.push_back(s.read(phi, phi, phi).displacement);
@@ -156,7 +164,7 @@ std::vector<std::string> LiveSimulation::sensorNames() const {
   for (const auto& s : samples_) names.push_back(s.name);
   return names;
 }
-int LiveSimulation::numDofs() const { return runner_->simulation().model().numDofs(); }
+int LiveSimulation::numDofs() const { return runner_->simulation().bridge().numDofs(); }
 int LiveSimulation::numVehicles() const {
   return static_cast<int>(runner_->simulation().vehicles().size());
 }

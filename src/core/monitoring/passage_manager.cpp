@@ -9,7 +9,7 @@ namespace vbi {
 
 PassageManager::PassageManager(VbiSimulation& sim, const PassageManagerOptions& o)
     : sim_(sim), o_(o) {
-  const auto& line = sim_.model().lines()[sim_.railLine()];
+  const auto& line = sim_.bridge().lineGeometry(sim_.trackLines().front());
   rail_end_ = line.xEnd();
   if (!(o_.bridge_end > o_.bridge_start)) {
     throw std::invalid_argument("passage manager: bridge_end must exceed bridge_start");

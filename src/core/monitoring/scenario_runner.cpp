@@ -18,19 +18,38 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
                                bool timed)
     : scenario_(std::move(s)) {
   if (dt_override > 0.0) scenario_.dt = dt_override;
-  StructuralModel model = scenario_.buildModel();
-  const int rail = *model.findLine(scenario_.rail_line);
-  if (scenario_.reduction) {
-    CraigBamptonReduction reduction = scenario_.buildReduction(model);
-    sim_ = std::make_unique<VbiSimulation>(std::move(model), std::move(reduction), rail,
-                                           scenario_.makeIntegrator(), scenario_.solver,
-                                           scenario_.gravity, scenario_.buildIrregularity(),
-                                           scenario_.contact_kinematics);
+  scenario_.requireModelDescribed();
+  const bool solid = scenario_.model == BridgeModelKind::k3d;
+  if (solid) {
+    auto model = std::make_shared<const SolidBridgeModel>(scenario_.buildSolidModel());
+    solid_ = model;
+    const int track = scenario_.solid_bridge->train_track;
+    if (scenario_.solid_bridge->reduction) {
+      sim_ = std::make_unique<VbiSimulation>(model, scenario_.buildSolidReduction(*model), track,
+                                             scenario_.makeIntegrator(), scenario_.solver,
+                                             scenario_.gravity, scenario_.buildIrregularity(),
+                                             scenario_.contact_kinematics);
+    } else {
+      sim_ = std::make_unique<VbiSimulation>(model, track, scenario_.makeIntegrator(),
+                                             scenario_.solver, scenario_.gravity,
+                                             scenario_.buildIrregularity(),
+                                             scenario_.contact_kinematics);
+    }
   } else {
-    sim_ = std::make_unique<VbiSimulation>(std::move(model), rail, scenario_.makeIntegrator(),
-                                           scenario_.solver, scenario_.gravity,
-                                           scenario_.buildIrregularity(),
-                                           scenario_.contact_kinematics);
+    StructuralModel model = scenario_.buildModel();
+    const int rail = *model.findLine(scenario_.rail_line);
+    if (scenario_.reduction) {
+      CraigBamptonReduction reduction = scenario_.buildReduction(model);
+      sim_ = std::make_unique<VbiSimulation>(std::move(model), std::move(reduction), rail,
+                                             scenario_.makeIntegrator(), scenario_.solver,
+                                             scenario_.gravity, scenario_.buildIrregularity(),
+                                             scenario_.contact_kinematics);
+    } else {
+      sim_ = std::make_unique<VbiSimulation>(std::move(model), rail, scenario_.makeIntegrator(),
+                                             scenario_.solver, scenario_.gravity,
+                                             scenario_.buildIrregularity(),
+                                             scenario_.contact_kinematics);
+    }
   }
   if (scenario_.train) {
     const auto& t = *scenario_.train;
@@ -48,10 +67,36 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
     }
     if (t.static_start) sim_->placeInStaticEquilibrium(ids);
   }
-  const StructuralModel& structure = sim_->model();
-  for (const auto& sp : scenario_.sensors) {
-    sensors_.emplace_back(sp.name, structure, LinePoint{*structure.findLine(sp.line), sp.x});
+  if (solid) {
+    // A sensor of the 3D model: the deck-top node nearest (x, y), vertical or lateral.
+    for (size_t i = 0; i < scenario_.sensors.size(); ++i) {
+      const SensorSpec& sp = scenario_.sensors[i];
+      const Axis axis = sp.direction == SensorDirection::kLateral ? Axis::kY : Axis::kZ;
+      try {
+        int node = -1;
+        if (sp.node_set.empty()) {
+          node = solid_->mesh().nearestDeckNode(sp.x, sp.y);
+        } else {
+          try {
+            node = solid_->mesh().nodeSet(sp.node_set).at(0);
+          } catch (const std::out_of_range& e) {
+            throw std::invalid_argument(std::string("node_set: ") + e.what());
+          }
+        }
+        sensors_.emplace_back(sp.name, *solid_, node, axis);
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(scenario_.source + ": sensors[" + std::to_string(i) + "]: " + e.what());
+      }
+    }
+  } else {
+    const StructuralModel& structure = sim_->model();
+    for (const auto& sp : scenario_.sensors) {
+      sensors_.emplace_back(sp.name, structure, LinePoint{*structure.findLine(sp.line), sp.x});
+    }
   }
+  auto auto_duration = [&]() {
+    return solid ? scenario_.autoDuration(*solid_) : scenario_.autoDuration(sim_->model());
+  };
   if (!timed) {
     duration_ = 0.0;  // stepped by the owner, without a set end
   } else if (duration_override > 0.0) {
@@ -63,7 +108,7 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
       throw ConfigError(scenario_.source +
                         ": time.duration: 'auto' needs a train (give a duration in s)");
     }
-    duration_ = scenario_.autoDuration(structure) + scenario_.free_decay;
+    duration_ = auto_duration() + scenario_.free_decay;
   }
 }
 
@@ -172,7 +217,7 @@ RunSummary ScenarioRunner::run(const std::function<void(const std::vector<double
 ModalResult ScenarioRunner::eigenAnalysis() const {
   EigenAnalysisOptions o;
   o.num_modes = scenario_.num_modes;
-  const StructuralModel& structure = sim_->model();
+  const RailBridgeModel& structure = sim_->bridge();
   return computeModes(structure.stiffnessMatrix(), structure.massMatrix(), o);
 }
 

@@ -78,10 +78,21 @@ struct IrregularitySpec {
   SpectrumSampleOptions options;
 };
 
+/// What a sensor reads (YAML sensors[i].direction): the vertical response, or (3D model only)
+/// the lateral one.
+enum class SensorDirection { kVertical, kLateral };
+
 struct SensorSpec {
   std::string name;
   std::string line;
   double x = 0.0;
+  /// 3D model: the sensor is the deck-top node nearest (x, y) (y to the left of the bridge axis,
+  /// m), read along `direction`. The vertical-plane model uses line and x only.
+  double y = 0.0;
+  SensorDirection direction = SensorDirection::kVertical;
+  /// 3D model: if set, the sensor is this node set's first node (A2, midspan_<i>), not the
+  /// node nearest (x, y).
+  std::string node_set;
 };
 
 /// design_check.sprung_axle: each axle of vbi_sweep's `--vehicle-model sprung`, a wheelset on a
@@ -126,7 +137,20 @@ struct SolidBridgeSpec {
   /// Materials, rail, fasteners, formulation; its Rayleigh coefficients come from `rayleigh`.
   SolidBridgeProperties properties;
   std::optional<RayleighSpec> rayleigh;
+  /// solid_bridge.train_track (1-based in the file): the track the train runs on, 0-based.
+  int train_track = 0;
+  /// solid_bridge.reduction: step the 3D model reduced (empty: the full model). modal: the rails
+  /// physical, the whole structure in its modes with the rails held, up to cutoff_hz;
+  /// craig_bampton: also the slab DOFs under the fasteners physical, with static constraint
+  /// modes (expensive: one dense column a fastener DOF).
+  std::optional<ReductionSpec> reduction;
 };
+
+/// Which bridge model is stepped (YAML model): the vertical-plane one (structure) or the 3D
+/// one (solid_bridge).
+enum class BridgeModelKind { k2d, k3d };
+/// The YAML word: "2d" or "3d".
+const char* bridgeModelKindName(BridgeModelKind k);
 
 struct Scenario {
   std::string source;  ///< file it came from
@@ -159,6 +183,7 @@ struct Scenario {
   std::vector<SensorSpec> sensors;
   std::optional<DesignCheckSpec> design_check;
   std::optional<SolidBridgeSpec> solid_bridge;  ///< the 3D model, if the file describes it
+  BridgeModelKind model = BridgeModelKind::k2d;  ///< YAML model: the bridge stepped
 
   TimeIntegrator makeIntegrator() const;
   /// Builds and assembles the structural model. Throws ConfigError naming the scenario file on
@@ -168,6 +193,12 @@ struct Scenario {
   /// file if there is no solid_bridge section or its geometry is impossible.
   SolidBridgeModel buildSolidModel() const;
   RailIrregularity buildIrregularity() const;
+  /// The reduction of the 3D model that solid_bridge.reduction asks for: every rail DOF kept
+  /// physical (and, for craig_bampton, the structure DOFs its fasteners attach to). Throws
+  /// ConfigError naming the key.
+  CraigBamptonReduction buildSolidReduction(const SolidBridgeModel& model) const;
+  /// Throws ConfigError naming the key `model` if it is 3d and there is no solid_bridge section.
+  void requireModelDescribed() const;
   /// The reduction of `model` that structure.reduction asks for (the rail line's DOFs and the
   /// structure DOFs coupled to them kept physical). Throws ConfigError naming the key.
   CraigBamptonReduction buildReduction(const StructuralModel& model) const;
@@ -175,6 +206,10 @@ struct Scenario {
   std::pair<double, double> bridgeExtent(const StructuralModel& model) const;
   /// The time at which the last wheel leaves the bridge (s), if there is a train.
   double autoDuration(const StructuralModel& model) const;
+  /// The 3D model's extent: its first to its last bearing line (m).
+  std::pair<double, double> bridgeExtent(const SolidBridgeModel& model) const;
+  /// The same for the 3D model: its bridge ends at its last bearing line.
+  double autoDuration(const SolidBridgeModel& model) const;
 };
 
 }  // namespace vbi

@@ -56,6 +56,8 @@ class ScenarioRunner {
   VbiSimulation& simulation() { return *sim_; }
   const VbiSimulation& simulation() const { return *sim_; }
   const std::vector<SensorPoint>& sensors() const { return sensors_; }
+  /// The 3D model stepped (scenario model: 3d), or null for the vertical-plane one.
+  const SolidBridgeModel* solidModel() const { return solid_.get(); }
   double duration() const { return duration_; }
   int numWheels() const;
 
@@ -80,6 +82,7 @@ class ScenarioRunner {
 
   Scenario scenario_;
   std::unique_ptr<VbiSimulation> sim_;
+  std::shared_ptr<const SolidBridgeModel> solid_;  // the 3D model stepped, or null
   std::vector<SensorPoint> sensors_;
   double duration_ = 0.0;
   bool record_vehicle_dofs_ = false;

@@ -1,8 +1,10 @@
-// Virtual sensors: vertical response of the structure at a point of a line.
+// Virtual sensors: vertical response of the structure at a point of a line, or (3D model) the
+// vertical or lateral response of a node.
 #pragma once
 
 #include <string>
 
+#include "vbi_monitor/core/fem/solid_bridge_model.h"
 #include "vbi_monitor/core/fem/structural_model.h"
 
 namespace vbi {
@@ -17,8 +19,14 @@ struct SensorReading {
 class SensorPoint {
  public:
   SensorPoint(std::string name, const StructuralModel& model, const LinePoint& at);
+  /// A node of the 3D model read along `axis` (kZ vertical, kY lateral); location() is
+  /// {-1, the node's x}. Throws std::invalid_argument for a clamped node or one out of range.
+  SensorPoint(std::string name, const SolidBridgeModel& model, int node, Axis axis);
   const std::string& name() const { return name_; }
   const LinePoint& location() const { return at_; }
+  /// The 3D model's node read, or -1 for a point on a line.
+  int node() const { return node_; }
+  Axis axis() const { return axis_; }
   /// Its row on the model's DOFs (VbiSimulation::readPoint reads it from a reduced bridge too).
   const InterpolationRow& row() const { return row_; }
   SensorReading read(const Eigen::VectorXd& d, const Eigen::VectorXd& v,
@@ -30,6 +38,8 @@ class SensorPoint {
   std::string name_;
   LinePoint at_;
   InterpolationRow row_;
+  int node_ = -1;
+  Axis axis_ = Axis::kZ;
 };
 
 }  // namespace vbi
