@@ -189,6 +189,38 @@ solid_bridge:
   EXPECT_NE(none.out.find("no solid_bridge section"), std::string::npos) << none.out;
 }
 
+TEST(VbiSimulateCli, ModelOptionStepsThe3DModel) {
+  // The sprung-mass scenario with a small solid_bridge: --model 3d steps it (the wheel a
+  // wheelset on its track's two rails), its sensor the deck node nearest (12.5, 0).
+  const std::string yaml = ::testing::TempDir() + "/cli_solid_step.yaml";
+  std::ofstream(yaml) << slurp(kScenario) << R"(
+solid_bridge:
+  spans: [25.0]
+  girder: {depth: 2.0, top_width: 6.0, bottom_width: 3.0, top_slab_thickness: 0.25,
+           bottom_slab_thickness: 0.25, web_thickness: 0.4}
+  bearings: {width: 0.4}
+  tracks: [0.0]
+  rails: {approach_length: 5.0}
+  element_size: 2.5
+)";
+  const Result r = run(yaml + " -q --duration 0.02 --model 3d --output /dev/null");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("solid      3D model"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("train on track 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("midspan      deck node"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("timing     10 steps"), std::string::npos) << r.out;
+  // The same file stepped in 2D (the default) reports no 3D model.
+  const Result plane = run(yaml + " -q --duration 0.02 --output /dev/null");
+  ASSERT_EQ(plane.code, 0) << plane.out;
+  EXPECT_EQ(plane.out.find("3D model"), std::string::npos) << plane.out;
+  const Result bad = run(yaml + " -q --model 4d");
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("--model '4d' must be 2d or 3d"), std::string::npos) << bad.out;
+  const Result none = run(kScenario + " -q --model 3d");
+  EXPECT_EQ(none.code, 2) << none.out;
+  EXPECT_NE(none.out.find("needs a solid_bridge section"), std::string::npos) << none.out;
+}
+
 TEST(VbiSimulateCli, BadInputExitsWithUsageErrorAndAMessage) {
   Result r = run("");
   EXPECT_EQ(r.code, 2);
