@@ -4,6 +4,7 @@
 <launch>
   <arg name="ns" default="bridge" doc="namespace of the bridge: all topics are relative to it"/>
   <arg name="scenario" default="$(find vbi_monitor)/config/scenarios/paper_sprung_mass.yaml" doc="scenario YAML (docs/scenario_format.md)"/>
+  <arg name="model" default="" doc="2d or 3d overrides the scenario's model (3d: its solid_bridge section); empty keeps it"/>
   <arg name="timetable" default="$(find vbi_monitor)/config/timetables/paper_sprung_mass.yaml" doc="timetable YAML: passages with train, speed and time"/>
   <arg name="train_library" default="$(find vbi_monitor)/config/trains" doc="folder of train definitions (one NAME.yaml per train)"/>
   <arg name="random" default="false" doc="random traffic (Poisson arrivals) instead of the timetable"/>
@@ -61,6 +62,7 @@
           required="$(eval not arg('respawn'))" respawn="$(arg respawn)"
           respawn_delay="$(arg respawn_delay)" machine="$(arg machine)">
       <param name="scenario" value="$(arg scenario)"/>
+      <param name="model" value="$(arg model)"/>
       <param name="sensor_rate" value="$(arg sensor_rate)"/>
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
       <param name="free_decay" value="$(arg free_decay)"/>

@@ -1,8 +1,9 @@
 <!-- The paper's case study (section 4), monitored end to end: the 4-car, 16-wheel train at
      60 km/h over the three-span bridge with its floating-slab track and an irregular rail, then
      the free decay at A2 analysed against the eigen-analysis. Ends by itself.
-     roslaunch vbi_monitor paper_case_study.launch [record:=true bag:=PATH] [rviz:=true] [real_time_factor:=1] -->
+     roslaunch vbi_monitor paper_case_study.launch [model:=3d] [record:=true bag:=PATH] [rviz:=true] [real_time_factor:=1] -->
 <launch>
+  <arg name="model" default="2d" doc="2d: the vertical-plane model; 3d: the scenario's solid_bridge, reduced (no RViz drawing of it yet)"/>
   <arg name="record" default="false" doc="record a bag with vbi_recorder (every lost message counted)"/>
   <arg name="overwrite" default="false" doc="replace an existing bag at the path"/>
   <arg name="bag" default="paper_case_study.bag" doc="bag path (relative: in ROS_HOME)"/>
@@ -15,6 +16,7 @@
     <arg name="ns" value="$(arg ns)"/>
     <arg name="include_gravity" value="$(arg include_gravity)"/>
     <arg name="scenario" value="$(find vbi_monitor)/config/scenarios/paper_case_study.yaml"/>
+    <arg name="model" value="$(arg model)"/>
     <arg name="timetable" value="$(find vbi_monitor)/config/timetables/paper_case_study.yaml"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="sensor_rate" value="200"/>

@@ -31,6 +31,11 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   using vbi::Range;
   // The ranges of the options the core simulation takes are checked by it (see below).
   p_.scenario = existingFileParam(pnh_, "scenario", "", true);
+  p_.model = stringParam(pnh_, "model", "");
+  if (!p_.model.empty() && p_.model != "2d" && p_.model != "3d") {
+    throw std::runtime_error("parameter " + paramName(pnh_, "model") + " = '" + p_.model +
+                             "' must be 2d, 3d or empty (the scenario's model)");
+  }
   p_.sensor_rate = numberParam(pnh_, "sensor_rate", 100.0, Range::any(), "Hz");
   p_.real_time_factor = numberParam(pnh_, "real_time_factor", 1.0, Range::nonNegative());
   p_.include_gravity = boolParam(pnh_, "include_gravity", p_.include_gravity);
@@ -94,6 +99,14 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   } catch (const vbi::ConfigError& e) {
     throw std::runtime_error(std::string("scenario: ") + e.what());
   }
+  if (!p_.model.empty()) {
+    sc.model = p_.model == "3d" ? vbi::BridgeModelKind::k3d : vbi::BridgeModelKind::k2d;
+    if (sc.model == vbi::BridgeModelKind::k3d && !sc.solid_bridge) {
+      throw std::runtime_error("parameter " + paramName(pnh_, "model") +
+                               " = '3d' needs a solid_bridge section in the scenario " +
+                               p_.scenario);
+    }
+  }
   vbi::LiveSimulationOptions o;
   o.sensor_rate = p_.sensor_rate;
   o.noise.acceleration_std = p_.acceleration_noise;
@@ -117,8 +130,11 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   p_.bridge_end = live_->bridgeEnd();
   vbi::BridgeLayoutOptions layout;
   layout.line_spacing = p_.line_spacing;
-  layout_ = std::make_unique<vbi::BridgeLayout>(live_->scenario(), live_->simulation().model(),
-                                                layout);
+  // The line drawing (RViz markers, the sensors' frames) is of the vertical-plane model.
+  if (live_->simulation().isPlanar()) {
+    layout_ = std::make_unique<vbi::BridgeLayout>(live_->scenario(),
+                                                  live_->simulation().model(), layout);
+  }
 
   if (p_.state_rate > 0.0) {
     // Every state_every_-th sample: the state rate must divide the sensor rate.
@@ -426,6 +442,7 @@ void SimulatorNode::publishClock(const ros::Time& t) {
 }
 
 void SimulatorNode::publishFrames() {
+  if (!layout_) return;
   geometry_msgs::Vector3 origin;
   origin.x = p_.bridge_origin[0];
   origin.y = p_.bridge_origin[1];
@@ -437,7 +454,7 @@ void SimulatorNode::publishFrames() {
 
 void SimulatorNode::publishVisualization() {
   // Off the real-time path unless someone looks, and then only a few times per wall second.
-  if (p_.visualization_rate <= 0.0 || marker_pub_.getNumSubscribers() == 0) return;
+  if (!layout_ || p_.visualization_rate <= 0.0 || marker_pub_.getNumSubscribers() == 0) return;
   const ros::WallTime now = ros::WallTime::now();
   if (now < next_markers_) return;
   next_markers_ = now + ros::WallDuration(1.0 / p_.visualization_rate);

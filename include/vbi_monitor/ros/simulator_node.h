@@ -28,6 +28,7 @@ namespace vbi_ros {
 /// Parameters (private, ~): see README "vbi_simulator".
 struct SimulatorParameters {
   std::string scenario;              ///< path of the scenario YAML (required)
+  std::string model;                 ///< "2d" or "3d" overrides the scenario's model; "" keeps it
   double sensor_rate = 100.0;        ///< Hz; 1/dt must be a whole multiple of it
   double real_time_factor = 1.0;     ///< simulated s per wall s; 0 = as fast as possible (sim time)
   bool include_gravity = true;       ///< REP-145 specific force: + the scenario's g on the Imu z

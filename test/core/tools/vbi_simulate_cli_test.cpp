@@ -208,7 +208,7 @@ solid_bridge:
   EXPECT_NE(r.out.find("solid      3D model"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("train on track 1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("midspan      deck node"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("timing     10 steps"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("timing     20 steps"), std::string::npos) << r.out;
   // The same file stepped in 2D (the default) reports no 3D model.
   const Result plane = run(yaml + " -q --duration 0.02 --output /dev/null");
   ASSERT_EQ(plane.code, 0) << plane.out;
