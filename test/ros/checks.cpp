@@ -265,6 +265,16 @@ TEST(BadInput, BadParametersStopEachNodeWithTheParameterNamed) {
     EXPECT_TRUE(S_ISFIFO(st.st_mode));
     std::system(("rm -rf " + dir).c_str());
   }
+  e = runNode(VBI_SIMULATOR_EXE, "bad_simulator_model",
+              "_scenario:=" + privateString("scenario") + " _model:=4d");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("/bad_simulator_model/model = '4d' must be 2d, 3d or empty"),
+            std::string::npos) << e.output;
+  e = runNode(VBI_SIMULATOR_EXE, "bad_simulator_3d",
+              "_scenario:=" + privateString("scenario") + " _model:=3d");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("/bad_simulator_3d/model = '3d' needs a solid_bridge section"),
+            std::string::npos) << e.output;
   e = runNode(VBI_SIMULATOR_EXE, "bad_simulator_nan_int",
               "_scenario:=" + privateString("scenario") + " _min_subscribers:=nan");
   EXPECT_EQ(e.code, 2) << e.output;
