@@ -13,6 +13,7 @@
 #include "vbi_monitor/core/fem/sparse_cholesky.h"
 #include "vbi_monitor/core/io/config_error.h"
 #include "vbi_monitor/core/io/scenario_loader.h"
+#include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
 
 namespace vbi {
@@ -218,6 +219,30 @@ TEST(SolidStepping, TheReducedModelAtTheChosenCutoffAgreesWithinTwoPercentAtA2) 
   const Record red = run(smallBridge(modal(250.0)));
   EXPECT_NEAR(peakDuringPassage(red.v, red) / peakDuringPassage(full.v, full), 1.0, 0.02);
   EXPECT_NEAR(freeDecayHz(red) / freeDecayHz(full), 1.0, 0.02);
+}
+
+TEST(SolidStepping, TheLiveSimulationRunsThe3DModel) {
+  // What the simulator node runs with ~model 3d: the scenario's train enters and leaves the 3D
+  // bridge, and the modes it publishes are the 3D model's, named as such.
+  LiveSimulationOptions o;
+  o.sensor_rate = 100.0;  // every 5th step
+  o.play_scenario_train = true;
+  o.free_decay = 0.1;
+  LiveSimulation live(scenarioOf(smallBridge()), o);
+  EXPECT_EQ(live.numDofs(), live.simulation().bridge().numDofs());
+  EXPECT_DOUBLE_EQ(live.bridgeEnd(), 12.0);
+  std::vector<PassageEventRecord> events;
+  bool left = false;
+  while (live.time() < 1.5 && !left) {
+    live.advance(events);
+    for (const auto& e : events) left = left || e.type == PassageEventType::kLeft;
+  }
+  EXPECT_TRUE(left);
+  EXPECT_TRUE(live.readSensors()[0].finite);
+  const SensorModes m = live.sensorModes();
+  ASSERT_FALSE(m.descriptions.empty());
+  EXPECT_NE(m.descriptions[0].find("vertical bending of span 1"), std::string::npos)
+      << m.descriptions[0];
 }
 
 TEST(SolidStepping, ScenarioKeysAreCheckedAndNamed) {
