@@ -110,7 +110,7 @@ int WoodburyBridgeSolver::appendList(const InterpolationRow& row) {
   const std::vector<int>& parent = *parent_;
   const int id = ++mark_id_;
   const size_t begin = list_index_.size();
-  for (int p = 0; p < 4; ++p) {
+  for (int p = 0; p < InterpolationRow::kMaxTerms; ++p) {
     if (row.dof[p] < 0) continue;
     const int k = factor_.pivotOf(row.dof[p]);
     const double* col = pool_.data() + column(k);
