@@ -1,5 +1,8 @@
 #include "vbi_monitor/core/io/solid_bridge_vtk.h"
 
+#include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <stdexcept>
 
 namespace vbi {
@@ -53,11 +56,104 @@ void writeSolidBridgeModes(const std::string& path, const SolidBridgeModel& mode
     fields.push_back(solidBridgeDisplacementField(model, modes.shapes.col(k),
                                                   "mode_" + std::to_string(k + 1)));
   }
-  VtkPointScalars material{"material", Eigen::VectorXd::Constant(mesh.points.rows(), -1.0)};
+  writeVtu(path, mesh, fields, {solidBridgeMaterialField(model)});
+}
+
+VtkPointScalars solidBridgeMaterialField(const SolidBridgeModel& model) {
   const SolidMesh& sm = model.mesh();
+  int points = sm.numNodes();
+  for (const auto& r : sm.rails) points += static_cast<int>(r.node_x.size());
+  VtkPointScalars material{"material", Eigen::VectorXd::Constant(points, -1.0)};
   for (int e = 0; e < sm.numElements(); ++e)
     for (int n : sm.hexahedra[e]) material.values[n] = static_cast<double>(sm.elementMaterial(e));
-  writeVtu(path, mesh, fields, {material});
+  return material;
+}
+
+namespace {
+
+std::vector<VtkPointVectors> stateFields(const SolidBridgeModel& model, const Eigen::VectorXd& u,
+                                         const Eigen::VectorXd& v, const Eigen::VectorXd& a) {
+  std::vector<VtkPointVectors> fields;
+  fields.push_back(solidBridgeDisplacementField(model, u, "displacement"));
+  fields.push_back(solidBridgeDisplacementField(model, v, "velocity"));
+  if (a.size() > 0) fields.push_back(solidBridgeDisplacementField(model, a, "acceleration"));
+  return fields;
+}
+
+std::string baseName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// A file name in an XML attribute.
+std::string xmlAttribute(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void writeSolidBridgeSnapshot(const std::string& path, const SolidBridgeModel& model,
+                              const Eigen::VectorXd& displacement,
+                              const Eigen::VectorXd& velocity,
+                              const Eigen::VectorXd& acceleration) {
+  writeVtu(path, solidBridgeVtkMesh(model), stateFields(model, displacement, velocity, acceleration),
+           {solidBridgeMaterialField(model)});
+}
+
+SolidSnapshotSeries::SolidSnapshotSeries(std::string prefix, const SolidBridgeModel& model,
+                                         double interval_s)
+    : prefix_(std::move(prefix)), model_(model), interval_s_(interval_s) {
+  if (prefix_.empty()) throw std::invalid_argument("snapshot series: the file prefix is empty");
+  if (!std::isfinite(interval_s) || !(interval_s > 0.0)) {
+    throw std::invalid_argument("snapshot series: interval " + std::to_string(interval_s) +
+                                " s must be finite and > 0");
+  }
+  mesh_ = solidBridgeVtkMesh(model);
+  material_ = solidBridgeMaterialField(model);
+}
+
+bool SolidSnapshotSeries::offer(double t, const Eigen::VectorXd& displacement,
+                                const Eigen::VectorXd& velocity,
+                                const Eigen::VectorXd& acceleration) {
+  // Half a microsecond of slack: t accumulates dt in floating point.
+  if (!written_.empty() && t < next_t_ - 5e-7) return false;
+  char number[16];
+  std::snprintf(number, sizeof(number), "_%04zu.vtu", written_.size());
+  const std::string path = prefix_ + number;
+  writeVtu(path, mesh_, stateFields(model_, displacement, velocity, acceleration), {material_});
+  written_.emplace_back(t, path);
+  next_t_ = (written_.size() == 1 ? t : next_t_) + interval_s_;
+  writeCollection();
+  return true;
+}
+
+void SolidSnapshotSeries::writeCollection() const {
+  const std::string path = collectionPath();
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "  <Collection>\n";
+  char time[32];
+  for (const auto& [t, file] : written_) {
+    std::snprintf(time, sizeof(time), "%.9g", t);
+    // Relative to the collection, which sits beside the snapshots.
+    out << "    <DataSet timestep=\"" << time << "\" part=\"0\" file=\"" << xmlAttribute(baseName(file))
+        << "\"/>\n";
+  }
+  out << "  </Collection>\n</VTKFile>\n";
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
 }
 
 }  // namespace vbi
