@@ -4,8 +4,8 @@
 # bridge, the simulator runs it in simulated time (recording a bag), the analysis node compares
 # the free decay at A2 with the eigen-analysis, and the launch ends by itself. Then the
 # command-line simulator runs the same case and the two verification cases, and the plotting
-# script draws the paper's figures, a small EN 1991-2 speed sweep of the 15 m span is run and
-# drawn, and RViz (under Xvfb) pictures the train on the bridge.
+# script draws the paper's figures and the 3D bridge's lowest modes, a small EN 1991-2 speed
+# sweep of the 15 m span is run and drawn, and RViz (under Xvfb) pictures the train on the bridge.
 # Everything lands in .build/demo/.
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -53,6 +53,15 @@ plot spectrum "$out/paper_case_study.csv" --sensor A2 --start 11.429 --duration 
   --modes-file "$out/paper_case_study_modes.csv" --max-frequency 20 \
   --out "$out/figure15_A2.png"
 plot bag "$out/paper_case_study.bag" --out-dir "$out/bag_figures" --sensor A2
+echo "== the 3D bridge's lowest modes (the case study with solid_bridge: {}; vbi_simulate --solid-modes-vtu)"
+sed "s#vehicles_file: \.\./#vehicles_file: $here/config/#" config/scenarios/paper_case_study.yaml \
+  >"$out/paper_case_study_3d.yaml"
+echo "solid_bridge: {}" >>"$out/paper_case_study_3d.yaml"
+$sim "$out/paper_case_study_3d.yaml" --quiet --duration 0.001 --solid-modes \
+  --solid-modes-vtu "$out/paper_case_study_3d_modes.vtu" \
+  --solid-modes-csv "$out/paper_case_study_3d_modes.csv" | grep "^solid"
+plot modes3d "$out/paper_case_study_3d_modes.vtu" --modes-file "$out/paper_case_study_3d_modes.csv" \
+  --out "$out/paper_case_study_3d_modes.png"
 echo "== EN 1991-2 dynamic check of the 15 m span: three HSLM-A trains, 200-400 km/h (vbi_sweep)"
 ./.build/devel/lib/vbi_monitor/vbi_sweep config/scenarios/en1991_psc_span_15m.yaml \
   --trains hslm_a1,hslm_a4,hslm_a7 --speeds 200:400:10 --output "$out/sweep_span.csv" |

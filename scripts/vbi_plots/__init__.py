@@ -3,7 +3,7 @@
 The package behind scripts/plot_results.py (the entry point and its command line):
   readers    the inputs: vbi_simulate's CSV, scenario files, the model's modes
              (vbi_simulate --modes-output, --modes F1,F2, or the bag's modal_frequencies)
-             and recorded bags
+             recorded bags and the 3D bridge's .vtu
   reference  the independent modal (RK4) solution the verification figures compare against
   signal     filters, amplitude spectrum, peak interpolation and the analysis node's mode match
   figures    one function per figure

@@ -10,7 +10,7 @@ import numpy as np
 
 from . import PROG, InputError
 from . import figures
-from .readers import (Scenario, SimulationCsv, SweepCsv, modes_from_message,
+from .readers import (Scenario, SimulationCsv, SweepCsv, VtuGrid, modes_from_message,
                       modes_from_simulator, parse_modes, read_bag, read_modes_file)
 from .reference import ModalReference
 from .signal import (DEFAULT_TOLERANCE, amplitude_spectrum, check_filter_options, dominant_peak,
@@ -301,6 +301,31 @@ def cmd_sweep(args):
                           title)
 
 
+def cmd_modes3d(args):
+    grid = VtuGrid(args.vtu)
+    names = grid.mode_fields()
+    if not names:
+        raise InputError("'%s' has no point field mode_1 (is it from vbi_simulate "
+                         "--solid-modes-vtu?)" % args.vtu)
+    if len(grid.hexahedra) == 0:
+        raise InputError("'%s' has no hexahedra to draw" % args.vtu)
+    if not 1 <= args.count <= 12:
+        raise InputError("--count %d must be in 1..12" % args.count)
+    names = names[:args.count]
+    titles = ["mode %d" % (k + 1) for k in range(len(names))]
+    if args.modes_file:
+        modes = read_modes_file(args.modes_file)
+        if len(modes) < len(names):
+            raise InputError("modes file '%s' has %d mode(s), '%s' %d: are they from the same "
+                             "run?" % (args.modes_file, len(modes), args.vtu, len(names)))
+        titles = ["mode %d, %.3f Hz: %s" % (k + 1, modes.frequencies[k], modes.descriptions[k])
+                  for k in range(len(names))]
+    title = ("%s: the %d lowest modes of the 3D bridge (%d points, %d solids; displacement "
+             "magnified, colour = its magnitude)"
+             % (os.path.basename(args.vtu), len(names), len(grid.points), len(grid.hexahedra)))
+    figures.modes3d(args.out, grid, names, titles, args.scale, title)
+
+
 def positive_float(text):
     try:
         v = float(text)
@@ -470,6 +495,24 @@ def build_parser():
                         "(default 'moving forces,sprung axles')")
     w.add_argument("--out", required=True, metavar="PNG", help="figure to write")
     w.set_defaults(func=cmd_sweep)
+
+    m = sub.add_parser(
+        "modes3d", help="the 3D bridge's lowest mode shapes from vbi_simulate --solid-modes-vtu",
+        description="From the .vtu of vbi_simulate SCENARIO --solid-modes-vtu FILE.vtu: one 3D "
+                    "view a mode of the outer faces of the deformed solids (the mesh plus "
+                    "mode_<k>, magnified), shaded by the displacement's magnitude, the rails in "
+                    "red. With --modes-file (vbi_simulate --solid-modes-csv) each view is titled "
+                    "with the mode's frequency and name. Reads ASCII .vtu files.")
+    m.add_argument("vtu", metavar="VTU", help="output of vbi_simulate --solid-modes-vtu")
+    m.add_argument("--modes-file", metavar="CSV",
+                   help="vbi_simulate --solid-modes-csv of the same run: frequencies and names")
+    m.add_argument("--count", type=int, default=6, metavar="N",
+                   help="number of modes drawn, 1..12 (default 6)")
+    m.add_argument("--scale", type=positive_float, default=0.04, metavar="REL",
+                   help="largest displacement drawn as REL x the bridge's largest extent "
+                        "(default 0.04)")
+    m.add_argument("--out", required=True, metavar="PNG", help="figure to write")
+    m.set_defaults(func=cmd_modes3d)
     return p
 
 

@@ -27,11 +27,11 @@ EVENT_NAMES = {0: "SCHEDULED", 1: "ENTERED", 2: "LEFT", 3: "FREE_DECAY_ENDED", 4
 EVENT_COLORS = {0: "0.5", 1: "tab:green", 2: "tab:red", 3: "tab:purple", 4: "k", 5: "k"}
 
 
-def save(fig, path):
+def save(fig, path, dpi=DPI):
     d = os.path.dirname(os.path.abspath(path))
     try:
         os.makedirs(d, exist_ok=True)
-        fig.savefig(path, dpi=DPI)
+        fig.savefig(path, dpi=dpi)
     except OSError as e:
         raise InputError("cannot write '%s': %s" % (path, e.strerror or e))
     finally:
@@ -337,3 +337,78 @@ def sweep_compare(out, csvs, labels, sensor, train, limit, f1, title):
         ax.grid(True, alpha=0.3)
     fig.suptitle(title, fontsize=10)
     save(fig, out)
+
+
+# Faces of a VTK_HEXAHEDRON (bottom 0-3, top 4-7), each seen from outside.
+HEX_FACES = np.array([[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6],
+                      [3, 0, 4, 7]])
+
+
+def surface_faces(hexahedra):
+    """The quadrilateral faces on the outside of a hexahedral mesh (those of one element only)."""
+    faces = hexahedra[:, HEX_FACES].reshape(-1, 4)
+    _, index, counts = np.unique(np.sort(faces, axis=1), axis=0, return_index=True,
+                                 return_counts=True)
+    return faces[np.sort(index[counts == 1])]
+
+
+def project(points, azimuth_deg, elevation_deg):
+    """Screen coordinates (right, up) and depth (towards the viewer) of points seen from the
+    azimuth (from +x towards +y) and elevation (above the x-y plane) of an orthographic camera."""
+    az, el = np.radians(azimuth_deg), np.radians(elevation_deg)
+    right = np.array([-np.sin(az), np.cos(az), 0.0])
+    up = np.array([-np.sin(el) * np.cos(az), -np.sin(el) * np.sin(az), np.cos(el)])
+    towards = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
+    return points @ right, points @ up, points @ towards
+
+
+def modes3d(out, grid, names, titles, scale, title, azimuth=-70.0, elevation=25.0):
+    """One view a mode (orthographic, from the left bank and above): the outer faces of the
+    deformed solids drawn far to near, shaded by the displacement's magnitude (the largest in
+    each mode drawn as `scale` x the bridge's largest extent), the rails in red, the undeformed
+    outline in grey."""
+    from matplotlib.collections import LineCollection, PolyCollection
+    faces = surface_faces(grid.hexahedra)
+    p0 = grid.points
+    reach = float(np.ptp(p0, axis=0).max()) or 1.0
+    ncols = 2 if len(names) > 1 else 1
+    nrows = (len(names) + ncols - 1) // ncols
+    x0, y0, _ = project(p0, azimuth, elevation)
+    aspect = (np.ptp(y0) + 2 * scale * reach) / (np.ptp(x0) + 2 * scale * reach)
+    width = 8.0
+    fig, axes = plt.subplots(nrows, ncols, figsize=(width * ncols, width * aspect * nrows * 1.25
+                                                     + 0.9), squeeze=False)
+    cmap = plt.get_cmap("viridis")
+    outline = np.vstack([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 3]], faces[:, [3, 0]]])
+    for k, ax in enumerate(axes.flat):
+        ax.set_axis_off()
+        if k >= len(names):
+            continue
+        u = grid.fields[names[k]]
+        mag = np.linalg.norm(u, axis=1)
+        peak = mag.max()
+        p = p0 + u * (scale * reach / peak if peak > 0.0 else 0.0)
+        x, y, depth = project(p, azimuth, elevation)
+        order = np.argsort(depth[faces].mean(axis=1))  # far first (painter's algorithm)
+        f = faces[order]
+        shade = mag[f].mean(axis=1) / (peak if peak > 0.0 else 1.0)
+        ax.add_collection(LineCollection(np.stack([np.c_[x0[outline[:, 0]], y0[outline[:, 0]]],
+                                                   np.c_[x0[outline[:, 1]], y0[outline[:, 1]]]],
+                                                  axis=1),
+                                         colors="0.8", linewidths=0.3, zorder=1))
+        ax.add_collection(PolyCollection(np.stack([x[f], y[f]], axis=2), facecolors=cmap(shade),
+                                         edgecolors=(0, 0, 0, 0.25), linewidths=0.15, zorder=2))
+        if len(grid.lines):
+            ax.add_collection(LineCollection(np.stack([np.c_[x[grid.lines[:, 0]],
+                                                             y[grid.lines[:, 0]]],
+                                                       np.c_[x[grid.lines[:, 1]],
+                                                             y[grid.lines[:, 1]]]], axis=1),
+                                             colors="tab:red", linewidths=0.6, zorder=3))
+        pad = scale * reach
+        ax.set_xlim(x0.min() - pad, x0.max() + pad)
+        ax.set_ylim(y0.min() - pad, y0.max() + pad)
+        ax.set_aspect("equal")
+        ax.set_title("\n".join(textwrap.wrap(titles[k], 80)), fontsize=9)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    save(fig, out, dpi=110)  # a large figure of fine lines: 150 dpi doubles the file

@@ -622,3 +622,87 @@ class SweepCsv:
     def worst_sensor(self):
         return max(self.sensors, key=lambda s: max(
             cols["max_abs_acceleration_band"].max() for _, cols in self.rows[s].values()))
+
+
+# --------------------------------------------------------------------------------------------
+# VTK unstructured grid (.vtu) of vbi_simulate --solid-modes-vtu
+# --------------------------------------------------------------------------------------------
+
+VTK_LINE, VTK_HEXAHEDRON = 3, 12
+
+
+class VtuGrid:
+    """A VTK XML UnstructuredGrid in ASCII format (as vbi's vtk_writer writes it): points (n x 3,
+    m), hexahedra (VTK_HEXAHEDRON, m x 8 point indices), lines (VTK_LINE, k x 2) and the point
+    fields by name (n x components, or n for scalars)."""
+
+    def __init__(self, path):
+        import xml.etree.ElementTree as ET
+        self.path = path
+        try:
+            root = ET.parse(path).getroot()
+        except OSError as e:
+            raise InputError("cannot read '%s': %s" % (path, e.strerror or e))
+        except ET.ParseError as e:
+            raise InputError("'%s' is not an XML file (%s)" % (path, e))
+        piece = root.find("UnstructuredGrid/Piece")
+        if root.tag != "VTKFile" or root.get("type") != "UnstructuredGrid" or piece is None:
+            raise InputError("'%s' is not a VTK UnstructuredGrid (.vtu) file" % path)
+        try:
+            n = int(piece.get("NumberOfPoints"))
+            c = int(piece.get("NumberOfCells"))
+        except (TypeError, ValueError):
+            raise InputError("'%s': the Piece has no NumberOfPoints / NumberOfCells" % path)
+
+        def array(elem, what, components, dtype=float):
+            if elem is None:
+                raise InputError("'%s' has no %s array" % (path, what))
+            if elem.get("format", "ascii") != "ascii":
+                raise InputError("'%s': %s is in format '%s'; only ASCII .vtu files are read "
+                                 "(vbi_simulate writes ASCII)" % (path, what, elem.get("format")))
+            try:
+                a = np.array((elem.text or "").split(), dtype=dtype)
+            except ValueError:
+                raise InputError("'%s': %s holds a value that is not a number" % (path, what))
+            if components and a.size % components != 0:
+                raise InputError("'%s': %s has %d values, not a multiple of %d"
+                                 % (path, what, a.size, components))
+            return a.reshape(-1, components) if components > 1 else a
+
+        self.points = array(piece.find("Points/DataArray"), "Points", 3)
+        if len(self.points) != n:
+            raise InputError("'%s': %d points, NumberOfPoints says %d" % (path, len(self.points), n))
+        cells = {a.get("Name"): a for a in piece.findall("Cells/DataArray")}
+        conn = array(cells.get("connectivity"), "connectivity", 1, int)
+        offsets = array(cells.get("offsets"), "offsets", 1, int)
+        types = array(cells.get("types"), "types", 1, int)
+        if len(offsets) != c or len(types) != c or (c and offsets[-1] != len(conn)):
+            raise InputError("'%s': the cell arrays do not agree with NumberOfCells = %d"
+                             % (path, c))
+        if conn.size and (conn.min() < 0 or conn.max() >= n):
+            raise InputError("'%s': a cell refers to a point outside 0..%d" % (path, n - 1))
+        starts = np.concatenate(([0], offsets[:-1])) if c else offsets
+        hexa = types == VTK_HEXAHEDRON
+        lines = types == VTK_LINE
+        if np.any(offsets[hexa] - starts[hexa] != 8) or np.any(offsets[lines] - starts[lines] != 2):
+            raise InputError("'%s': a hexahedron without 8 points or a line without 2" % path)
+        self.hexahedra = (conn[starts[hexa][:, None] + np.arange(8)] if hexa.any()
+                          else np.zeros((0, 8), dtype=int))
+        self.lines = (conn[starts[lines][:, None] + np.arange(2)] if lines.any()
+                      else np.zeros((0, 2), dtype=int))
+        self.fields = {}
+        for a in piece.findall("PointData/DataArray"):
+            name = a.get("Name")
+            k = int(a.get("NumberOfComponents", "1"))
+            values = array(a, "point field '%s'" % name, k)
+            if len(values) != n:
+                raise InputError("'%s': point field '%s' has %d values, the grid %d points"
+                                 % (path, name, len(values), n))
+            self.fields[name] = values
+
+    def mode_fields(self):
+        """The names mode_1, mode_2, ... in order (vbi_simulate --solid-modes-vtu)."""
+        names = []
+        while "mode_%d" % (len(names) + 1) in self.fields:
+            names.append("mode_%d" % (len(names) + 1))
+        return names

@@ -23,7 +23,8 @@ namespace {
 const char* kUsage =
     "usage: vbi_simulate SCENARIO.yaml [--output FILE.csv] [--dt S] [--duration S]\n"
     "                    [--vehicle-dofs] [--modes] [--modes-output FILE.csv]\n"
-    "                    [--solid-modes] [--solid-modes-vtu FILE.vtu] [--quiet]\n"
+    "                    [--solid-modes] [--solid-modes-vtu FILE.vtu]\n"
+    "                    [--solid-modes-csv FILE.csv] [--quiet]\n"
     "  --output FILE.csv  write t, <sensor>.displacement/.velocity/.acceleration (m, m/s,\n"
     "                     m/s^2, positive up) and wheel<j>.contact_force (N, compression > 0)\n"
     "  --dt S             time step in s (overrides time.dt)\n"
@@ -39,6 +40,9 @@ const char* kUsage =
     "                     longitudinal, pier, ...), with the vertical amplitude at A2\n"
     "  --solid-modes-vtu FILE.vtu  write the 3D mesh with one vector field a mode (mode_<k>),\n"
     "                     for ParaView\n"
+    "  --solid-modes-csv FILE.csv  write the 3D modes as mode,frequency_hz,description (as\n"
+    "                     --modes-output), then A2.amplitude (vertical, m per sqrt(kg)) if the\n"
+    "                     mesh has an A2 node; plot_results.py modes3d draws them with the .vtu\n"
     "  --quiet            no progress output\n";
 
 double parsePositive(const char* flag, const char* text) {
@@ -83,8 +87,33 @@ void writeModes(const std::string& path, const vbi::ScenarioRunner& runner,
   if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
 }
 
-/// The 3D model of the scenario (solid_bridge): its size and named modes, and the .vtu.
-void printSolidModes(const vbi::Scenario& sc, bool print, const std::string& vtu) {
+/// The 3D modes in --modes-output's format; the amplitude column is the vertical one at A2.
+void writeSolidModes(const std::string& path, const vbi::SolidBridgeModel& model,
+                     const vbi::ModalResult& m,
+                     const std::vector<vbi::SolidModeDescription>& desc) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  const auto a2 = model.mesh().node_sets.find("A2");
+  const bool has_a2 = a2 != model.mesh().node_sets.end() && !a2->second.empty();
+  out << "mode,frequency_hz,description" << (has_a2 ? ",A2.amplitude" : "") << "\n";
+  char buf[32];
+  for (int i = 0; i < m.frequencies_hz.size(); ++i) {
+    std::snprintf(buf, sizeof(buf), "%.17g", m.frequencies_hz[i]);
+    out << i + 1 << "," << buf << "," << quoted(desc[i].text);
+    if (has_a2) {
+      std::snprintf(buf, sizeof(buf), "%.17g",
+                    model.nodeRow(a2->second[0], vbi::Axis::kZ).dot(m.shapes.col(i)));
+      out << "," << buf;
+    }
+    out << "\n";
+  }
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
+}
+
+/// The 3D model of the scenario (solid_bridge): its size and named modes, the .vtu and the CSV.
+void printSolidModes(const vbi::Scenario& sc, bool print, const std::string& vtu,
+                     const std::string& csv) {
   const auto t0 = std::chrono::steady_clock::now();
   const vbi::SolidBridgeModel model = sc.buildSolidModel();
   const auto t1 = std::chrono::steady_clock::now();
@@ -94,6 +123,7 @@ void printSolidModes(const vbi::Scenario& sc, bool print, const std::string& vtu
   const auto t2 = std::chrono::steady_clock::now();
   const auto desc = vbi::describeSolidModes(model, m);
   if (!vtu.empty()) vbi::writeSolidBridgeModes(vtu, model, m);
+  if (!csv.empty()) writeSolidModes(csv, model, m, desc);
   if (!print) return;
   auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
   std::printf("solid      %d DOFs (%d nodes, %d solids, %d rails), %.0f t; assembly %.2f s, "
@@ -110,6 +140,7 @@ void printSolidModes(const vbi::Scenario& sc, bool print, const std::string& vtu
     std::printf("\n");
   }
   if (!vtu.empty()) std::printf("solid vtu  %s\n", vtu.c_str());
+  if (!csv.empty()) std::printf("solid csv  %s\n", csv.c_str());
 }
 
 }  // namespace
@@ -117,7 +148,7 @@ void printSolidModes(const vbi::Scenario& sc, bool print, const std::string& vtu
 int main(int argc, char** argv) {
   std::string scenario_path, output, modes_output;
   double dt = 0.0, duration = 0.0;
-  std::string solid_vtu;
+  std::string solid_vtu, solid_csv;
   bool quiet = false, modes = false, vehicle_dofs = false, solid_modes = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -149,6 +180,8 @@ int main(int argc, char** argv) {
       solid_modes = true;
     } else if (a == "--solid-modes-vtu") {
       solid_vtu = value();
+    } else if (a == "--solid-modes-csv") {
+      solid_csv = value();
     } else if (!a.empty() && a[0] == '-') {
       std::cerr << "vbi_simulate: unknown option '" << a << "'\n" << kUsage;
       return 2;
@@ -199,7 +232,9 @@ int main(int argc, char** argv) {
         }
       }
     }
-    if (solid_modes || !solid_vtu.empty()) printSolidModes(sc, solid_modes, solid_vtu);
+    if (solid_modes || !solid_vtu.empty() || !solid_csv.empty()) {
+      printSolidModes(sc, solid_modes, solid_vtu, solid_csv);
+    }
 
     std::unique_ptr<vbi::CsvWriter> csv;
     if (!output.empty()) csv = std::make_unique<vbi::CsvWriter>(output, runner.columnNames());

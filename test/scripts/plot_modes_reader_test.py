@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Unit checks of scripts/vbi_plots: the reader of vbi_simulate --modes-output files and the
-mode match that copies vbi::matchModes. Run from anywhere with Debian's /usr/bin/python3;
+"""Unit checks of scripts/vbi_plots: the reader of vbi_simulate --modes-output files, the mode
+match that copies vbi::matchModes, and the .vtu reader and outer faces behind modes3d. Run from anywhere with Debian's /usr/bin/python3;
 plot_results_test.sh runs it."""
 
 import os
@@ -12,7 +12,8 @@ sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                 "scripts"))
 from vbi_plots import InputError  # noqa: E402
-from vbi_plots.readers import read_modes_file  # noqa: E402
+from vbi_plots.figures import project, surface_faces  # noqa: E402
+from vbi_plots.readers import VtuGrid, read_modes_file  # noqa: E402
 from vbi_plots.signal import match_mode  # noqa: E402
 
 GOOD = ('mode,frequency_hz,description,A1.amplitude,A2.amplitude\n'
@@ -97,6 +98,89 @@ class MatchMode(unittest.TestCase):
 
     def test_no_model_no_match(self):
         self.assertEqual(match_mode(3.5, [], 0.01).model_index, -1)
+
+
+# Two unit cubes side by side along x and a line on their top edge, as vtk_writer writes them.
+TWO_CUBES = """<?xml version="1.0"?>
+<VTKFile type="UnstructuredGrid" version="0.1" byte_order="LittleEndian">
+  <UnstructuredGrid>
+    <Piece NumberOfPoints="12" NumberOfCells="3">
+      <PointData Vectors="mode_1">
+        <DataArray type="Float64" Name="mode_1" NumberOfComponents="3" format="ascii">
+          %s
+        </DataArray>
+        <DataArray type="Float64" Name="mode_2" NumberOfComponents="3" format="ascii">
+          %s
+        </DataArray>
+      </PointData>
+      <Points>
+        <DataArray type="Float64" NumberOfComponents="3" format="ascii">
+          %s
+        </DataArray>
+      </Points>
+      <Cells>
+        <DataArray type="Int64" Name="connectivity" format="ascii">
+          0 1 4 3 6 7 10 9 1 2 5 4 7 8 11 10 6 8
+        </DataArray>
+        <DataArray type="Int64" Name="offsets" format="ascii">
+          8 16 18
+        </DataArray>
+        <DataArray type="UInt8" Name="types" format="%s">
+          12 12 3
+        </DataArray>
+      </Cells>
+    </Piece>
+  </UnstructuredGrid>
+</VTKFile>
+"""
+POINTS = " ".join("%d %d %d" % (i, j, k) for k in range(2) for j in range(2) for i in range(3))
+MODE_1 = " ".join("0 0 %g" % (0.1 * n) for n in range(12))
+MODE_2 = " ".join("0 1 0" for _ in range(12))
+
+
+class VtuReader(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def write(self, text):
+        path = os.path.join(self.dir.name, "grid.vtu")
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def test_reads_points_cells_and_mode_fields(self):
+        g = VtuGrid(self.write(TWO_CUBES % (MODE_1, MODE_2, POINTS, "ascii")))
+        self.assertEqual(g.points.shape, (12, 3))
+        self.assertEqual(g.points[5].tolist(), [2, 1, 0])
+        self.assertEqual(g.hexahedra.tolist(), [[0, 1, 4, 3, 6, 7, 10, 9],
+                                                [1, 2, 5, 4, 7, 8, 11, 10]])
+        self.assertEqual(g.lines.tolist(), [[6, 8]])
+        self.assertEqual(g.mode_fields(), ["mode_1", "mode_2"])
+        self.assertAlmostEqual(g.fields["mode_1"][11, 2], 1.1)
+
+    def test_outer_faces_of_two_cubes_are_ten(self):
+        g = VtuGrid(self.write(TWO_CUBES % (MODE_1, MODE_2, POINTS, "ascii")))
+        faces = surface_faces(g.hexahedra)
+        self.assertEqual(len(faces), 10)  # the shared face 1-4-10-7 is inside
+        self.assertNotIn(sorted([1, 4, 10, 7]), [sorted(f) for f in faces.tolist()])
+
+    def test_projection_from_the_front_keeps_x_right_and_z_up(self):
+        import numpy as np
+        right, up, depth = project(np.array([[1.0, 0, 0], [0, 0, 1.0], [0, -1.0, 0]]), -90, 0)
+        self.assertEqual([round(v, 12) for v in right], [1, 0, 0])
+        self.assertEqual([round(v, 12) for v in up], [0, 1, 0])
+        self.assertAlmostEqual(depth[2], 1.0)  # the viewer stands at -y
+
+    def test_refuses_binary_arrays_and_fields_of_the_wrong_length(self):
+        with self.assertRaisesRegex(InputError, "only ASCII"):
+            VtuGrid(self.write(TWO_CUBES % (MODE_1, MODE_2, POINTS, "binary")))
+        with self.assertRaisesRegex(InputError, "point field 'mode_2' has 11 values"):
+            VtuGrid(self.write(TWO_CUBES % (MODE_1, " ".join(["0 1 0"] * 11), POINTS, "ascii")))
+        with self.assertRaisesRegex(InputError, "not an XML file"):
+            VtuGrid(self.write("t,a\n0,1\n"))
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Smoke test of scripts/plot_results.py: runs vbi_simulate on the two paper scenarios, makes the
-# verification, passage and spectrum figures from the CSVs, checks that every PNG was written
+# verification, passage and spectrum figures from the CSVs, the 3D modes figure from a small
+# solid bridge's .vtu, checks that every PNG was written
 # and is non-empty, that the case study's A2 peak is matched with the analysis node's mode from
 # vbi_simulate --modes-output, and that bad input (an unknown column, a malformed CSV) exits
 # with status 2. Runs the unit checks of the modes-file reader (plot_modes_reader_test.py).
@@ -141,6 +142,34 @@ check_error "--train 'hslm_a9' is not in both" sweep "$TMP/sweep.csv" \
   --compare "$TMP/sweep_sprung.csv" --train hslm_a9 --out "$TMP/bad.png"
 check_error "not a vbi_sweep CSV" sweep "$TMP/malformed.csv" --out "$TMP/bad.png"
 check_error "sensor 'nosuch'" sweep "$TMP/sweep.csv" --sensor nosuch --out "$TMP/bad.png"
+[ ! -e "$TMP/bad.png" ] || fail "a failed run wrote $TMP/bad.png"
+
+# The 3D bridge's modes (modes3d) from a small solid mesh: .vtu and modes CSV of vbi_simulate.
+{
+  cat "$SPRUNG"
+  cat <<'EOF'
+solid_bridge:
+  spans: [25.0]
+  girder: {depth: 2.0, top_width: 6.0, bottom_width: 3.0, top_slab_thickness: 0.25,
+           bottom_slab_thickness: 0.25, web_thickness: 0.4}
+  bearings: {width: 0.4}
+  tracks: [0.0]
+  track_layer: {slab_width: 2.6}
+  rails: {approach_length: 2.0}
+  element_size: 3.0
+EOF
+} >"$TMP/solid.yaml"
+"$SIM" "$TMP/solid.yaml" --quiet --duration 0.001 --solid-modes-vtu "$TMP/solid.vtu" \
+  --solid-modes-csv "$TMP/solid_modes.csv" >/dev/null
+check_png "$TMP/modes3d.png" modes3d "$TMP/solid.vtu" --modes-file "$TMP/solid_modes.csv" \
+  --count 4 --out "$TMP/modes3d.png"
+check_png "$TMP/modes3d_one.png" modes3d "$TMP/solid.vtu" --count 1 --out "$TMP/modes3d_one.png"
+sed 's/Name="mode_/Name="shape_/' "$TMP/solid.vtu" >"$TMP/no_modes.vtu"
+check_error "has no point field mode_1" modes3d "$TMP/no_modes.vtu" --out "$TMP/bad.png"
+head -n 3 "$TMP/solid_modes.csv" >"$TMP/two_modes.csv"
+check_error "has 2 mode(s)" modes3d "$TMP/solid.vtu" --modes-file "$TMP/two_modes.csv" \
+  --count 4 --out "$TMP/bad.png"
+check_error "is not an XML file" modes3d "$TMP/malformed.csv" --out "$TMP/bad.png"
 [ ! -e "$TMP/bad.png" ] || fail "a failed run wrote $TMP/bad.png"
 
 if [ -n "$BAG" ]; then

@@ -178,11 +178,18 @@ solid_bridge:
   element_size: 2.0
 )";
   const std::string vtu = ::testing::TempDir() + "/cli_solid.vtu";
-  const Result r = run(yaml + " -q --duration 0.01 --solid-modes --solid-modes-vtu " + vtu);
+  const std::string csv = ::testing::TempDir() + "/cli_solid_modes.csv";
+  const Result r = run(yaml + " -q --duration 0.01 --solid-modes --solid-modes-vtu " + vtu +
+                       " --solid-modes-csv " + csv);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("solid mode 1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("vertical bending of span 1, 1 half-wave"), std::string::npos) << r.out;
   EXPECT_NE(slurp(vtu).find("Name=\"mode_1\""), std::string::npos);
+  // The CSV: --modes-output's columns, one row a mode, named as printed.
+  const std::string modes = slurp(csv);
+  EXPECT_EQ(modes.rfind("mode,frequency_hz,description", 0), 0u) << modes;
+  EXPECT_NE(modes.find("\n1,"), std::string::npos) << modes;
+  EXPECT_NE(modes.find("\"vertical bending of span 1, 1 half-wave"), std::string::npos) << modes;
   // Without a solid_bridge section: a usage error naming the file.
   const Result none = run(kScenario + " -q --duration 0.01 --solid-modes");
   EXPECT_EQ(none.code, 2) << none.out;
