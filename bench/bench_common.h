@@ -8,12 +8,36 @@
 #include <Eigen/Core>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
+#include "vbi_monitor/core/io/scenario_loader.h"
 #include "vbi_monitor/core/vbi/vbi_simulation.h"
 
 namespace vbi_bench {
+
+/// A shipped scenario, config/scenarios/NAME.yaml, loaded once per process.
+inline const vbi::Scenario& shippedScenario(const std::string& name) {
+  static std::map<std::string, vbi::Scenario> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    it = cache.emplace(name, vbi::loadScenario(std::string(VBI_SOURCE_DIR) + "/config/scenarios/" +
+                                               name + ".yaml"))
+             .first;
+  }
+  return it->second;
+}
+
+/// True if every wheel of the simulation is in [x_begin, x_end] (m) at its current time.
+inline bool allWheelsWithin(const vbi::VbiSimulation& s, double x_begin, double x_end) {
+  for (const auto& v : s.vehicles())
+    for (int j = 0; j < v.model.numWheels(); ++j) {
+      const double x = v.wheelPosition(j, s.time());
+      if (x < x_begin || x > x_end) return false;
+    }
+  return true;
+}
 
 /// One benchmarked configuration: a model, its vehicles and a coupling solver.
 class StepCase {

@@ -24,20 +24,10 @@ constexpr double kDt = 1e-3;      // s
 constexpr long kWarmupSteps = 20;
 constexpr double kMargin = 0.25;  // m kept between the outermost wheels and the supports
 
-const vbi::Scenario& scenario(const std::string& name) {
-  static std::map<std::string, vbi::Scenario> cache;
-  auto it = cache.find(name);
-  if (it == cache.end()) {
-    it = cache.emplace(name, vbi::loadScenario(std::string(VBI_SOURCE_DIR) + "/config/scenarios/" +
-                                               name + ".yaml"))
-             .first;
-  }
-  return it->second;
-}
-
 class PaperCase : public vbi_bench::StepCase {
  public:
-  PaperCase(const std::string& name, CouplingSolver mode) : scenario_(scenario(name)) {
+  PaperCase(const std::string& name, CouplingSolver mode)
+      : scenario_(vbi_bench::shippedScenario(name)) {
     scenario_.solver = mode;
     const auto model = scenario_.buildModel();
     const auto& rail = model.lines()[*model.findLine(scenario_.rail_line)];
@@ -68,13 +58,7 @@ class PaperCase : public vbi_bench::StepCase {
   vbi::VbiSimulation& sim() override { return runner_->simulation(); }
   long stepsPerReset() const override { return steps_; }
   bool allWheelsOnBridge() override {
-    const auto& s = runner_->simulation();
-    for (const auto& v : s.vehicles())
-      for (int j = 0; j < v.model.numWheels(); ++j) {
-        const double x = v.wheelPosition(j, s.time());
-        if (x < x_begin_ || x > x_end_) return false;
-      }
-    return true;
+    return vbi_bench::allWheelsWithin(runner_->simulation(), x_begin_, x_end_);
   }
 
  private:

@@ -23,16 +23,11 @@ namespace {
 constexpr long kWarmupSteps = 20;
 constexpr double kMargin = 0.25;  // m kept between the outermost wheels and the bridge's ends
 
-const vbi::Scenario& caseStudy() {
-  static const vbi::Scenario s =
-      vbi::loadScenario(std::string(VBI_SOURCE_DIR) + "/config/scenarios/paper_case_study.yaml");
-  return s;
-}
-
 class CaseStudy : public vbi_bench::StepCase {
  public:
   /// method empty: the full model.
-  CaseStudy(const std::string& method, double cutoff_hz) : scenario_(caseStudy()) {
+  CaseStudy(const std::string& method, double cutoff_hz)
+      : scenario_(vbi_bench::shippedScenario("paper_case_study")) {
     if (!method.empty()) scenario_.reduction = vbi::ReductionSpec{method, cutoff_hz};
     const auto model = scenario_.buildModel();
     const auto extent = scenario_.bridgeExtent(model);
@@ -50,13 +45,7 @@ class CaseStudy : public vbi_bench::StepCase {
   vbi::VbiSimulation& sim() override { return runner_->simulation(); }
   long stepsPerReset() const override { return steps_; }
   bool allWheelsOnBridge() override {
-    const auto& s = runner_->simulation();
-    for (const auto& v : s.vehicles())
-      for (int j = 0; j < v.model.numWheels(); ++j) {
-        const double x = v.wheelPosition(j, s.time());
-        if (x < x_begin_ || x > x_end_) return false;
-      }
-    return true;
+    return vbi_bench::allWheelsWithin(runner_->simulation(), x_begin_, x_end_);
   }
   const vbi::Scenario& scenario() const { return scenario_; }
 
