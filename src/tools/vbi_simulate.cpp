@@ -24,7 +24,8 @@ const char* kUsage =
     "usage: vbi_simulate SCENARIO.yaml [--output FILE.csv] [--dt S] [--duration S]\n"
     "                    [--vehicle-dofs] [--modes] [--modes-output FILE.csv]\n"
     "                    [--solid-modes] [--solid-modes-vtu FILE.vtu]\n"
-    "                    [--solid-modes-csv FILE.csv] [--model 2d|3d] [--quiet]\n"
+    "                    [--solid-modes-csv FILE.csv] [--model 2d|3d]\n"
+    "                    [--solid-snapshots PREFIX [--snapshot-every S]] [--quiet]\n"
     "  --output FILE.csv  write t, <sensor>.displacement/.velocity/.acceleration (m, m/s,\n"
     "                     m/s^2, positive up) and wheel<j>.contact_force (N, compression > 0)\n"
     "  --dt S             time step in s (overrides time.dt)\n"
@@ -46,6 +47,11 @@ const char* kUsage =
     "  --model 2d|3d      the bridge stepped (overrides the scenario's model): 2d the\n"
     "                     vertical-plane structure, 3d the solid_bridge (full, or reduced by\n"
     "                     solid_bridge.reduction); with 3d, --modes are the 3D model's\n"
+    "  --solid-snapshots PREFIX  with the 3D model stepped: write the deformed mesh every\n"
+    "                     --snapshot-every S (default 0.5 s of simulated time, from t = 0) as\n"
+    "                     PREFIX_0000.vtu, PREFIX_0001.vtu, ... (point vectors displacement,\n"
+    "                     velocity, acceleration) and the ParaView collection PREFIX.pvd\n"
+    "  --snapshot-every S  interval of --solid-snapshots in s\n"
     "  --quiet            no progress output\n";
 
 double parsePositive(const char* flag, const char* text) {
@@ -151,7 +157,9 @@ void printSolidModes(const vbi::Scenario& sc, bool print, const std::string& vtu
 int main(int argc, char** argv) {
   std::string scenario_path, output, modes_output;
   double dt = 0.0, duration = 0.0;
-  std::string solid_vtu, solid_csv, model_kind;
+  std::string solid_vtu, solid_csv, model_kind, snapshots;
+  double snapshot_every = 0.5;
+  bool snapshot_every_given = false;
   bool quiet = false, modes = false, vehicle_dofs = false, solid_modes = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -185,6 +193,11 @@ int main(int argc, char** argv) {
       solid_vtu = value();
     } else if (a == "--solid-modes-csv") {
       solid_csv = value();
+    } else if (a == "--solid-snapshots") {
+      snapshots = value();
+    } else if (a == "--snapshot-every") {
+      snapshot_every = parsePositive("--snapshot-every", value());
+      snapshot_every_given = true;
     } else if (a == "--model") {
       model_kind = value();
       if (model_kind != "2d" && model_kind != "3d") {
@@ -203,6 +216,10 @@ int main(int argc, char** argv) {
   }
   if (scenario_path.empty()) {
     std::cerr << kUsage;
+    return 2;
+  }
+  if (snapshot_every_given && snapshots.empty()) {
+    std::cerr << "vbi_simulate: --snapshot-every needs --solid-snapshots PREFIX\n" << kUsage;
     return 2;
   }
 
@@ -275,6 +292,15 @@ int main(int argc, char** argv) {
       printSolidModes(sc, solid_modes, solid_vtu, solid_csv);
     }
 
+    std::unique_ptr<vbi::SolidSnapshotSeries> series;
+    if (!snapshots.empty()) {
+      if (!solid) {
+        std::cerr << "vbi_simulate: --solid-snapshots needs the 3D model stepped (model: 3d in "
+                     "the scenario, or --model 3d)\n";
+        return 2;
+      }
+      series = std::make_unique<vbi::SolidSnapshotSeries>(snapshots, *solid, snapshot_every);
+    }
     std::unique_ptr<vbi::CsvWriter> csv;
     if (!output.empty()) csv = std::make_unique<vbi::CsvWriter>(output, runner.columnNames());
     const auto start = std::chrono::steady_clock::now();
@@ -282,6 +308,10 @@ int main(int argc, char** argv) {
     const vbi::RunSummary sum = runner.run(
         [&](const std::vector<double>& row) {
           if (csv) csv->write(row);
+          if (series) {
+            const vbi::VbiSimulation& sim = runner.simulation();
+            series->offer(sim.time(), sim.displacement(), sim.velocity(), sim.acceleration());
+          }
         },
         [&](double fraction) {
           if (quiet) return;
@@ -311,6 +341,10 @@ int main(int argc, char** argv) {
     std::printf("timing     %ld steps, %.4f s simulated in %.4f s wall, real-time factor %.1f\n",
                 sum.steps, sum.simulated_time, sum.wall_time, sum.realTimeFactor());
     if (csv) std::printf("output     %s\n", output.c_str());
+    if (series) {
+      std::printf("snapshots  %zu, every %g s: %s (ParaView collection)\n",
+                  series->written().size(), snapshot_every, series->collectionPath().c_str());
+    }
     return 0;
   } catch (const vbi::ConfigError& e) {
     std::cerr << "vbi_simulate: " << e.what() << "\n";

@@ -196,6 +196,50 @@ solid_bridge:
   EXPECT_NE(none.out.find("no solid_bridge section"), std::string::npos) << none.out;
 }
 
+// A 3D run on a small one-span bridge: a snapshot every 0.01 s from t = 0, each with the
+// state's fields, and the collection listing them.
+TEST(VbiSimulateCli, SolidSnapshotsWriteTheDeformedMeshEveryInterval) {
+  const std::string yaml = ::testing::TempDir() + "/cli_snapshots.yaml";
+  std::ofstream(yaml) << slurp(kScenario) << R"(
+model: 3d
+solid_bridge:
+  spans: [25.0]
+  girder: {depth: 2.0, top_width: 6.0, bottom_width: 3.0, top_slab_thickness: 0.25,
+           bottom_slab_thickness: 0.25, web_thickness: 0.4}
+  bearings: {width: 0.4}
+  tracks: [0.0]
+  track_layer: {slab_width: 2.6}
+  rails: {approach_length: 2.0}
+  element_size: 3.0
+)";
+  const std::string prefix = ::testing::TempDir() + "/cli_snap";
+  const Result r = run(yaml + " -q --duration 0.025 --solid-snapshots " + prefix +
+                       " --snapshot-every 0.01");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("snapshots  3, every 0.01 s: " + prefix + ".pvd"), std::string::npos)
+      << r.out;
+  const std::string last = slurp(prefix + "_0002.vtu");
+  EXPECT_NE(last.find("Name=\"displacement\""), std::string::npos);
+  EXPECT_NE(last.find("Name=\"velocity\""), std::string::npos);
+  EXPECT_NE(last.find("Name=\"acceleration\""), std::string::npos);
+  const std::string pvd = slurp(prefix + ".pvd");
+  EXPECT_NE(pvd.find("timestep=\"0.02\" part=\"0\" file=\"cli_snap_0002.vtu\""),
+            std::string::npos)
+      << pvd;
+  EXPECT_EQ(slurp(prefix + "_0003.vtu"), "");
+  for (int k = 0; k < 3; ++k) std::remove((prefix + "_000" + std::to_string(k) + ".vtu").c_str());
+  std::remove((prefix + ".pvd").c_str());
+  // The 2D model stepped: refused, as is an interval without a prefix.
+  Result two_d = run(kScenario + " -q --duration 0.01 --solid-snapshots " + prefix);
+  EXPECT_EQ(two_d.code, 2) << two_d.out;
+  EXPECT_NE(two_d.out.find("--solid-snapshots needs the 3D model stepped"), std::string::npos)
+      << two_d.out;
+  two_d = run(kScenario + " -q --duration 0.01 --snapshot-every 0.1");
+  EXPECT_EQ(two_d.code, 2) << two_d.out;
+  EXPECT_NE(two_d.out.find("--snapshot-every needs --solid-snapshots"), std::string::npos)
+      << two_d.out;
+}
+
 TEST(VbiSimulateCli, BadInputExitsWithUsageErrorAndAMessage) {
   Result r = run("");
   EXPECT_EQ(r.code, 2);
