@@ -148,7 +148,7 @@ inline void runStepBenchmark(benchmark::State& state, StepCase& c,
   const auto iters = static_cast<double>(state.iterations());
   state.counters["rtf"] = benchmark::Counter(dt * iters, benchmark::Counter::kIsRate);
   state.counters["dofs"] = dofs;
-  if (c.sim().reduction()) state.counters["full_dofs"] = c.sim().model().numDofs();
+  if (c.sim().reduction()) state.counters["full_dofs"] = c.sim().bridge().numDofs();
   state.counters["wheels"] = wheels;
   state.counters["restarts"] = static_cast<double>(resets);
   if (c.sim().bridgeSolver().mode() == vbi::CouplingSolver::kFactorOnce) {

@@ -5,6 +5,14 @@
 //   - factor: CHOLMOD's analysis and factorisation of the effective matrix of an HHT-alpha
 //     step at dt = 1 ms (cM M + cC C + cK K), what a factor-once run does once;
 //   - eigen: the 12 lowest modes (Spectra shift-invert on the CHOLMOD factor of K - sigma M).
+//   - step: one coupled step, VbiSimulation::step(), at the case study's dt = 1 ms (HHT-alpha)
+//     with its train (4 cars, 16 wheels, 60 km/h) on track 1: (a) the full model, factor once
+//     (with the refactor-every-step baseline of (a) as refactor_ratio), (b) reduced (the rails
+//     physical, the structure in its fixed-interface modes up to the cut-off, no constraint
+//     modes: solid_bridge.reduction method modal), with the counters of bench_common.h (rtf,
+//     base_solves_per_step, ...);
+//   - step against wheels: (b) under n sprung axles (HSLM-A1's axle load), n = 16 to 200, on
+//     rails lengthened to hold 400 m of train (approaches of 150 m).
 // Counters: dofs, nnz_K (and f1_hz for the eigen-analysis). After the runs, the growth of each
 // time with the DOFs is fitted as t = c dofs^p by least squares on the logarithms and printed,
 // for the CPU time (the process's: the work is single-threaded; on a busy machine the wall time
@@ -20,13 +28,19 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
+#include "bench_common.h"
+#include "vbi_monitor/core/fem/craig_bampton_reduction.h"
 #include "vbi_monitor/core/fem/eigen_analysis.h"
 #include "vbi_monitor/core/fem/solid_bridge_model.h"
 #include "vbi_monitor/core/fem/sparse_cholesky.h"
 #include "vbi_monitor/core/fem/time_integrator.h"
+#include "vbi_monitor/core/vbi/hslm_train.h"
+#include "vbi_monitor/core/vbi/vehicle_library.h"
+#include "vbi_monitor/core/vbi/vehicle_spec.h"
 
 namespace {
 
@@ -152,7 +166,220 @@ void BM_Eigen(benchmark::State& state) {
   state.counters["f1_hz"] = f1;
 }
 
-/// p of the least-squares fit log t = log c + p log n.
+// ---------------------------------------------------------------------------------------------
+// Stepping
+// ---------------------------------------------------------------------------------------------
+
+constexpr double kGravity = 9.81;
+constexpr double kStepElementSize = 1.5;  // m: the paper's bridge, 37 110 DOFs
+constexpr double kCutoffHz = 250.0;       // (b)'s cut-off: see README "Benchmarks"
+constexpr long kWarmupSteps = 300;        // 5 m at 60 km/h: the columns under the train reused
+constexpr double kMargin = 0.25;          // m between the outermost wheels and the deck's ends
+constexpr double kLongApproach = 150.0;   // m, for the wheel counts
+
+/// The paper's bridge stepped, rails on approaches of `approach` m, assembled once.
+std::shared_ptr<const vbi::SolidBridgeModel> steppedModel(double approach) {
+  static std::map<double, std::shared_ptr<const vbi::SolidBridgeModel>> cache;
+  auto& m = cache[approach];
+  if (!m) {
+    vbi::BoxGirderBridge b = bridge(kPaper, kStepElementSize);
+    b.rails.approach_length = approach;
+    vbi::SolidBridgeProperties p;
+    // The case study's damping: 2 % at 3 and 30 Hz, as its structure.rayleigh_damping.
+    const double w1 = 2 * M_PI * 3.0, w2 = 2 * M_PI * 30.0, zeta = 0.02;
+    p.rayleigh_mass = 2 * zeta * w1 * w2 / (w1 + w2);
+    p.rayleigh_stiffness = 2 * zeta / (w1 + w2);
+    m = std::make_shared<const vbi::SolidBridgeModel>(vbi::meshBoxGirderBridge(b), p);
+  }
+  return m;
+}
+
+/// (b): every rail DOF physical, the rest in its fixed-interface modes up to kCutoffHz.
+const vbi::CraigBamptonReduction& modalReduction(double approach) {
+  static std::map<double, std::unique_ptr<vbi::CraigBamptonReduction>> cache;
+  auto& r = cache[approach];
+  if (!r) {
+    const auto m = steppedModel(approach);
+    std::vector<int> rails;
+    for (int l = 0; l < m->numLines(); ++l) {
+      const std::vector<int> d = m->lineDofs(l);
+      rails.insert(rails.end(), d.begin(), d.end());
+    }
+    r = std::make_unique<vbi::CraigBamptonReduction>(m->massMatrix(), m->dampingMatrix(),
+                                                     m->stiffnessMatrix(), rails, kCutoffHz,
+                                                     /*constraint_modes=*/false);
+  }
+  return *r;
+}
+
+/// x range of the solids (the girders' ends), m.
+std::pair<double, double> deckExtent(const vbi::SolidBridgeModel& m) {
+  double lo = m.mesh().nodes[0].x(), hi = lo;
+  for (const auto& n : m.mesh().nodes) lo = std::min(lo, n.x()), hi = std::max(hi, n.x());
+  return {lo, hi};
+}
+
+enum class Stepping { kFull, kRefactor, kReduced };
+
+/// A train: vehicles, each with its leading axle's distance behind the train's, and a speed.
+struct Train {
+  std::vector<vbi::VehicleModel> vehicles;
+  std::vector<double> offsets;  // m
+  double length = 0.0;          // m, leading to last axle
+  double speed = 0.0;           // m/s
+};
+
+/// The case study's train (config/scenarios/paper_case_study.yaml): 4 cars, 16 wheels, 60 km/h.
+Train caseStudyTrain() {
+  const vbi::TrainSpec& t = *vbi_bench::shippedScenario("paper_case_study").train;
+  Train out;
+  for (const auto& v : t.vehicles) out.vehicles.push_back(vbi::buildVehicle(v));
+  out.offsets = t.vehicleOffsets();
+  out.length = t.length();
+  out.speed = t.speed;
+  return out;
+}
+
+/// n sprung axles at HSLM-A1's axle load, evenly over 397.5 m (HSLM-A1's length), 60 km/h: the
+/// axle of large_model_bench's sprung HSLM-A1.
+Train sprungAxles(int n) {
+  const double load = vbi::hslmAParameters(1).axle_load, wheel = 2000.0;
+  Train out;
+  const double spacing = 397.5 / std::max(1, n - 1);
+  for (int i = 0; i < n; ++i) {
+    out.vehicles.push_back(vbi::makeSprungMass(load / kGravity - wheel, wheel, 1.2e6, 3.0e4));
+    out.offsets.push_back(i * spacing);
+  }
+  out.length = out.offsets.back();
+  out.speed = 60.0 / 3.6;
+  return out;
+}
+
+/// The 3D bridge under a train on track 0 (y = +2.5 m), every wheel on [x_begin, x_end]: the deck
+/// (the case study's train), or the rails (the long trains, partly on the approaches).
+class SolidCase : public vbi_bench::StepCase {
+ public:
+  SolidCase(Stepping stepping, Train train, double approach, bool on_deck)
+      : stepping_(stepping), train_(std::move(train)), approach_(approach) {
+    const auto model = steppedModel(approach);
+    if (on_deck) {
+      std::tie(x_begin_, x_end_) = deckExtent(*model);
+    } else {
+      x_begin_ = model->lineGeometry(0).node_x.front();
+      x_end_ = model->lineGeometry(0).node_x.back();
+    }
+    x_front_ = x_begin_ + train_.length + kMargin;
+    const long travel = static_cast<long>(
+        std::floor(((x_end_ - kMargin) - x_front_) / (train_.speed * kDt)));
+    // Refactoring every step has no columns to warm up, and a step costs a factorisation.
+    // The full model's steps are costly: a shorter warm-up (col_solves/step shows what is left).
+    const long warmup = stepping == Stepping::kRefactor ? 3
+                        : stepping == Stepping::kFull   ? kWarmupSteps / 3
+                                                        : kWarmupSteps;
+    warmup_ = std::min(warmup, travel / 2);
+    steps_ = travel - warmup_;
+  }
+  void reset() override {
+    sim_.reset();  // free the old factor first
+    const auto model = steppedModel(approach_);
+    const auto ti = vbi::TimeIntegrator::hhtAlpha(kDt, -0.05);
+    if (stepping_ == Stepping::kReduced) {
+      sim_ = std::make_unique<vbi::VbiSimulation>(model, modalReduction(approach_), 0, ti,
+                                                  vbi::CouplingSolver::kFactorOnce, kGravity);
+    } else {
+      sim_ = std::make_unique<vbi::VbiSimulation>(
+          model, 0, ti,
+          stepping_ == Stepping::kFull ? vbi::CouplingSolver::kFactorOnce
+                                       : vbi::CouplingSolver::kRefactorEveryStep,
+          kGravity);
+    }
+    std::vector<int> ids;
+    for (size_t i = 0; i < train_.vehicles.size(); ++i) {
+      ids.push_back(sim_->addVehicle(train_.vehicles[i], x_front_ - train_.offsets[i],
+                                     train_.speed));
+    }
+    sim_->placeInStaticEquilibrium(ids);
+    for (long i = 0; i < warmup_; ++i) sim_->step();
+  }
+  vbi::VbiSimulation& sim() override { return *sim_; }
+  long stepsPerReset() const override { return steps_; }
+  bool allWheelsOnBridge() override { return vbi_bench::allWheelsWithin(*sim_, x_begin_, x_end_); }
+
+ private:
+  Stepping stepping_;
+  Train train_;
+  double approach_;
+  double x_begin_ = 0.0, x_end_ = 0.0, x_front_ = 0.0;
+  long warmup_ = 0, steps_ = 0;
+  std::unique_ptr<vbi::VbiSimulation> sim_;
+};
+
+constexpr double kCaseApproach = 20.0;  // m, the paper's bridge's default
+
+/// (a)'s refactor-every-step step time, once per process: the mean of 3 steps (each a
+/// factorisation of the 37 110-DOF matrix).
+double refactorBaseline() {
+  static const double t = [] {
+    SolidCase c(Stepping::kRefactor, caseStudyTrain(), kCaseApproach, true);
+    return vbi_bench::meanStepSeconds(c, 3, 1, 0);
+  }();
+  return t;
+}
+
+void BM_Step(benchmark::State& state, Stepping stepping) {
+  SolidCase c(stepping, caseStudyTrain(), kCaseApproach, true);
+  if (stepping == Stepping::kFull) {
+    vbi_bench::runStepBenchmark(state, c, refactorBaseline);
+  } else {
+    vbi_bench::runStepBenchmark(state, c);
+  }
+  if (stepping == Stepping::kReduced) {
+    state.counters["modes"] = modalReduction(kCaseApproach).numModes();
+  }
+}
+
+/// Building (b): the fixed-interface eigen-analysis up to the cut-off and the projections.
+void BM_Reduce(benchmark::State& state) {
+  const auto m = steppedModel(kCaseApproach);
+  std::vector<int> rails;
+  for (int l = 0; l < m->numLines(); ++l) {
+    const std::vector<int> d = m->lineDofs(l);
+    rails.insert(rails.end(), d.begin(), d.end());
+  }
+  int modes = 0, reduced = 0;
+  for (auto _ : state) {
+    const vbi::CraigBamptonReduction r(m->massMatrix(), m->dampingMatrix(), m->stiffnessMatrix(),
+                                       rails, kCutoffHz, false);
+    modes = r.numModes();
+    reduced = r.numReducedDofs();
+  }
+  state.counters["full_dofs"] = m->numDofs();
+  state.counters["dofs"] = reduced;
+  state.counters["modes"] = modes;
+}
+
+/// (n wheels, CPU and wall seconds a step) of the wheel-count runs.
+std::vector<Sample>& wheelSamples() {
+  static std::vector<Sample> s;
+  return s;
+}
+
+void BM_StepWheels(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  SolidCase c(Stepping::kReduced, sprungAxles(n), kLongApproach, false);
+  vbi_bench::runStepBenchmark(state, c);
+  // For the growth fit: CPU and wall time of 200 steps after 3 on a fresh reset.
+  c.reset();
+  for (int i = 0; i < 3; ++i) c.sim().step();
+  const long steps = std::min(200L, c.stepsPerReset() - 3);
+  Stopwatch w;
+  w.start();
+  for (long i = 0; i < steps; ++i) c.sim().step();
+  w.stop();
+  wheelSamples().push_back({static_cast<double>(n), w.cpu / steps, w.wall / steps});
+}
+
+/// p of the least-squares fit log t = log c + p log n (n: the DOFs, or the wheels).
 double growthExponent(const std::vector<Sample>& s, double Sample::*time) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (const Sample& r : s) {
@@ -164,6 +391,13 @@ double growthExponent(const std::vector<Sample>& s, double Sample::*time) {
 }
 
 void printGrowth() {
+  if (wheelSamples().size() >= 2) {
+    const auto& s = wheelSamples();
+    std::printf("growth  %-30s t ~ wheels^%.2f CPU, ^%.2f wall  (%zu trains, %.0f to %.0f "
+                "wheels)\n",
+                "reduced step", growthExponent(s, &Sample::cpu), growthExponent(s, &Sample::wall),
+                s.size(), s.front().dofs, s.back().dofs);
+  }
   for (const auto& [what, s] : samples()) {
     if (s.size() < 2) continue;
     double lo = s[0].dofs, hi = s[0].dofs;
@@ -185,6 +419,17 @@ void sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_Assemble)->Apply(sizes)->UseRealTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Factor)->Apply(sizes)->UseRealTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Eigen)->Apply(sizes)->UseRealTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// Fixed iteration counts: each run of a step benchmark starts with a set-up (factor, static
+// start, warm-up) of seconds, which a MinTime search would repeat.
+BENCHMARK_CAPTURE(BM_Step, case_study/full, Stepping::kFull)
+    ->UseRealTime()->Iterations(200)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Step, case_study/reduced, Stepping::kReduced)
+    ->UseRealTime()->Iterations(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Reduce)->UseRealTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepWheels)
+    ->Arg(16)->Arg(32)->Arg(64)->Arg(100)->Arg(200)
+    ->UseRealTime()->Iterations(1000)->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
