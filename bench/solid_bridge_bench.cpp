@@ -11,8 +11,8 @@
 //     physical, the structure in its fixed-interface modes up to the cut-off, no constraint
 //     modes: solid_bridge.reduction method modal), with the counters of bench_common.h (rtf,
 //     base_solves_per_step, ...);
-//   - step against wheels: (b) under n sprung axles (HSLM-A1's axle load), n = 16 to 200, on
-//     rails lengthened to hold 400 m of train (approaches of 150 m).
+//   - step against wheels: (b) under n sprung axles (HSLM-A1's axle load), n = 16 to 200,
+//     evenly over the rails (bridge and approaches).
 // Counters: dofs, nnz_K (and f1_hz for the eigen-analysis). After the runs, the growth of each
 // time with the DOFs is fitted as t = c dofs^p by least squares on the logarithms and printed,
 // for the CPU time (the process's: the work is single-threaded; on a busy machine the wall time
@@ -172,10 +172,13 @@ void BM_Eigen(benchmark::State& state) {
 
 constexpr double kGravity = 9.81;
 constexpr double kStepElementSize = 1.5;  // m: the paper's bridge, 37 110 DOFs
-constexpr double kCutoffHz = 250.0;       // (b)'s cut-off: see README "Benchmarks"
+// (b)'s cut-off. The one the convergence study chose on the 12 m test span, 250 Hz, takes the
+// paper's bridge's fixed-interface eigen-analysis many minutes (hundreds of modes); 60 Hz keeps
+// the benchmark's set-up short and the step's cost is nearly that of the rails alone either
+// way (README "Benchmarks").
+constexpr double kCutoffHz = 60.0;
 constexpr long kWarmupSteps = 300;        // 5 m at 60 km/h: the columns under the train reused
 constexpr double kMargin = 0.25;          // m between the outermost wheels and the deck's ends
-constexpr double kLongApproach = 150.0;   // m, for the wheel counts
 
 /// The paper's bridge stepped, rails on approaches of `approach` m, assembled once.
 std::shared_ptr<const vbi::SolidBridgeModel> steppedModel(double approach) {
@@ -194,6 +197,12 @@ std::shared_ptr<const vbi::SolidBridgeModel> steppedModel(double approach) {
   return m;
 }
 
+/// Wall time of building modalReduction (s), once per process.
+double& reductionSeconds() {
+  static double s = 0.0;
+  return s;
+}
+
 /// (b): every rail DOF physical, the rest in its fixed-interface modes up to kCutoffHz.
 const vbi::CraigBamptonReduction& modalReduction(double approach) {
   static std::map<double, std::unique_ptr<vbi::CraigBamptonReduction>> cache;
@@ -205,9 +214,11 @@ const vbi::CraigBamptonReduction& modalReduction(double approach) {
       const std::vector<int> d = m->lineDofs(l);
       rails.insert(rails.end(), d.begin(), d.end());
     }
+    const auto t0 = clock_type::now();
     r = std::make_unique<vbi::CraigBamptonReduction>(m->massMatrix(), m->dampingMatrix(),
                                                      m->stiffnessMatrix(), rails, kCutoffHz,
                                                      /*constraint_modes=*/false);
+    reductionSeconds() = std::chrono::duration<double>(clock_type::now() - t0).count();
   }
   return *r;
 }
@@ -240,12 +251,13 @@ Train caseStudyTrain() {
   return out;
 }
 
-/// n sprung axles at HSLM-A1's axle load, evenly over 397.5 m (HSLM-A1's length), 60 km/h: the
-/// axle of large_model_bench's sprung HSLM-A1.
-Train sprungAxles(int n) {
+/// n sprung axles at HSLM-A1's axle load (large_model_bench's sprung HSLM-A1 axle), evenly over
+/// `length` m, 60 km/h. 200 axles on the bridge's 145 m of rail are 0.7 m apart: a load case for
+/// the cost of the coupling, not a train.
+Train sprungAxles(int n, double length) {
   const double load = vbi::hslmAParameters(1).axle_load, wheel = 2000.0;
   Train out;
-  const double spacing = 397.5 / std::max(1, n - 1);
+  const double spacing = length / std::max(1, n - 1);
   for (int i = 0; i < n; ++i) {
     out.vehicles.push_back(vbi::makeSprungMass(load / kGravity - wheel, wheel, 1.2e6, 3.0e4));
     out.offsets.push_back(i * spacing);
@@ -335,27 +347,8 @@ void BM_Step(benchmark::State& state, Stepping stepping) {
   }
   if (stepping == Stepping::kReduced) {
     state.counters["modes"] = modalReduction(kCaseApproach).numModes();
+    state.counters["reduce_s"] = reductionSeconds();  // building it: eigen-analysis, projections
   }
-}
-
-/// Building (b): the fixed-interface eigen-analysis up to the cut-off and the projections.
-void BM_Reduce(benchmark::State& state) {
-  const auto m = steppedModel(kCaseApproach);
-  std::vector<int> rails;
-  for (int l = 0; l < m->numLines(); ++l) {
-    const std::vector<int> d = m->lineDofs(l);
-    rails.insert(rails.end(), d.begin(), d.end());
-  }
-  int modes = 0, reduced = 0;
-  for (auto _ : state) {
-    const vbi::CraigBamptonReduction r(m->massMatrix(), m->dampingMatrix(), m->stiffnessMatrix(),
-                                       rails, kCutoffHz, false);
-    modes = r.numModes();
-    reduced = r.numReducedDofs();
-  }
-  state.counters["full_dofs"] = m->numDofs();
-  state.counters["dofs"] = reduced;
-  state.counters["modes"] = modes;
 }
 
 /// (n wheels, CPU and wall seconds a step) of the wheel-count runs.
@@ -366,12 +359,17 @@ std::vector<Sample>& wheelSamples() {
 
 void BM_StepWheels(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  SolidCase c(Stepping::kReduced, sprungAxles(n), kLongApproach, false);
+  const vbi::BeamLine& rail = steppedModel(kCaseApproach)->lineGeometry(0);
+  // The axles over the whole rail but the margins, a metre and 0.5 s of travel at 60 km/h.
+  const double length = rail.node_x.back() - rail.node_x.front() - 2.0 * kMargin - 1.0 -
+                        0.5 * 60.0 / 3.6;
+  SolidCase c(Stepping::kReduced, sprungAxles(n, length), kCaseApproach, false);
   vbi_bench::runStepBenchmark(state, c);
   // For the growth fit: CPU and wall time of 200 steps after 3 on a fresh reset.
   c.reset();
   for (int i = 0; i < 3; ++i) c.sim().step();
   const long steps = std::min(200L, c.stepsPerReset() - 3);
+  if (steps <= 0) return;
   Stopwatch w;
   w.start();
   for (long i = 0; i < steps; ++i) c.sim().step();
@@ -426,10 +424,9 @@ BENCHMARK_CAPTURE(BM_Step, case_study/full, Stepping::kFull)
     ->UseRealTime()->Iterations(200)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Step, case_study/reduced, Stepping::kReduced)
     ->UseRealTime()->Iterations(2000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Reduce)->UseRealTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepWheels)
     ->Arg(16)->Arg(32)->Arg(64)->Arg(100)->Arg(200)
-    ->UseRealTime()->Iterations(1000)->Unit(benchmark::kMicrosecond);
+    ->UseRealTime()->Iterations(300)->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);

@@ -85,28 +85,14 @@ std::string baseName(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-// A file name in an XML attribute.
-std::string xmlAttribute(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 void writeSolidBridgeSnapshot(const std::string& path, const SolidBridgeModel& model,
                               const Eigen::VectorXd& displacement,
                               const Eigen::VectorXd& velocity,
                               const Eigen::VectorXd& acceleration) {
-  writeVtu(path, solidBridgeVtkMesh(model), stateFields(model, displacement, velocity, acceleration),
+  writeVtu(path, solidBridgeVtkMesh(model),
+           stateFields(model, displacement, velocity, acceleration),
            {solidBridgeMaterialField(model)});
 }
 
@@ -148,8 +134,8 @@ void SolidSnapshotSeries::writeCollection() const {
   for (const auto& [t, file] : written_) {
     std::snprintf(time, sizeof(time), "%.9g", t);
     // Relative to the collection, which sits beside the snapshots.
-    out << "    <DataSet timestep=\"" << time << "\" part=\"0\" file=\"" << xmlAttribute(baseName(file))
-        << "\"/>\n";
+    out << "    <DataSet timestep=\"" << time << "\" part=\"0\" file=\""
+        << xmlEscaped(baseName(file)) << "\"/>\n";
   }
   out << "  </Collection>\n</VTKFile>\n";
   out.flush();

@@ -7,12 +7,7 @@
 #include <stdexcept>
 
 namespace vbi {
-namespace {
 
-constexpr int kVtkLine = 3;         // VTK_LINE
-constexpr int kVtkHexahedron = 12;  // VTK_HEXAHEDRON
-
-// Names go into XML attributes.
 std::string xmlEscaped(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -27,6 +22,11 @@ std::string xmlEscaped(const std::string& s) {
   }
   return out;
 }
+
+namespace {
+
+constexpr int kVtkLine = 3;         // VTK_LINE
+constexpr int kVtkHexahedron = 12;  // VTK_HEXAHEDRON
 
 // Ten significant digits: ample for drawing, a third of the size of full precision.
 void writeNumber(std::ostream& out, double v) {

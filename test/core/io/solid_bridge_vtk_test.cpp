@@ -33,9 +33,8 @@ std::string readAll(const std::string& path) {
   return s.str();
 }
 
-// The numbers of the DataArray named `name` (empty if there is none).
-std::vector<double> dataArray(const std::string& text, const std::string& name) {
-  const std::regex re("<DataArray[^>]*Name=\"" + name + "\"[^>]*>([^<]*)</DataArray>");
+// The numbers inside the first match of `re` (its group 1), empty if there is none.
+std::vector<double> numbers(const std::string& text, const std::regex& re) {
   std::smatch m;
   std::vector<double> values;
   if (!std::regex_search(text, m, re)) return values;
@@ -45,16 +44,14 @@ std::vector<double> dataArray(const std::string& text, const std::string& name) 
   return values;
 }
 
+// The numbers of the DataArray named `name`.
+std::vector<double> dataArray(const std::string& text, const std::string& name) {
+  return numbers(text, std::regex("<DataArray[^>]*Name=\"" + name + "\"[^>]*>([^<]*)</DataArray>"));
+}
+
 // The point coordinates (the only DataArray under <Points>).
 std::vector<double> points(const std::string& text) {
-  const std::regex re("<Points>\\s*<DataArray[^>]*>([^<]*)</DataArray>");
-  std::smatch m;
-  std::vector<double> values;
-  if (!std::regex_search(text, m, re)) return values;
-  std::istringstream in(m[1].str());
-  double v;
-  while (in >> v) values.push_back(v);
-  return values;
+  return numbers(text, std::regex("<Points>\\s*<DataArray[^>]*>([^<]*)</DataArray>"));
 }
 
 TEST(SolidBridgeVtk, PointsCellsAndFieldsFollowTheModel) {

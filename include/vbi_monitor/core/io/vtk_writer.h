@@ -31,6 +31,9 @@ struct VtkPointScalars {
   Eigen::VectorXd values;
 };
 
+/// `s` with & < > " ' as XML entities: for names and file names in XML attributes.
+std::string xmlEscaped(const std::string& s);
+
 /// Writes `mesh` and the fields to `path`; the first vector and the first scalar field are the
 /// active ones. Throws std::invalid_argument for a cell index out of range, a field whose row
 /// count is not the number of points, an empty or duplicate field name, or a non-finite value;
