@@ -53,11 +53,9 @@ plot spectrum "$out/paper_case_study.csv" --sensor A2 --start 11.429 --duration 
   --modes-file "$out/paper_case_study_modes.csv" --max-frequency 20 \
   --out "$out/figure15_A2.png"
 plot bag "$out/paper_case_study.bag" --out-dir "$out/bag_figures" --sensor A2
-echo "== the 3D bridge's lowest modes (the case study with solid_bridge: {}; vbi_simulate --solid-modes-vtu)"
-sed "s#vehicles_file: \.\./#vehicles_file: $here/config/#" config/scenarios/paper_case_study.yaml \
-  >"$out/paper_case_study_3d.yaml"
-echo "solid_bridge: {}" >>"$out/paper_case_study_3d.yaml"
-$sim "$out/paper_case_study_3d.yaml" --quiet --duration 0.001 --solid-modes \
+echo "== the 3D bridge's lowest modes (config/solid/paper_case_study_3d.yaml, vbi_simulate --solid-modes-vtu)"
+# --model 2d: only the modes are wanted here, not the 3D run's minute of set-up.
+$sim config/solid/paper_case_study_3d.yaml --model 2d --quiet --duration 0.001 --solid-modes \
   --solid-modes-vtu "$out/paper_case_study_3d_modes.vtu" \
   --solid-modes-csv "$out/paper_case_study_3d_modes.csv" | grep "^solid"
 plot modes3d "$out/paper_case_study_3d_modes.vtu" --modes-file "$out/paper_case_study_3d_modes.csv" \

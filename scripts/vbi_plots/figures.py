@@ -370,11 +370,13 @@ def modes3d(out, grid, names, titles, scale, title, azimuth=-70.0, elevation=25.
     from matplotlib.collections import LineCollection, PolyCollection
     faces = surface_faces(grid.hexahedra)
     p0 = grid.points
-    reach = float(np.ptp(p0, axis=0).max()) or 1.0
+    solid = np.unique(grid.hexahedra)  # the view frames the solids; rails on approaches are cut
+    reach = float(np.ptp(p0[solid], axis=0).max()) or 1.0
     ncols = 2 if len(names) > 1 else 1
     nrows = (len(names) + ncols - 1) // ncols
     x0, y0, _ = project(p0, azimuth, elevation)
-    aspect = (np.ptp(y0) + 2 * scale * reach) / (np.ptp(x0) + 2 * scale * reach)
+    aspect = ((np.ptp(y0[solid]) + 2 * scale * reach) /
+              (np.ptp(x0[solid]) + 2 * scale * reach))
     width = 8.0
     fig, axes = plt.subplots(nrows, ncols, figsize=(width * ncols, width * aspect * nrows * 1.25
                                                      + 0.9), squeeze=False)
@@ -405,8 +407,8 @@ def modes3d(out, grid, names, titles, scale, title, azimuth=-70.0, elevation=25.
                                                              y[grid.lines[:, 1]]]], axis=1),
                                              colors="tab:red", linewidths=0.6, zorder=3))
         pad = scale * reach
-        ax.set_xlim(x0.min() - pad, x0.max() + pad)
-        ax.set_ylim(y0.min() - pad, y0.max() + pad)
+        ax.set_xlim(x0[solid].min() - pad, x0[solid].max() + pad)
+        ax.set_ylim(y0[solid].min() - pad, y0[solid].max() + pad)
         ax.set_aspect("equal")
         ax.set_title("\n".join(textwrap.wrap(titles[k], 80)), fontsize=9)
     fig.suptitle(title, fontsize=10)
