@@ -8,13 +8,37 @@
 #include <Eigen/Core>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
 #include "vbi_monitor/core/fem/sparse_cholesky.h"
+#include "vbi_monitor/core/io/scenario_loader.h"
 #include "vbi_monitor/core/vbi/vbi_simulation.h"
 
 namespace vbi_bench {
+
+/// A shipped scenario, config/scenarios/NAME.yaml, loaded once per process.
+inline const vbi::Scenario& shippedScenario(const std::string& name) {
+  static std::map<std::string, vbi::Scenario> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    it = cache.emplace(name, vbi::loadScenario(std::string(VBI_SOURCE_DIR) + "/config/scenarios/" +
+                                               name + ".yaml"))
+             .first;
+  }
+  return it->second;
+}
+
+/// True if every wheel of the simulation is in [x_begin, x_end] (m) at its current time.
+inline bool allWheelsWithin(const vbi::VbiSimulation& s, double x_begin, double x_end) {
+  for (const auto& v : s.vehicles())
+    for (int j = 0; j < v.model.numWheels(); ++j) {
+      const double x = v.wheelPosition(j, s.time());
+      if (x < x_begin || x > x_end) return false;
+    }
+  return true;
+}
 
 /// One benchmarked configuration: a model, its vehicles and a coupling solver.
 class StepCase {
@@ -78,11 +102,11 @@ inline double meanSolveBaseSeconds(StepCase& c, int solves = 200, int repeats = 
 /// effective matrix: the fastest full solve for these models. The factor-once solver factors on
 /// a nested-dissection ordering instead (more fill, a short elimination tree), so its own base
 /// solve is slower; a step is also counted against this one, so that a slower base solve cannot
-/// flatter the ratio. 0 for a reduced bridge (its matrices are the reduction's).
+/// flatter the ratio. 0 for a reduced or three-dimensional bridge (not measured there).
 inline double meanMinimumDegreeSolveSeconds(StepCase& c, int solves = 200, int repeats = 5) {
   c.reset();
   const vbi::VbiSimulation& sim = c.sim();
-  if (sim.reduction()) return 0.0;
+  if (sim.reduction() || !sim.isPlanar()) return 0.0;
   vbi::SparseCholesky amd(vbi::SparseCholesky::Kind::kSimplicial);
   amd.compute(vbi::effectiveMatrix(sim.model(), sim.integrator()));
   const Eigen::VectorXd b = Eigen::VectorXd::Random(sim.stateSize());
@@ -154,7 +178,7 @@ inline void runStepBenchmark(benchmark::State& state, StepCase& c,
   const auto iters = static_cast<double>(state.iterations());
   state.counters["rtf"] = benchmark::Counter(dt * iters, benchmark::Counter::kIsRate);
   state.counters["dofs"] = dofs;
-  if (c.sim().reduction()) state.counters["full_dofs"] = c.sim().model().numDofs();
+  if (c.sim().reduction()) state.counters["full_dofs"] = c.sim().bridge().numDofs();
   state.counters["wheels"] = wheels;
   state.counters["restarts"] = static_cast<double>(resets);
   if (c.sim().bridgeSolver().mode() == vbi::CouplingSolver::kFactorOnce) {

@@ -23,8 +23,9 @@ namespace {
 const char* kUsage =
     "usage: vbi_simulate SCENARIO.yaml [--output FILE.csv] [--dt S] [--duration S]\n"
     "                    [--vehicle-dofs] [--modes] [--modes-output FILE.csv]\n"
-    "                    [--solid-modes] [--solid-modes-vtu FILE.vtu] [--model 2d|3d]\n"
-    "                    [--quiet]\n"
+    "                    [--solid-modes] [--solid-modes-vtu FILE.vtu]\n"
+    "                    [--solid-modes-csv FILE.csv] [--model 2d|3d]\n"
+    "                    [--solid-snapshots PREFIX [--snapshot-every S]] [--quiet]\n"
     "  --output FILE.csv  write t, <sensor>.displacement/.velocity/.acceleration (m, m/s,\n"
     "                     m/s^2, positive up) and wheel<j>.contact_force (N, compression > 0)\n"
     "  --dt S             time step in s (overrides time.dt)\n"
@@ -40,9 +41,17 @@ const char* kUsage =
     "                     longitudinal, pier, ...), with the vertical amplitude at A2\n"
     "  --solid-modes-vtu FILE.vtu  write the 3D mesh with one vector field a mode (mode_<k>),\n"
     "                     for ParaView\n"
+    "  --solid-modes-csv FILE.csv  write the 3D modes as mode,frequency_hz,description (as\n"
+    "                     --modes-output), then A2.amplitude (vertical, m per sqrt(kg)) if the\n"
+    "                     mesh has an A2 node; plot_results.py modes3d draws them with the .vtu\n"
     "  --model 2d|3d      the bridge stepped (overrides the scenario's model): 2d the\n"
     "                     vertical-plane structure, 3d the solid_bridge (full, or reduced by\n"
     "                     solid_bridge.reduction); with 3d, --modes are the 3D model's\n"
+    "  --solid-snapshots PREFIX  with the 3D model stepped: write the deformed mesh every\n"
+    "                     --snapshot-every S (default 0.5 s of simulated time, from t = 0) as\n"
+    "                     PREFIX_0000.vtu, PREFIX_0001.vtu, ... (point vectors displacement,\n"
+    "                     velocity, acceleration) and the ParaView collection PREFIX.pvd\n"
+    "  --snapshot-every S  interval of --solid-snapshots in s\n"
     "  --quiet            no progress output\n";
 
 double parsePositive(const char* flag, const char* text) {
@@ -87,8 +96,33 @@ void writeModes(const std::string& path, const vbi::ScenarioRunner& runner,
   if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
 }
 
-/// The 3D model of the scenario (solid_bridge): its size and named modes, and the .vtu.
-void printSolidModes(const vbi::Scenario& sc, bool print, const std::string& vtu) {
+/// The 3D modes in --modes-output's format; the amplitude column is the vertical one at A2.
+void writeSolidModes(const std::string& path, const vbi::SolidBridgeModel& model,
+                     const vbi::ModalResult& m,
+                     const std::vector<vbi::SolidModeDescription>& desc) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  const auto a2 = model.mesh().node_sets.find("A2");
+  const bool has_a2 = a2 != model.mesh().node_sets.end() && !a2->second.empty();
+  out << "mode,frequency_hz,description" << (has_a2 ? ",A2.amplitude" : "") << "\n";
+  char buf[32];
+  for (int i = 0; i < m.frequencies_hz.size(); ++i) {
+    std::snprintf(buf, sizeof(buf), "%.17g", m.frequencies_hz[i]);
+    out << i + 1 << "," << buf << "," << quoted(desc[i].text);
+    if (has_a2) {
+      std::snprintf(buf, sizeof(buf), "%.17g",
+                    model.nodeRow(a2->second[0], vbi::Axis::kZ).dot(m.shapes.col(i)));
+      out << "," << buf;
+    }
+    out << "\n";
+  }
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
+}
+
+/// The 3D model of the scenario (solid_bridge): its size and named modes, the .vtu and the CSV.
+void printSolidModes(const vbi::Scenario& sc, bool print, const std::string& vtu,
+                     const std::string& csv) {
   const auto t0 = std::chrono::steady_clock::now();
   const vbi::SolidBridgeModel model = sc.buildSolidModel();
   const auto t1 = std::chrono::steady_clock::now();
@@ -98,6 +132,7 @@ void printSolidModes(const vbi::Scenario& sc, bool print, const std::string& vtu
   const auto t2 = std::chrono::steady_clock::now();
   const auto desc = vbi::describeSolidModes(model, m);
   if (!vtu.empty()) vbi::writeSolidBridgeModes(vtu, model, m);
+  if (!csv.empty()) writeSolidModes(csv, model, m, desc);
   if (!print) return;
   auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
   std::printf("solid      %d DOFs (%d nodes, %d solids, %d rails), %.0f t; assembly %.2f s, "
@@ -114,6 +149,7 @@ void printSolidModes(const vbi::Scenario& sc, bool print, const std::string& vtu
     std::printf("\n");
   }
   if (!vtu.empty()) std::printf("solid vtu  %s\n", vtu.c_str());
+  if (!csv.empty()) std::printf("solid csv  %s\n", csv.c_str());
 }
 
 }  // namespace
@@ -121,7 +157,9 @@ void printSolidModes(const vbi::Scenario& sc, bool print, const std::string& vtu
 int main(int argc, char** argv) {
   std::string scenario_path, output, modes_output;
   double dt = 0.0, duration = 0.0;
-  std::string solid_vtu, model_kind;
+  std::string solid_vtu, solid_csv, model_kind, snapshots;
+  double snapshot_every = 0.5;
+  bool snapshot_every_given = false;
   bool quiet = false, modes = false, vehicle_dofs = false, solid_modes = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -153,6 +191,13 @@ int main(int argc, char** argv) {
       solid_modes = true;
     } else if (a == "--solid-modes-vtu") {
       solid_vtu = value();
+    } else if (a == "--solid-modes-csv") {
+      solid_csv = value();
+    } else if (a == "--solid-snapshots") {
+      snapshots = value();
+    } else if (a == "--snapshot-every") {
+      snapshot_every = parsePositive("--snapshot-every", value());
+      snapshot_every_given = true;
     } else if (a == "--model") {
       model_kind = value();
       if (model_kind != "2d" && model_kind != "3d") {
@@ -171,6 +216,10 @@ int main(int argc, char** argv) {
   }
   if (scenario_path.empty()) {
     std::cerr << kUsage;
+    return 2;
+  }
+  if (snapshot_every_given && snapshots.empty()) {
+    std::cerr << "vbi_simulate: --snapshot-every needs --solid-snapshots PREFIX\n" << kUsage;
     return 2;
   }
 
@@ -239,8 +288,19 @@ int main(int argc, char** argv) {
         }
       }
     }
-    if (solid_modes || !solid_vtu.empty()) printSolidModes(sc, solid_modes, solid_vtu);
+    if (solid_modes || !solid_vtu.empty() || !solid_csv.empty()) {
+      printSolidModes(sc, solid_modes, solid_vtu, solid_csv);
+    }
 
+    std::unique_ptr<vbi::SolidSnapshotSeries> series;
+    if (!snapshots.empty()) {
+      if (!solid) {
+        std::cerr << "vbi_simulate: --solid-snapshots needs the 3D model stepped (model: 3d in "
+                     "the scenario, or --model 3d)\n";
+        return 2;
+      }
+      series = std::make_unique<vbi::SolidSnapshotSeries>(snapshots, *solid, snapshot_every);
+    }
     std::unique_ptr<vbi::CsvWriter> csv;
     if (!output.empty()) csv = std::make_unique<vbi::CsvWriter>(output, runner.columnNames());
     const auto start = std::chrono::steady_clock::now();
@@ -248,6 +308,10 @@ int main(int argc, char** argv) {
     const vbi::RunSummary sum = runner.run(
         [&](const std::vector<double>& row) {
           if (csv) csv->write(row);
+          if (series) {
+            const vbi::VbiSimulation& sim = runner.simulation();
+            series->offer(sim.time(), sim.displacement(), sim.velocity(), sim.acceleration());
+          }
         },
         [&](double fraction) {
           if (quiet) return;
@@ -277,6 +341,10 @@ int main(int argc, char** argv) {
     std::printf("timing     %ld steps, %.4f s simulated in %.4f s wall, real-time factor %.1f\n",
                 sum.steps, sum.simulated_time, sum.wall_time, sum.realTimeFactor());
     if (csv) std::printf("output     %s\n", output.c_str());
+    if (series) {
+      std::printf("snapshots  %zu, every %g s: %s (ParaView collection)\n",
+                  series->written().size(), snapshot_every, series->collectionPath().c_str());
+    }
     return 0;
   } catch (const vbi::ConfigError& e) {
     std::cerr << "vbi_simulate: " << e.what() << "\n";
