@@ -28,7 +28,7 @@
   <arg name="approach_distance" default="1.0" doc="m before the bridge where trains are put on the track"/>
   <arg name="lead_time" default="5" doc="s: the scheduler publishes each passage this early"/>
   <arg name="exit_after" default="0" doc="analysis exits (and ends the launch) after N windows; 0 never"/>
-  <arg name="deck_acceleration_limit" default="3.5" doc="m/s^2, the EN 1990 A2 deck acceleration limit of each passage's design check (3.5 ballasted, 5.0 direct fastening)"/>
+  <arg name="deck_acceleration_limit" default="" doc="m/s^2, the EN 1990 A2 deck acceleration limit of each passage's design check (3.5 ballasted, 5.0 direct fastening); empty: the scenario's design_check.deck_acceleration_limit, else 3.5"/>
   <arg name="max_duration" default="0" doc="s of simulated time, then the simulator exits (and ends the launch unless respawn); 0 never"/>
   <arg name="record" default="false" doc="record a bag with vbi_recorder (every lost message counted)"/>
   <arg name="bag" default="vbi_monitor.bag" doc="bag path (relative: in ROS_HOME)"/>
@@ -102,7 +102,9 @@
       <param name="lowpass_hz" value="$(arg lowpass_hz)"/>
       <param name="tolerance" value="$(arg tolerance)"/>
       <param name="exit_after" value="$(arg exit_after)"/>
-      <param name="deck_acceleration_limit" value="$(arg deck_acceleration_limit)"/>
+      <!-- the design check's limit from the scenario unless the arg sets one -->
+      <param name="scenario" value="$(arg scenario)"/>
+      <param if="$(eval arg('deck_acceleration_limit') != '')" name="deck_acceleration_limit" value="$(arg deck_acceleration_limit)"/>
       <!-- the simulator's frame for this sensor: samples in any other frame are refused -->
       <param name="frame_id" value="$(arg ns)/$(arg sensor)"/>
     </node>

@@ -1,10 +1,12 @@
 #include "vbi_monitor/ros/analysis_node.h"
 
 #include <cmath>
+#include <optional>
 
 #include "vbi_monitor/ModalComparison.h"
 #include "vbi_monitor/SignalWindow.h"
 #include "vbi_monitor/Spectrum.h"
+#include "vbi_monitor/core/io/scenario_loader.h"
 #include "vbi_monitor/ros/message_conversion.h"
 #include "vbi_monitor/ros/parameters.h"
 
@@ -46,10 +48,32 @@ AnalysisNode::AnalysisNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   frame_known_ = !frame_id_.empty();
   monitor_ = vbi::FreeDecayMonitor(o_);
   vbi::PassageDesignCheckOptions d;
-  // EN 1990 A2.4.4.2.1: 3.5 m/s^2 for ballasted track, 5.0 for direct fastening.
-  d.deck_acceleration_limit = numberParam(pnh_, "deck_acceleration_limit", 3.5,
-                                          Range{0, 1000, false, true}, "m/s^2");
+  // The limit (EN 1990 A2.4.4.2.1: 3.5 m/s^2 ballasted track, 5.0 direct fastening): the
+  // parameter if set, else the scenario's design_check (the one vbi_sweep judges), else 3.5.
+  std::optional<vbi::DesignCheckSpec> scenario_check;
+  const std::string scenario = stringParam(pnh_, "scenario", "");
+  if (!scenario.empty()) {
+    try {
+      scenario_check = vbi::loadScenario(scenario).design_check;
+    } catch (const std::exception& e) {
+      throw std::runtime_error("parameter " + paramName(pnh_, "scenario") + " = '" + scenario +
+                               "': " + e.what());
+    }
+  }
+  std::optional<double> explicit_limit;
+  if (pnh_.hasParam("deck_acceleration_limit")) {
+    explicit_limit = numberParam(pnh_, "deck_acceleration_limit", 3.5,
+                                 Range{0, 1000, false, true}, "m/s^2");
+  }
+  const vbi::DeckAccelerationLimit limit =
+      vbi::resolveDeckAccelerationLimit(explicit_limit, scenario_check);
+  d.deck_acceleration_limit = limit.value;
+  design_limit_source_ = limit.source;
   design_ = vbi::PassageDesignCheck(d);
+  ROS_INFO("vbi_analysis: design check against %.3g m/s^2 (%s)", limit.value,
+           limit.source == "parameter" ? "~deck_acceleration_limit"
+           : limit.source == "scenario" ? "the scenario's design_check"
+                                        : "default, ballasted track");
 
   const std::string base = "sensors/" + o_.sensor + "/";
   if (o_.quantity == "velocity") {
@@ -303,6 +327,8 @@ void AnalysisNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("last verdict", m.last_verdict);
   stat.add("last discard reason", m.last_discard_reason);
   stat.add("model frequencies", m.model_frequencies);
+  stat.add("design check limit (m/s^2)", design_.options().deck_acceleration_limit);
+  stat.add("design check limit from", design_limit_source_);
   stat.add("design checks published", design_checks_);
   stat.add("design checks failed (deck acceleration over the limit)", design_checks_failed_);
   stat.add("design check passages dropped (too many open)", design_.dropped());

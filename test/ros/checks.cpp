@@ -1176,6 +1176,13 @@ TEST(DesignCheck, OnePassageGivesOneVerdictOfTheBandLimitedPeak) {
   ros::Subscriber s = nh.subscribe<vbi_monitor::DesignCheck>(
       "/dc/analysis/design_check", 10,
       [&](const vbi_monitor::DesignCheck::ConstPtr& m) { got.push_back(*m); });
+  std::map<std::string, std::string> values;
+  ros::Subscriber diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& a) {
+        for (const auto& st : a->status)
+          if (st.name.find("dc/analysis") != std::string::npos)
+            for (const auto& kv : st.values) values[kv.key] = kv.value;
+      });
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(privateDouble("timeout", 45.0));
   while (ros::ok() && got.empty() && ros::WallTime::now() < end) {
     ros::spinOnce();
@@ -1200,7 +1207,8 @@ TEST(DesignCheck, OnePassageGivesOneVerdictOfTheBandLimitedPeak) {
   EXPECT_TRUE(std::isfinite(d.peak_acceleration_band));
   EXPECT_GT(d.peak_acceleration_band, 0.0);
   EXPECT_LE(d.peak_acceleration_band, d.peak_acceleration * 1.01);
-  EXPECT_DOUBLE_EQ(d.limit, 3.5);
+  EXPECT_DOUBLE_EQ(d.limit, 3.5);  // the scenario's design_check (the launch sets no limit)
+  EXPECT_EQ(values["design check limit from"], "scenario");
   EXPECT_EQ(d.passed, d.peak_acceleration_band <= d.limit);
   EXPECT_GT(d.samples, 1000u);  // ~7 s at 200 Hz
   EXPECT_TRUE(d.note.empty()) << d.note;

@@ -72,6 +72,7 @@ class AnalysisNode {
   ros::Subscriber design_imu_sub_, passage_sub_;
   ros::Publisher design_pub_;
   long design_checks_ = 0, design_checks_failed_ = 0;
+  std::string design_limit_source_;  ///< where the limit came from: parameter, scenario, default
   ros::ServiceServer analyse_now_srv_;
   ros::Publisher comparison_pub_, highpass_pub_, lowpass_pub_, spectrum_pub_;
   diagnostic_updater::Updater updater_;

@@ -346,6 +346,7 @@ DesignCheckSpec parseDesignCheck(const YamlMap& dc) {
   // EN 1990 A2.4.4.2.1: 3.5 m/s^2 on ballasted track, 5.0 m/s^2 on direct-fastened track.
   d.deck_acceleration_limit =
       dc.number("deck_acceleration_limit", 3.5, Range{0.0, 100.0, false, true}, "m/s^2");
+  d.deck_acceleration_limit_stated = dc.has("deck_acceleration_limit");
   if (dc.has("trains")) {
     try {
       d.trains = hslmATrainList(dc.string("trains"));

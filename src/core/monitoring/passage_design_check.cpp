@@ -10,6 +10,25 @@
 
 namespace vbi {
 
+DeckAccelerationLimit resolveDeckAccelerationLimit(std::optional<double> explicit_limit,
+                                                   const std::optional<DesignCheckSpec>& scenario_check) {
+  DeckAccelerationLimit l;
+  if (explicit_limit) {
+    l = {*explicit_limit, "parameter"};
+  } else if (scenario_check && scenario_check->deck_acceleration_limit_stated) {
+    l = {scenario_check->deck_acceleration_limit, "scenario"};
+  } else {
+    l = {3.5, "default"};  // EN 1990 A2.4.4.2.1, ballasted track
+  }
+  if (!(l.value > 0.0 && l.value <= 1000.0)) {
+    std::ostringstream os;
+    os << "deck_acceleration_limit = " << l.value << " m/s^2 (from the " << l.source
+       << "): accepted (0, 1000] m/s^2";
+    throw std::invalid_argument(os.str());
+  }
+  return l;
+}
+
 PassageDesignCheck::PassageDesignCheck(const PassageDesignCheckOptions& o) : o_(o) {
   auto bad = [](const std::string& what, double v, const std::string& range) {
     std::ostringstream os;

@@ -291,6 +291,7 @@ TEST(ScenarioLoader, DesignCheckSectionIsReadWithItsDefaults) {
   const Scenario d = parseScenario(kValid + "design_check: {}\n", "ok.yaml");
   ASSERT_TRUE(d.design_check.has_value());
   EXPECT_EQ(d.design_check->deck_acceleration_limit, 3.5);
+  EXPECT_FALSE(d.design_check->deck_acceleration_limit_stated);
   EXPECT_EQ(d.design_check->after_last_axle, 1.0);
   EXPECT_TRUE(d.design_check->trains.empty());
   EXPECT_EQ(d.design_check->speed_step_kmh, 0.0);
@@ -310,6 +311,7 @@ TEST(ScenarioLoader, DesignCheckSectionIsReadWithItsDefaults) {
                "  speeds_kmh: {from: 100, to: 420, step: 5}\n  after_last_axle: 2\n",
       "ok.yaml");
   EXPECT_EQ(s.design_check->deck_acceleration_limit, 5.0);
+  EXPECT_TRUE(s.design_check->deck_acceleration_limit_stated);
   EXPECT_EQ(s.design_check->trains, (std::vector<std::string>{"hslm_a1", "hslm_a4"}));
   EXPECT_EQ(s.design_check->speed_from_kmh, 100.0);
   EXPECT_EQ(s.design_check->speed_to_kmh, 420.0);

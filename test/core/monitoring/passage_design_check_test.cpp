@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "vbi_monitor/core/io/scenario_loader.h"
 #include "vbi_monitor/core/monitoring/passage_design_check.h"
 
 namespace vbi {
@@ -118,6 +119,34 @@ TEST(PassageDesignCheck, RefusesBadOptionsNamingThem) {
   o = {};
   o.filter_order = 0;
   EXPECT_THROW(PassageDesignCheck{o}, std::invalid_argument);
+}
+
+// The live check's limit: the parameter set explicitly wins, else the scenario's design_check
+// when it states one (the shipped case study: 5.0, direct fastening), else 3.5.
+TEST(PassageDesignCheck, LimitComesFromTheParameterElseTheScenarioElseTheDefault) {
+  const Scenario cs = loadScenario(VBI_SOURCE_DIR "/config/scenarios/paper_case_study.yaml");
+  ASSERT_TRUE(cs.design_check.has_value());
+  DeckAccelerationLimit l = resolveDeckAccelerationLimit(std::nullopt, cs.design_check);
+  EXPECT_EQ(l.value, 5.0);
+  EXPECT_EQ(l.source, "scenario");
+  l = resolveDeckAccelerationLimit(3.5, cs.design_check);
+  EXPECT_EQ(l.value, 3.5);
+  EXPECT_EQ(l.source, "parameter");
+  // A design_check that does not state the limit, or none: the default.
+  DesignCheckSpec silent;
+  silent.deck_acceleration_limit = 7.0;  // not stated: ignored
+  l = resolveDeckAccelerationLimit(std::nullopt, silent);
+  EXPECT_EQ(l.value, 3.5);
+  EXPECT_EQ(l.source, "default");
+  l = resolveDeckAccelerationLimit(std::nullopt, std::nullopt);
+  EXPECT_EQ(l.value, 3.5);
+  EXPECT_EQ(l.source, "default");
+  try {
+    resolveDeckAccelerationLimit(-2.0, cs.design_check);
+    FAIL() << "accepted a negative limit";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("deck_acceleration_limit = -2"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -98,6 +98,8 @@ struct SprungAxleSpec {
 struct DesignCheckSpec {
   /// m/s^2, peak band-limited deck acceleration: 3.5 ballasted track, 5.0 direct fastening.
   double deck_acceleration_limit = 3.5;
+  /// The file states deck_acceleration_limit (false: the default above).
+  bool deck_acceleration_limit_stated = false;
   /// Train names (hslm_a1 .. hslm_a10, HSLM order); empty: the command line names them.
   std::vector<std::string> trains;
   /// Speeds, km/h: from, to, step (step 0: the command line gives them).

@@ -5,10 +5,12 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "vbi_monitor/core/io/scenario.h"
 #include "vbi_monitor/core/monitoring/passage_manager.h"
 
 namespace vbi {
@@ -25,6 +27,19 @@ struct PassageDesignCheckOptions {
   /// Passages recorded at once; an ENTERED beyond it drops the oldest open one (counted).
   int max_open = 100;
 };
+
+/// The deck-acceleration limit a live check applies, and where it came from (for the log).
+struct DeckAccelerationLimit {
+  double value = 3.5;  ///< m/s^2
+  std::string source;  ///< "parameter", "scenario" or "default"
+};
+
+/// The limit in force: `explicit_limit` (a node's parameter set explicitly) if given; else the
+/// scenario's design_check.deck_acceleration_limit if its design_check states one (the value
+/// vbi_sweep judges the same bridge with); else 3.5 m/s^2 (EN 1990 A2.4.4.2.1, ballasted
+/// track). Throws std::invalid_argument naming the value unless the result is in (0, 1000].
+DeckAccelerationLimit resolveDeckAccelerationLimit(std::optional<double> explicit_limit,
+                                                   const std::optional<DesignCheckSpec>& scenario_check);
 
 /// One passage's figures (SI units; accelerations as magnitudes, after the record's mean is
 /// taken off: the deck starts and ends at rest, so a constant, e.g. gravity in an IMU's
