@@ -12,6 +12,9 @@
 # - car-body pitch inertia m (L^2 + h^2) / 12 for a 19 m long, 3.8 m high body:
 #   11 700 kg -> 3.66e5 kg m^2, 10 000 kg -> 3.13e5 kg m^2.
 description: "4-car, 16-wheel test train of the paper's case study (Table 2)"
+# m: the length after which the axle pattern repeats (14.9 + 2.2833), the D of the resonance
+# speeds v = f D / k that vbi_sweep reports for this train.
+coach_length: 17.18333333333
 vehicles:
   - name: car1
     type: suspended_car

@@ -66,8 +66,19 @@ int sweep(const vbi::SweepArguments& args) {
     }
     speeds = vbi::speedRangeKmh(check.speed_from_kmh, check.speed_to_kmh, check.speed_step_kmh);
   }
+  std::string library = args.train_library;
+  if (library.empty()) {
+    const size_t slash = args.scenario.find_last_of('/');
+    library = (slash == std::string::npos ? std::string(".") : args.scenario.substr(0, slash)) +
+              "/../trains";
+  }
   std::vector<vbi::SweepTrain> trains;
-  for (const auto& n : train_names) trains.push_back(vbi::hslmSweepTrain(n));
+  try {
+    trains = vbi::sweepTrains(train_names, library, scenario.gravity);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "vbi_sweep: " << e.what() << "\n";  // a name the command line or scenario gave
+    return 2;
+  }
   vbi::SweepSettings settings;
   settings.after_last_axle = args.after_last_axle.value_or(check.after_last_axle);
   settings.vehicle_model =
@@ -97,6 +108,10 @@ int sweep(const vbi::SweepArguments& args) {
                     settings.sprung_axle.wheel_mass, settings.sprung_axle.stiffness,
                     settings.sprung_axle.damping);
       log << model;
+      for (const auto& t : sw.trains())
+        if (!t.vehicles.empty())
+          log << "  " << t.name << ": its own " << t.vehicles.size()
+              << " vehicle(s) from the train library, on their suspensions\n";
     } else {
       log << "vehicle model: force (each axle a moving force)\n";
     }

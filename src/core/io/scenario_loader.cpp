@@ -349,7 +349,7 @@ DesignCheckSpec parseDesignCheck(const YamlMap& dc) {
   d.deck_acceleration_limit_stated = dc.has("deck_acceleration_limit");
   if (dc.has("trains")) {
     try {
-      d.trains = hslmATrainList(dc.string("trains"));
+      d.trains = designCheckTrainList(dc.string("trains"));
     } catch (const std::invalid_argument& e) {
       dc.fail("trains", e.what());
     }

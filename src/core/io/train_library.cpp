@@ -22,11 +22,12 @@ std::string baseName(const std::string& path) {
 
 TrainDefinition loadTrainDefinition(const std::string& path) {
   const YamlMap top(loadYamlFile(path), path, "");
-  top.requireOnly({"name", "description", "vehicles"});
+  top.requireOnly({"name", "description", "vehicles", "coach_length"});
   TrainDefinition t;
   t.name = top.string("name", baseName(path));
   t.description = top.string("description", "");
   t.vehicles = parseVehicleList(top, "vehicles");
+  t.coach_length = top.number("coach_length", 0.0, Range::closed(0.0, 1000.0), "m");
   return t;
 }
 

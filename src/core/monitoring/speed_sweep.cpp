@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <fstream>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include "vbi_monitor/core/vbi/hslm_train.h"
 #include "vbi_monitor/core/vbi/vbi_simulation.h"
 #include "vbi_monitor/core/vbi/vehicle_library.h"
+#include "vbi_monitor/core/vbi/vehicle_spec.h"
 #include "vbi_monitor/core/vbi/woodbury_bridge_solver.h"
 
 namespace vbi {
@@ -32,6 +34,70 @@ SweepTrain hslmSweepTrain(const std::string& name) {
   t.axle_loads.assign(t.axle_offsets.size(), p.axle_load);
   t.coach_length = p.coach_length;
   return t;
+}
+
+SweepTrain librarySweepTrain(const TrainDefinition& def, double gravity) {
+  SweepTrain t;
+  t.name = def.name;
+  t.coach_length = def.coach_length;
+  bool own_dynamics = false;
+  double lead = 0.0;  // m, this vehicle's leading axle behind the train's
+  for (size_t i = 0; i < def.vehicles.size(); ++i) {
+    const VehicleSpec& spec = def.vehicles[i];
+    VehicleModel v;
+    try {
+      v = buildVehicle(spec);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("train '" + def.name + "', vehicle " + std::to_string(i + 1) +
+                                  ": " + e.what());
+    }
+    if (i > 0) lead = t.axle_offsets.back() + spec.gap;
+    const std::vector<double> offsets = v.wheelOffsets();
+    const Eigen::VectorXd loads = v.staticWheelLoads(gravity);
+    for (size_t j = 0; j < offsets.size(); ++j) {
+      t.axle_offsets.push_back(lead + offsets[j]);
+      t.axle_loads.push_back(loads[static_cast<Eigen::Index>(j)]);
+    }
+    t.vehicle_offsets.push_back(lead);
+    own_dynamics = own_dynamics || spec.type != VehicleType::kMovingForce;
+  }
+  if (t.axle_offsets.empty()) throw std::invalid_argument("train '" + def.name + "' has no vehicles");
+  if (!std::is_sorted(t.axle_offsets.begin(), t.axle_offsets.end())) {
+    throw std::invalid_argument("train '" + def.name + "': its axles are not in running order");
+  }
+  if (own_dynamics) {
+    t.vehicles = def.vehicles;
+  } else {
+    t.vehicle_offsets.clear();
+  }
+  return t;
+}
+
+std::vector<SweepTrain> sweepTrains(const std::vector<std::string>& names,
+                                    const std::string& library_dir, double gravity) {
+  std::vector<SweepTrain> trains;
+  for (const auto& n : names) {
+    if (hslmATrainNumber(n) != 0) {
+      trains.push_back(hslmSweepTrain(n));
+      continue;
+    }
+    const std::string path = library_dir + "/" + n + ".yaml";
+    if (!std::ifstream(path)) {
+      std::string found;
+      try {
+        for (const auto& m : TrainLibrary::fromDirectory(library_dir).names())
+          if (hslmATrainNumber(m) == 0) found += (found.empty() ? "" : ", ") + m;
+      } catch (const ConfigError&) {
+      }
+      throw std::invalid_argument("unknown train '" + n + "': accepted hslm_a1 .. hslm_a10, " +
+                                  "all-hslm or a train of the library " + library_dir +
+                                  (found.empty() ? " (none found there)" : " (" + found + ")"));
+    }
+    TrainDefinition def = loadTrainDefinition(path);
+    def.name = n;
+    trains.push_back(librarySweepTrain(def, gravity));
+  }
+  return trains;
 }
 
 std::vector<double> speedRangeKmh(double from, double to, double step) {
@@ -112,7 +178,8 @@ SpeedSweep::SpeedSweep(const Scenario& scenario, std::vector<SweepTrain> trains,
       throw std::invalid_argument(
           "speed sweep: sprung axle: need wheel_mass > 0 kg, stiffness > 0 N/m, damping >= 0");
     }
-    for (const auto& t : trains_)
+    for (const auto& t : trains_) {
+      if (!t.vehicles.empty()) continue;  // runs its own vehicles, not sprung axles
       for (double p : t.axle_loads)
         if (!(p / scenario_.gravity > sa.wheel_mass)) {
           std::ostringstream os;
@@ -121,6 +188,7 @@ SpeedSweep::SpeedSweep(const Scenario& scenario, std::vector<SweepTrain> trains,
              << " kg of train '" << t.name << "'";
           throw ConfigError(os.str());
         }
+    }
   }
   if (scenario_.sensors.empty()) {
     throw ConfigError(src + ": sensors: the speed sweep needs at least one sensor");
@@ -214,14 +282,20 @@ std::vector<SensorPeaks> SpeedSweep::run(const SweepCase& c) const {
   VbiSimulation sim(model_, rail_line_, integrator_, std::make_unique<WoodburyBridgeSolver>(factor_),
                     scenario_.gravity);
   const SprungAxleSpec& sa = settings_.sprung_axle;
-  for (size_t j = 0; j < t.axle_offsets.size(); ++j) {
-    const double p = t.axle_loads[j];
-    // Sprung: the axle's whole mass P / g, a wheelset under the rest, so its weight is P.
-    sim.addVehicle(settings_.vehicle_model == SweepVehicleModel::kSprung
-                       ? makeSprungMass(p / scenario_.gravity - sa.wheel_mass, sa.wheel_mass,
-                                        sa.stiffness, sa.damping)
-                       : makeMovingForce(p),
-                   rail_start_ - t.axle_offsets[j], v);
+  if (settings_.vehicle_model == SweepVehicleModel::kSprung && !t.vehicles.empty()) {
+    // The train's own vehicles (car bodies on their suspensions), as a scenario runs them.
+    for (size_t i = 0; i < t.vehicles.size(); ++i)
+      sim.addVehicle(buildVehicle(t.vehicles[i]), rail_start_ - t.vehicle_offsets[i], v);
+  } else {
+    for (size_t j = 0; j < t.axle_offsets.size(); ++j) {
+      const double p = t.axle_loads[j];
+      // Sprung: the axle's whole mass P / g, a wheelset under the rest, so its weight is P.
+      sim.addVehicle(settings_.vehicle_model == SweepVehicleModel::kSprung
+                         ? makeSprungMass(p / scenario_.gravity - sa.wheel_mass, sa.wheel_mass,
+                                          sa.stiffness, sa.damping)
+                         : makeMovingForce(p),
+                     rail_start_ - t.axle_offsets[j], v);
+    }
   }
   std::vector<InterpolationRow> rows;
   for (const LinePoint& p : sensor_points_) rows.push_back(sim.model().interpolate(p));

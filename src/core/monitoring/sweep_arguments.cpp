@@ -33,21 +33,25 @@ int integerOf(const std::string& flag, const std::string& text, int lo, int hi) 
 }  // namespace
 
 const char* sweepUsage() {
-  return "usage: vbi_sweep SCENARIO.yaml [--trains hslm_a1,...|all-hslm] [--speeds FROM:TO:STEP]\n"
+  return "usage: vbi_sweep SCENARIO.yaml [--trains hslm_a1,...|all-hslm|NAME] [--speeds FROM:TO:STEP]\n"
          "                 [--vehicle-model force|sprung] [--jobs N] [--slice I/N] [--output FILE.csv]\n"
-         "                 [--after-last-axle S] [--quiet]\n"
+         "                 [--train-library DIR] [--after-last-axle S] [--quiet]\n"
          "       vbi_sweep --merge A.csv B.csv ... [--output FILE.csv]\n"
          "  The EN 1991-2 dynamic check: each train over each speed, from rest, the bridge\n"
          "  factored once. One CSV row per train, speed and sensor (SI units; one file is one\n"
          "  vehicle model, named in the summary):\n"
          "  train,speed_kmh,sensor,max_abs_displacement,static_displacement,dynamic_increment,\n"
          "  max_abs_acceleration,max_abs_acceleration_band,band_hz,time_of_max_acceleration\n"
-         "  --trains LIST       HSLM-A trains, comma-separated, or all-hslm (default: the\n"
+         "  --trains LIST       HSLM-A trains, all-hslm, or library trains by name (their\n"
+         "                      NAME.yaml in the train library), comma-separated (default: the\n"
          "                      scenario's design_check.trains)\n"
+         "  --train-library DIR the library trains' folder (default: ../trains from the\n"
+         "                      scenario's folder)\n"
          "  --speeds F:T:S      km/h, F to T by S (default: design_check.speeds_kmh)\n"
          "  --vehicle-model M   force (default: each axle a moving force) or sprung (each axle a\n"
          "                      wheelset on a primary suspension under the rest of its mass,\n"
-         "                      design_check.sprung_axle; default 2000 kg, 1.2 MN/m, 30 kN s/m)\n"
+         "                      design_check.sprung_axle; default 2000 kg, 1.2 MN/m, 30 kN s/m;\n"
+         "                      a library train with its own vehicles runs those)\n"
          "  --jobs N            threads (default: all cores); the output does not depend on N\n"
          "  --slice I/N         only every N-th case, starting with case I (1 <= I <= N), for a\n"
          "                      job array; join the slices with --merge\n"
@@ -72,7 +76,10 @@ SweepArguments parseSweepArguments(const std::vector<std::string>& args) {
     } else if (arg == "--merge") {
       merging = true;
     } else if (arg == "--trains") {
-      a.trains = hslmATrainList(value());
+      a.trains = designCheckTrainList(value());
+    } else if (arg == "--train-library") {
+      a.train_library = value();
+      if (a.train_library.empty()) throw std::invalid_argument("--train-library: empty folder name");
     } else if (arg == "--speeds") {
       const std::string& v = value();
       const size_t c1 = v.find(':');

@@ -1,6 +1,7 @@
 #include "vbi_monitor/core/vbi/hslm_train.h"
 
 #include <algorithm>
+#include <cctype>
 #include <stdexcept>
 #include <string>
 
@@ -83,6 +84,35 @@ std::vector<std::string> hslmATrainList(const std::string& list) {
   std::vector<std::string> names;
   for (int k = 1; k <= 10; ++k)
     if (chosen[k]) names.push_back("hslm_a" + std::to_string(k));
+  return names;
+}
+
+std::vector<std::string> designCheckTrainList(const std::string& list) {
+  std::string hslm;  // the HSLM entries, for hslmATrainList
+  std::vector<std::string> others;
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t comma = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, comma - start);
+    start = comma + 1;
+    if (name == "all-hslm" || name.rfind("hslm_a", 0) == 0) {
+      hslm += (hslm.empty() ? "" : ",") + name;
+      continue;
+    }
+    const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+    });
+    if (!plain) {
+      throw std::invalid_argument("unknown train '" + name +
+                                  "': accepted hslm_a1 .. hslm_a10, all-hslm or a library train's "
+                                  "name (letters, digits, '_', '-', '.'), comma-separated");
+    }
+    if (std::find(others.begin(), others.end(), name) == others.end()) others.push_back(name);
+  }
+  // By name, as vbi_sweep --merge orders them: a merged sweep is the bytes of the whole one.
+  std::sort(others.begin(), others.end());
+  std::vector<std::string> names = hslm.empty() ? std::vector<std::string>{} : hslmATrainList(hslm);
+  names.insert(names.end(), others.begin(), others.end());
   return names;
 }
 

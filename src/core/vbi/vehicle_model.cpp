@@ -83,6 +83,20 @@ double VehicleModel::totalWheelLoad(double g) const {
   return f;
 }
 
+Eigen::VectorXd VehicleModel::staticWheelLoads(double g) const {
+  if (!finalized_) throw std::logic_error("VehicleModel::staticWheelLoads before finalize()");
+  // Wheels held at 0: the free bodies settle on their suspensions, K_ff q_f = f_f; each wheel's
+  // equilibrium K_wf q_f = f_w + R_w gives the rail's reaction R_w (upwards, = compression).
+  const int nf = numFreeBodyDofs(), nw = numWheels();
+  const Eigen::VectorXd f = externalLoad(g);
+  Eigen::VectorXd r = -f.tail(nw);
+  if (nf > 0) {
+    const Eigen::VectorXd qf = k_.topLeftCorner(nf, nf).ldlt().solve(f.head(nf));
+    r += k_.bottomLeftCorner(nw, nf) * qf;
+  }
+  return r;
+}
+
 int VehicleModel::numFullBodyDofs() const {
   int n = 0;
   for (const auto& b : bodies_) n += b.inertia > 0.0 ? 2 : 1;

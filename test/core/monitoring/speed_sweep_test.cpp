@@ -14,6 +14,7 @@
 #include "vbi_monitor/core/monitoring/speed_sweep.h"
 #include "vbi_monitor/core/monitoring/sweep_report.h"
 #include "vbi_monitor/core/signal/butterworth.h"
+#include "vbi_monitor/core/vbi/hslm_train.h"
 #include "vbi_monitor/core/vbi/modal_moving_load.h"
 #include "vbi_monitor/core/vbi/vbi_simulation.h"
 #include "vbi_monitor/core/vbi/vehicle_library.h"
@@ -357,6 +358,60 @@ TEST(SpeedSweepInteraction, WheelHeavierThanTheAxleIsRefusedNamingTheKey) {
               std::string::npos)
         << e.what();
   }
+}
+
+// The paper's 4-car train from the library (config/trains/paper_case_study_train.yaml): its 16
+// wheels over 66.45 m (Table 2: -11 m to -77.45 m), each wheel's static load its car body's
+// quarter plus the wheel (the cars are symmetric on their four wheels), D the car's length.
+TEST(SpeedSweepLibraryTrain, PaperTrainHasItsSixteenWheelsLengthAndLoads) {
+  const std::vector<SweepTrain> t = sweepTrains(
+      designCheckTrainList("paper_case_study_train,hslm_a1"), VBI_SOURCE_DIR "/config/trains", 9.81);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0].name, "hslm_a1");  // HSLM first, as a merged CSV orders them
+  EXPECT_EQ(t[0].axle_offsets.size(), 50u);
+  const SweepTrain& p = t[1];
+  EXPECT_EQ(p.name, "paper_case_study_train");
+  ASSERT_EQ(p.axle_offsets.size(), 16u);
+  EXPECT_NEAR(p.axle_offsets.back(), 66.45, 1e-9);
+  EXPECT_NEAR(p.axle_offsets[4], 14.9 + 2.28333333333, 1e-9);  // car 2's leading wheel
+  EXPECT_NEAR(p.coach_length, 17.1833333333, 1e-9);
+  EXPECT_NEAR(p.axle_loads[0], (11700.0 / 4 + 675.0) * 9.81, 1e-6);   // motor car
+  EXPECT_NEAR(p.axle_loads[5], (10000.0 / 4 + 675.0) * 9.81, 1e-6);   // middle car
+  double total = 0.0;
+  for (double l : p.axle_loads) total += l;
+  EXPECT_NEAR(total, (2 * 11700.0 + 2 * 10000.0 + 16 * 675.0) * 9.81, 1e-6);
+  ASSERT_EQ(p.vehicles.size(), 4u);  // suspended cars: --vehicle-model sprung runs them
+  EXPECT_EQ(p.vehicle_offsets, (std::vector<double>{0.0, p.axle_offsets[4], p.axle_offsets[8],
+                                                    p.axle_offsets[12]}));
+  try {
+    sweepTrains({"no_such_train"}, VBI_SOURCE_DIR "/config/trains", 9.81);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("unknown train 'no_such_train'"), std::string::npos) << m;
+    EXPECT_NE(m.find("paper_case_study_train"), std::string::npos) << m;  // what there is
+  }
+}
+
+// The library train in a sweep: as moving forces (its static wheel loads) and as its own
+// suspended cars (bounce and pitch on their suspensions). The cars' suspension changes the deck's
+// response but not the crawling train's statics; same bytes on 1 or 2 threads.
+TEST(SpeedSweepLibraryTrain, RunsAsMovingForcesAndAsItsOwnCars) {
+  static const Scenario s = parseScenario(spanYaml(10.0, 8.0, 8, 2e-3, 0.015), "small.yaml");
+  const std::vector<SweepTrain> t =
+      sweepTrains({"paper_case_study_train"}, VBI_SOURCE_DIR "/config/trains", 9.81);
+  SweepSettings settings;
+  settings.after_last_axle = 0.1;
+  const SpeedSweep forces(s, t, {150.0}, settings);
+  settings.vehicle_model = SweepVehicleModel::kSprung;
+  const SpeedSweep cars(s, t, {150.0}, settings);
+  std::vector<size_t> all{0};
+  const auto f = forces.runCases(all, 1)[0][0], c = cars.runCases(all, 1)[0][0];
+  EXPECT_EQ(f.static_displacement, c.static_displacement);
+  EXPECT_GT(f.max_abs_displacement, 0.9 * f.static_displacement);
+  EXPECT_NEAR(c.max_abs_displacement / f.max_abs_displacement, 1.0, 0.2);
+  EXPECT_NE(c.max_abs_acceleration_band, f.max_abs_acceleration_band);
+  EXPECT_EQ(sweepCsv(cars, all, cars.runCases(all, 1)), sweepCsv(cars, all, cars.runCases(all, 2)));
 }
 
 }  // namespace

@@ -45,6 +45,12 @@ TEST(SweepArguments, ParsesEveryFlag) {
   EXPECT_EQ(parseSweepArguments({"s.yaml"}).vehicle_model, "force");
   EXPECT_EQ(parseSweepArguments({"s.yaml", "--vehicle-model", "sprung"}).vehicle_model, "sprung");
   EXPECT_EQ(parseSweepArguments({"s.yaml", "--trains", "all-hslm"}).trains.size(), 10u);
+  // Library trains by name, after the HSLM ones; their folder.
+  const SweepArguments lib = parseSweepArguments(
+      {"s.yaml", "--trains", "paper_case_study_train,hslm_a2", "--train-library", "my/trains"});
+  EXPECT_EQ(lib.trains, (std::vector<std::string>{"hslm_a2", "paper_case_study_train"}));
+  EXPECT_EQ(lib.train_library, "my/trains");
+  EXPECT_EQ(a.train_library, "");
   const SweepArguments m = parseSweepArguments({"--merge", "a.csv", "b.csv", "--output", "all.csv"});
   EXPECT_EQ(m.merge_inputs, (std::vector<std::string>{"a.csv", "b.csv"}));
   EXPECT_EQ(m.output, "all.csv");
@@ -54,6 +60,7 @@ TEST(SweepArguments, ParsesEveryFlag) {
 TEST(SweepArguments, BadInputIsNamedClearly) {
   expectError({"s.yaml", "--trains", "hslm_a11"}, {"hslm_a11", "hslm_a1 .. hslm_a10", "all-hslm"});
   expectError({"s.yaml", "--trains", "hslm_a1,,hslm_a2"}, {"unknown train ''"});
+  expectError({"s.yaml", "--train-library"}, {"--train-library needs a value"});
   expectError({"s.yaml", "--speeds", "100-420"}, {"--speeds '100-420'", "FROM:TO:STEP"});
   expectError({"s.yaml", "--speeds", "100:abc:5"}, {"--speeds", "TO is not a number"});
   expectError({"s.yaml", "--speeds", "420:100:5"}, {"--speeds '420:100:5'", "from <= to"});

@@ -97,6 +97,28 @@ TEST(VbiSweepCli, SprungAxlesRunAndTheSummaryNamesTheModel) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2);
 }
 
+// A library train by name (the paper's 4-car train): as moving forces, and as its own cars
+// with --vehicle-model sprung; an unknown name is a bad command line.
+TEST(VbiSweepCli, LibraryTrainRunsByNameAsForcesAndAsItsOwnCars) {
+  const std::string sc = smallScenario(), dir = ::testing::TempDir();
+  const std::string lib = " --train-library " VBI_SOURCE_DIR "/config/trains";
+  Result r = run(sc + lib + " --trains paper_case_study_train --speeds 150:150:5 --output " + dir +
+                 "/lib.csv");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::string csv = slurp(dir + "/lib.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2) << csv;
+  EXPECT_NE(csv.find("\npaper_case_study_train,150,midspan,"), std::string::npos) << csv;
+  r = run(sc + lib + " --trains paper_case_study_train --speeds 150:150:5 --vehicle-model sprung "
+                     "--output " + dir + "/lib_cars.csv");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("paper_case_study_train: its own 4 vehicle(s)"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(dir + "/lib_cars.csv"), csv);
+  r = run(sc + lib + " --trains no_such_train");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("unknown train 'no_such_train'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("paper_case_study_train"), std::string::npos) << r.out;
+}
+
 TEST(VbiSweepCli, BadInputIsNamedWithExitCodeTwoOrOne) {
   const std::string sc = smallScenario();
   Result r = run(sc + " --speeds 300:100:5");

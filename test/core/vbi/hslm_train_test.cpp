@@ -70,5 +70,22 @@ TEST(HslmTrain, UnknownTrainNumberIsRefused) {
   }
 }
 
+// The trains of a design check: HSLM-A ones in HSLM order, then library trains by name (the
+// order of a merged CSV), each once; bad names refused naming them.
+TEST(HslmTrain, DesignCheckListTakesHslmThenLibraryTrains) {
+  EXPECT_EQ(designCheckTrainList("paper_case_study_train,hslm_a4,my-ice.3,hslm_a1,my-ice.3"),
+            (std::vector<std::string>{"hslm_a1", "hslm_a4", "my-ice.3", "paper_case_study_train"}));
+  EXPECT_EQ(designCheckTrainList("all-hslm,x").size(), 11u);
+  EXPECT_EQ(designCheckTrainList("x"), (std::vector<std::string>{"x"}));
+  for (const std::string bad : {"hslm_a11", "a,,b", "../etc/passwd", "a b"}) {
+    try {
+      designCheckTrainList(bad);
+      ADD_FAILURE() << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("unknown train"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vbi

@@ -102,6 +102,10 @@ TEST(RailwayCar, StaticWheelLoadsEqualTheWeightDistribution) {
   }
   EXPECT_NEAR(contact.sum(), v.totalMass() * kG, 1e-9 * v.totalMass() * kG);
   EXPECT_NEAR(v.totalWheelLoad(kG), v.totalMass() * kG, 1e-9 * v.totalMass() * kG);
+  // staticWheelLoads (the sweep's crawling axle loads) is this split.
+  const Eigen::VectorXd loads = v.staticWheelLoads(kG);
+  ASSERT_EQ(loads.size(), 4);
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(loads[j], each, 1e-9 * each) << "wheel " << j;
   // The static sag: car body bounce = -(car/2 g / k2 + (car/2 + bogie) g / (2 k1)).
   const double sag_bogie = (p.car_body_mass / 2 + p.bogie_mass) * kG / (2 * p.primary_stiffness);
   const double sag_car = p.car_body_mass / 2 * kG / p.secondary_stiffness + sag_bogie;
@@ -130,6 +134,10 @@ TEST(SuspendedCar, UnevenAxlesSplitTheWeightByStatics) {
   EXPECT_NEAR(contact[0], 22.0 * unit, 1e-9 * m * kG);
   EXPECT_NEAR(contact[1], 25.0 * unit, 1e-9 * m * kG);
   EXPECT_NEAR(contact[2], 32.0 * unit, 1e-9 * m * kG);
+  const Eigen::VectorXd loads = v.staticWheelLoads(kG);
+  EXPECT_NEAR(loads[0], 22.0 * unit, 1e-9 * m * kG);
+  EXPECT_NEAR(loads[1], 25.0 * unit, 1e-9 * m * kG);
+  EXPECT_NEAR(loads[2], 32.0 * unit, 1e-9 * m * kG);
 }
 
 TEST(SprungMass, RigidSuspensionLeavesNoFreeBodyDof) {
@@ -160,6 +168,8 @@ TEST(MovingForce, IsAMasslessWheelWithAnAppliedLoad) {
   EXPECT_DOUBLE_EQ(f.mass()(0, 0), 0.0);
   EXPECT_NEAR(f.externalLoad(kG)[0], -5e4, 1e-9);  // gravity plays no part: no mass
   EXPECT_NEAR(f.totalWheelLoad(kG), 5e4, 1e-9);
+  EXPECT_NEAR(f.staticWheelLoads(kG)[0], 5e4, 1e-9);
+  EXPECT_NEAR(makeMovingMass(1e3).staticWheelLoads(kG)[0], 1e3 * kG, 1e-9);  // no free DOF
 }
 
 TEST(VehicleModel, BadInputsThrowInvalidArgument) {

@@ -17,6 +17,9 @@ struct TrainDefinition {
   std::string name;
   std::string description;
   std::vector<VehicleSpec> vehicles;
+  /// m, the length D after which the train's axle pattern repeats (a car's length), whose
+  /// resonance speeds v = f D / k vbi_sweep reports; 0: not given (key coach_length).
+  double coach_length = 0.0;
 };
 
 /// Loads `<dir>/<name>.yaml` or a single file. Throws ConfigError naming file and key.

@@ -15,19 +15,37 @@
 #include "vbi_monitor/core/fem/structural_model.h"
 #include "vbi_monitor/core/fem/time_integrator.h"
 #include "vbi_monitor/core/io/scenario.h"
+#include "vbi_monitor/core/io/train_library.h"
+#include "vbi_monitor/core/vbi/vehicle_spec.h"
 
 namespace vbi {
 
-/// A train of moving forces.
+/// A train of moving forces, and the vehicles it stands for if it has its own.
 struct SweepTrain {
   std::string name;
   std::vector<double> axle_offsets;  ///< m behind the leading axle, increasing
   std::vector<double> axle_loads;    ///< N, downwards
   double coach_length = 0.0;         ///< m, the D of the resonance speeds v = f D / k (0: none)
+  /// A library train's own vehicles (car bodies on suspensions ...), run as they are by
+  /// SweepVehicleModel::kSprung; empty (HSLM, or only moving forces): each axle a sprung axle.
+  std::vector<VehicleSpec> vehicles;
+  std::vector<double> vehicle_offsets;  ///< m, each vehicle's leading axle behind the train's
 };
 
 /// HSLM-A train `name` ("hslm_a1" .. "hslm_a10") as moving forces; throws std::invalid_argument.
 SweepTrain hslmSweepTrain(const std::string& name);
+
+/// A library train (a train file's vehicles in running order): its axles with their static
+/// loads (each vehicle at rest on a rigid rail, VehicleModel::staticWheelLoads), D = the file's
+/// coach_length, and its vehicles unless all are moving forces. Throws std::invalid_argument
+/// naming the train on a vehicle that cannot be built.
+SweepTrain librarySweepTrain(const TrainDefinition& train, double gravity);
+
+/// The trains `names` (designCheckTrainList): HSLM-A ones built in, the others read from
+/// `library_dir`/NAME.yaml. Throws std::invalid_argument naming an unknown train, the folder and
+/// the names found there; ConfigError for a bad train file.
+std::vector<SweepTrain> sweepTrains(const std::vector<std::string>& names,
+                                    const std::string& library_dir, double gravity);
 
 /// Speeds from, from + step, ... up to `to` (km/h, included within 1e-9 of a step). Throws
 /// std::invalid_argument unless 0 < from <= to and step > 0.

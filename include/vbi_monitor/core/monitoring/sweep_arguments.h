@@ -13,8 +13,12 @@ struct SweepArguments {
   /// --merge A.csv B.csv ...: join slices instead of running.
   std::vector<std::string> merge_inputs;
   std::string scenario;
-  /// --trains: names in HSLM order (empty: the scenario's design_check.trains).
+  /// --trains: HSLM-A names in HSLM order, then library trains (designCheckTrainList; empty:
+  /// the scenario's design_check.trains).
   std::vector<std::string> trains;
+  /// --train-library DIR: where library trains' NAME.yaml are (empty: the folder `trains`
+  /// beside the scenario's folder, as config/trains beside config/scenarios).
+  std::string train_library;
   /// --speeds FROM:TO:STEP (km/h); empty: the scenario's design_check.speeds_kmh.
   std::vector<double> speeds_kmh;
   std::string vehicle_model = "force";

@@ -38,4 +38,12 @@ int hslmATrainNumber(const std::string& name);
 /// accepted names.
 std::vector<std::string> hslmATrainList(const std::string& list);
 
+/// A design check's trains: HSLM-A names and "all-hslm" as hslmATrainList (HSLM order first),
+/// then any other name, a library train (its file NAME.yaml), by name (the order of a merged
+/// sweep CSV); each once.
+/// Throws std::invalid_argument naming an empty entry, an "hslm_a" name that is not A1..A10 or a
+/// name of other characters than letters, digits, '_', '-' and '.'. Whether a library train
+/// exists is for the caller, who knows the library.
+std::vector<std::string> designCheckTrainList(const std::string& list);
+
 }  // namespace vbi

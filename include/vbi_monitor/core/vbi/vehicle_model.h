@@ -44,6 +44,9 @@ class VehicleModel {
   double totalMass() const;
   /// Sum of gravity and applied wheel forces, as a downward load in N (for equilibrium checks).
   double totalWheelLoad(double gravity) const;
+  /// N, each wheel's contact force (compression) with the vehicle at rest on a rigid level rail:
+  /// the axle loads of the crawling vehicle. After finalize(); they sum to totalWheelLoad().
+  Eigen::VectorXd staticWheelLoads(double gravity) const;
 
   // --- reduced system, q = [free body DOFs; wheel DOFs], after finalize() ---
   int numFreeBodyDofs() const { return static_cast<int>(t_.cols()) - numWheels(); }
