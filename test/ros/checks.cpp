@@ -284,6 +284,11 @@ TEST(BadInput, BadParametersStopEachNodeWithTheParameterNamed) {
   EXPECT_EQ(e.code, 2) << e.output;
   EXPECT_NE(e.output.find("/bad_analysis_limit/deck_acceleration_limit = -1 is out of range"),
             std::string::npos) << e.output;
+  // The scenario whose design_check gives the limit: one that does not load stops the node.
+  e = runNode(VBI_ANALYSIS_EXE, "bad_analysis_scenario", "_scenario:=no_such_scenario.yaml");
+  EXPECT_EQ(e.code, 2) << e.output;
+  EXPECT_NE(e.output.find("/bad_analysis_scenario/scenario = 'no_such_scenario.yaml'"),
+            std::string::npos) << e.output;
   ros::param::set("/bad_simulator_ckpt/checkpoint", std::string("garbage"));
   e = runNode(VBI_SIMULATOR_EXE, "bad_simulator_ckpt",
               "_scenario:=" + privateString("scenario") + " _max_duration:=0.05 _linger:=0");
