@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "vbi_monitor/core/io/solid_bridge_vtk.h"
+#include "vtk_text.h"
 
 namespace vbi {
 namespace {
@@ -33,25 +33,27 @@ std::string readAll(const std::string& path) {
   return s.str();
 }
 
-// The numbers inside the first match of `re` (its group 1), empty if there is none.
-std::vector<double> numbers(const std::string& text, const std::regex& re) {
-  std::smatch m;
+// The numbers of a DataArray's body.
+std::vector<double> numbers(const std::string& body) {
   std::vector<double> values;
-  if (!std::regex_search(text, m, re)) return values;
-  std::istringstream in(m[1].str());
+  std::istringstream in(body);
   double v;
   while (in >> v) values.push_back(v);
   return values;
 }
 
-// The numbers of the DataArray named `name`.
+// The numbers of the DataArray named `name` (none if there is no such array).
 std::vector<double> dataArray(const std::string& text, const std::string& name) {
-  return numbers(text, std::regex("<DataArray[^>]*Name=\"" + name + "\"[^>]*>([^<]*)</DataArray>"));
+  bool found = false;
+  const std::string body = test::namedDataArray(text, name, found);
+  return found ? numbers(body) : std::vector<double>{};
 }
 
 // The point coordinates (the only DataArray under <Points>).
 std::vector<double> points(const std::string& text) {
-  return numbers(text, std::regex("<Points>\\s*<DataArray[^>]*>([^<]*)</DataArray>"));
+  bool found = false;
+  const std::string body = test::pointsDataArray(text, found);
+  return found ? numbers(body) : std::vector<double>{};
 }
 
 TEST(SolidBridgeVtk, PointsCellsAndFieldsFollowTheModel) {

@@ -2,12 +2,12 @@
 
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "vbi_monitor/core/io/vtk_writer.h"
+#include "vtk_text.h"
 
 namespace vbi {
 namespace {
@@ -37,10 +37,10 @@ std::string readAll(const std::string& path) {
 
 // The whitespace-separated contents of the DataArray named `name`.
 std::string dataArray(const std::string& text, const std::string& name) {
-  const std::regex re("<DataArray[^>]*Name=\"" + name + "\"[^>]*>([^<]*)</DataArray>");
-  std::smatch m;
-  if (!std::regex_search(text, m, re)) return "(missing)";
-  std::istringstream in(m[1].str());
+  bool found = false;
+  const std::string body = test::namedDataArray(text, name, found);
+  if (!found) return "(missing)";
+  std::istringstream in(body);
   std::string token, joined;
   while (in >> token) joined += (joined.empty() ? "" : " ") + token;
   return joined;
