@@ -76,18 +76,18 @@ inline double meanStepSeconds(StepCase& c, long steps, int repeats = 3, long war
   return best;
 }
 
-/// Wall time (s) of one BridgeSolver::solveBase() on a fresh reset of the case: the smallest of
-/// `repeats` means over `solves` solves of a fixed random right-hand side (the floor a coupled
-/// step is measured against).
-inline double meanSolveBaseSeconds(StepCase& c, int solves = 200, int repeats = 5) {
-  c.reset();
-  const vbi::BridgeSolver& solver = c.sim().bridgeSolver();
-  const Eigen::VectorXd b = Eigen::VectorXd::Random(c.sim().stateSize());
+/// The smallest of `repeats` means (s) over `solves` calls of solve(x) on a fixed random
+/// right-hand side b of size n (robust to a busy machine).
+inline double bestMeanSolveSeconds(int n, int solves, int repeats,
+                                   const std::function<void(const Eigen::VectorXd&,
+                                                            Eigen::VectorXd&)>& solve) {
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
+  Eigen::VectorXd x(n);
   double best = 0.0;
   for (int r = 0; r < repeats; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < solves; ++i) {
-      Eigen::VectorXd x = solver.solveBase(b);
+      solve(b, x);
       benchmark::DoNotOptimize(x.data());
       benchmark::ClobberMemory();
     }
@@ -96,6 +96,17 @@ inline double meanSolveBaseSeconds(StepCase& c, int solves = 200, int repeats = 
     if (r == 0 || mean < best) best = mean;
   }
   return best;
+}
+
+/// Wall time (s) of one BridgeSolver::solveBase() on a fresh reset of the case (the floor a
+/// coupled step is measured against).
+inline double meanSolveBaseSeconds(StepCase& c, int solves = 200, int repeats = 5) {
+  c.reset();
+  const vbi::BridgeSolver& solver = c.sim().bridgeSolver();
+  return bestMeanSolveSeconds(c.sim().stateSize(), solves, repeats,
+                              [&](const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+                                x = solver.solveBase(b);
+                              });
 }
 
 /// Wall time (s) of one solve with a minimum-degree (AMD) simplicial factor of the case's
@@ -109,21 +120,10 @@ inline double meanMinimumDegreeSolveSeconds(StepCase& c, int solves = 200, int r
   if (sim.reduction() || !sim.isPlanar()) return 0.0;
   vbi::SparseCholesky amd(vbi::SparseCholesky::Kind::kSimplicial);
   amd.compute(vbi::effectiveMatrix(sim.model(), sim.integrator()));
-  const Eigen::VectorXd b = Eigen::VectorXd::Random(sim.stateSize());
-  Eigen::VectorXd x(b.size());
-  double best = 0.0;
-  for (int r = 0; r < repeats; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < solves; ++i) {
-      amd.solveInto(b, x);
-      benchmark::DoNotOptimize(x.data());
-      benchmark::ClobberMemory();
-    }
-    const auto t1 = std::chrono::steady_clock::now();
-    const double mean = std::chrono::duration<double>(t1 - t0).count() / solves;
-    if (r == 0 || mean < best) best = mean;
-  }
-  return best;
+  return bestMeanSolveSeconds(sim.stateSize(), solves, repeats,
+                              [&](const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+                                amd.solveInto(b, x);
+                              });
 }
 
 /// Times one VbiSimulation::step() per iteration. Counters: rtf (simulated s per wall s), dofs

@@ -16,9 +16,9 @@ HistoryLoad::HistoryLoad(const Eigen::SparseMatrix<double>& mass,
   }
   n_ = static_cast<int>(n);
   const RowMajor rm[3] = {RowMajor(mass), RowMajor(damping), RowMajor(stiffness)};
-  std::vector<double>* values[3] = {&m_, &c_, &k_};
+  std::vector<double> m, c, k;  // each matrix's value at each entry of the merged pattern
+  std::vector<double>* values[3] = {&m, &c, &k};
   outer_.assign(1, 0);
-  std::vector<int> cursor(3);
   for (int i = 0; i < n_; ++i) {
     // Merge the three rows' sorted column lists.
     typename RowMajor::InnerIterator it[3] = {RowMajor::InnerIterator(rm[0], i),
@@ -41,19 +41,13 @@ HistoryLoad::HistoryLoad(const Eigen::SparseMatrix<double>& mass,
     outer_.push_back(static_cast<int>(inner_.size()));
   }
   // Each entry's three values side by side (and a zero), so one entry is two packed products.
-  values_.resize(4 * m_.size());
-  for (size_t p = 0; p < m_.size(); ++p) {
-    values_[4 * p] = m_[p];
-    values_[4 * p + 1] = c_[p];
-    values_[4 * p + 2] = k_[p];
+  values_.resize(4 * m.size());
+  for (size_t p = 0; p < m.size(); ++p) {
+    values_[4 * p] = m[p];
+    values_[4 * p + 1] = c[p];
+    values_[4 * p + 2] = k[p];
     values_[4 * p + 3] = 0.0;
   }
-  m_.clear();
-  c_.clear();
-  k_.clear();
-  m_.shrink_to_fit();
-  c_.shrink_to_fit();
-  k_.shrink_to_fit();
   for (Eigen::VectorXd* p : {&md_, &mv_, &ma_, &cd_, &cv_, &ca_, &kd_, &scratch_, &md_old_, &cd_old_})
     *p = Eigen::VectorXd::Zero(n_);
 }

@@ -173,68 +173,17 @@ struct SparseCholesky::Impl {
       ownSolveN<0>(b + c0 * n, x + c0 * n, m);
     }
   }
-  /// One right-hand side. Columns j and j + 1 with the same pattern below j + 1 (consecutive
-  /// columns of a band, mostly) are eliminated in one pass over their rows, as CHOLMOD does.
+  /// One right-hand side: the forward half, then D^-1 and the backward half (each value of
+  /// z divided once by its pivot, before the backward half reads it, as CHOLMOD's solve does).
   void ownSolveOne(const double* b, double* x) {
     const cholmod_factor* f = llt.factor();
     const int n = static_cast<int>(f->n);
     const int* perm = static_cast<const int*>(f->Perm);
-    const int* lp = static_cast<const int*>(f->p);
-    const int* li = static_cast<const int*>(f->i);
-    const int* lnz = static_cast<const int*>(f->nz);
-    const double* lx = static_cast<const double*>(f->x);
     work_one.resize(n);
     double* y = work_one.data();
-    auto paired = [&](int j) {
-      return j + 1 < n && lnz[j + 1] == lnz[j] - 1 && lnz[j] > 1 && li[lp[j] + 1] == j + 1;
-    };
     for (int k = 0; k < n; ++k) y[k] = b[perm[k]];
-    for (int j = 0; j < n;) {  // L D z = y
-      if (paired(j)) {
-        const double y0 = y[j];
-        const double y1 = y[j + 1] - lx[lp[j] + 1] * y0;
-        const int len = lnz[j + 1] - 1;
-        const int* rows = li + lp[j + 1] + 1;
-        const double* l0 = lx + lp[j] + 2;
-        const double* l1 = lx + lp[j + 1] + 1;
-        for (int q = 0; q < len; ++q) y[rows[q]] -= l0[q] * y0 + l1[q] * y1;
-        y[j] = y0 / lx[lp[j]];
-        y[j + 1] = y1 / lx[lp[j + 1]];
-        j += 2;
-      } else {
-        const double yj = y[j];
-        const int end = lp[j] + lnz[j];
-        for (int p = lp[j] + 1; p < end; ++p) y[li[p]] -= lx[p] * yj;
-        y[j] = yj / lx[lp[j]];
-        j += 1;
-      }
-    }
-    // L^T w = z, from the last column: the same pairs (a pair's first column j is paired(j)).
-    for (int j = n - 1; j >= 0;) {
-      if (j >= 1 && paired(j - 1)) {
-        const int j0 = j - 1;
-        const int len = lnz[j] - 1;
-        const int* rows = li + lp[j] + 1;
-        const double* l0 = lx + lp[j0] + 2;
-        const double* l1 = lx + lp[j] + 1;
-        double s0 = 0.0, s1 = 0.0;
-        for (int q = 0; q < len; ++q) {
-          const double yi = y[rows[q]];
-          s0 += l0[q] * yi;
-          s1 += l1[q] * yi;
-        }
-        const double y1 = y[j] - s1;
-        y[j] = y1;
-        y[j0] = y[j0] - s0 - lx[lp[j0] + 1] * y1;
-        j -= 2;
-      } else {
-        double yj = y[j];
-        const int end = lp[j] + lnz[j];
-        for (int p = lp[j] + 1; p < end; ++p) yj -= lx[p] * y[li[p]];
-        y[j] = yj;
-        j -= 1;
-      }
-    }
+    forwardInPlace(y);
+    backwardInPlace(y);
     for (int k = 0; k < n; ++k) x[perm[k]] = y[k];
   }
 

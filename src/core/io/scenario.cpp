@@ -164,12 +164,29 @@ double Scenario::autoDuration(const SolidBridgeModel& model) const {
   return (x_end + train->length() - train->first_axle_x) / train->speed;
 }
 
+namespace {
+/// The reduction of a model whose rail DOFs stay physical: craig_bampton keeps the structure
+/// DOFs their fasteners attach to physical too (the interior in constraint and fixed-interface
+/// modes); modal keeps the rails alone, the whole structure in its modes with the rails held.
+/// A refusal is a ConfigError naming the file and `key`.
+CraigBamptonReduction reduceUnderRails(const SparseMatrix& m, const SparseMatrix& c,
+                                       const SparseMatrix& k, const std::vector<int>& rail_dofs,
+                                       const ReductionSpec& r, const std::string& source,
+                                       const std::string& key) {
+  const bool cb = r.method == "craig_bampton";
+  const std::vector<int> boundary = cb ? couplingBoundary(m, c, k, rail_dofs) : rail_dofs;
+  try {
+    return CraigBamptonReduction(m, c, k, boundary, r.cutoff_hz, cb);
+  } catch (const std::exception& e) {
+    throw ConfigError(source + ": " + key + ": " + e.what());
+  }
+}
+}  // namespace
+
 CraigBamptonReduction Scenario::buildSolidReduction(const SolidBridgeModel& model) const {
   if (!solid_bridge || !solid_bridge->reduction) {
     throw std::logic_error("buildSolidReduction: the scenario asks for no 3D reduction");
   }
-  const ReductionSpec& r = *solid_bridge->reduction;
-  const bool cb = r.method == "craig_bampton";
   // Every rail stays physical (the wheels act on them; the other track's too, so that its
   // rails are not smeared into the structure's modes).
   std::vector<int> rail_dofs;
@@ -178,37 +195,16 @@ CraigBamptonReduction Scenario::buildSolidReduction(const SolidBridgeModel& mode
     rail_dofs.insert(rail_dofs.end(), d.begin(), d.end());
   }
   std::sort(rail_dofs.begin(), rail_dofs.end());
-  const std::vector<int> boundary =
-      cb ? couplingBoundary(model.massMatrix(), model.dampingMatrix(), model.stiffnessMatrix(),
-                            rail_dofs)
-         : rail_dofs;
-  try {
-    return CraigBamptonReduction(model.massMatrix(), model.dampingMatrix(),
-                                 model.stiffnessMatrix(), boundary, r.cutoff_hz, cb);
-  } catch (const std::exception& e) {
-    throw ConfigError(source + ": solid_bridge.reduction: " + e.what());
-  }
+  return reduceUnderRails(model.massMatrix(), model.dampingMatrix(), model.stiffnessMatrix(),
+                          rail_dofs, *solid_bridge->reduction, source, "solid_bridge.reduction");
 }
 
 CraigBamptonReduction Scenario::buildReduction(const StructuralModel& model) const {
   if (!reduction) throw std::logic_error("buildReduction: the scenario asks for no reduction");
   const auto rail = model.findLine(rail_line);
   if (!rail) throw ConfigError(source + ": track.rail_line: no line named '" + rail_line + "'");
-  // craig_bampton: the rail and the structure DOFs its fasteners attach to stay physical, the
-  // interior in constraint and fixed-interface modes. modal: the rail alone stays physical, the
-  // whole structure in its modes with the rail held.
-  const bool cb = reduction->method == "craig_bampton";
-  const std::vector<int> rail_dofs = model.lineDofs(*rail);
-  const std::vector<int> boundary =
-      cb ? couplingBoundary(model.massMatrix(), model.dampingMatrix(), model.stiffnessMatrix(),
-                            rail_dofs)
-         : rail_dofs;
-  try {
-    return CraigBamptonReduction(model.massMatrix(), model.dampingMatrix(),
-                                 model.stiffnessMatrix(), boundary, reduction->cutoff_hz, cb);
-  } catch (const std::exception& e) {
-    throw ConfigError(source + ": structure.reduction: " + e.what());
-  }
+  return reduceUnderRails(model.massMatrix(), model.dampingMatrix(), model.stiffnessMatrix(),
+                          model.lineDofs(*rail), *reduction, source, "structure.reduction");
 }
 
 }  // namespace vbi

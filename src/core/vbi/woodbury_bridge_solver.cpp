@@ -113,7 +113,8 @@ int WoodburyBridgeSolver::appendList(const InterpolationRow& row) {
   for (int p = 0; p < InterpolationRow::kMaxTerms; ++p) {
     if (row.dof[p] < 0) continue;
     const int k = factor_.pivotOf(row.dof[p]);
-    const double* col = pool_.data() + column(k);
+    const long at = column(k);  // may grow or restart the pool: read its data after
+    const double* col = pool_.data() + at;
     const double w = row.weight[p];
     // The DOFs of one element share most of their paths: the list is their union.
     int t = 0;

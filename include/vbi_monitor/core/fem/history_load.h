@@ -51,7 +51,6 @@ class HistoryLoad {
   // The union of the three patterns, row by row, with each matrix's value (0 where it has
   // none).
   std::vector<int> outer_, inner_;
-  std::vector<double> m_, c_, k_;  // (only while building values_)
   // Entry p's values of M, C, K and a zero at 4 p .. 4 p + 3 (16-byte aligned).
   std::vector<double, Eigen::aligned_allocator<double>> values_;
   // Products of the state: M d, M v, M a, C d, C v, C a, K d (and K v, K a as scratch).
