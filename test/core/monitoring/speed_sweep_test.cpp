@@ -95,8 +95,8 @@ TEST(SpeedSweep, StaticDisplacementIsTheCrawlingTrainsMaximumComputed) {
   const SimplySupportedBeam b = beamOf(length, 5.0);
   // One axle: P L^3 / (48 EI) at midspan. Two axles 4 m apart: the maximum is with the
   // axles symmetric about midspan (x = 8, 12): 2 P a (3 L^2 - 4 a^2) / (48 EI), a = 8 m.
-  SweepTrain one{"one", {0.0}, {1e5}, 0.0};
-  SweepTrain two{"two", {0.0, 4.0}, {1e5, 1e5}, 0.0};
+  SweepTrain one{"one", {0.0}, {1e5}, 0.0, {}, {}};
+  SweepTrain two{"two", {0.0, 4.0}, {1e5, 1e5}, 0.0, {}, {}};
   const SpeedSweep sw(s, {one, two}, {100.0});
   const double ei = b.flexural_rigidity;
   EXPECT_NEAR(sw.staticDisplacement(0, 0) / (1e5 * std::pow(length, 3) / (48.0 * ei)), 1.0, 1e-6);
@@ -107,7 +107,7 @@ TEST(SpeedSweep, StaticDisplacementIsTheCrawlingTrainsMaximumComputed) {
 }
 
 TEST(SpeedSweep, ScenarioItCannotRunIsRefusedNamingTheKey) {
-  const SweepTrain one{"one", {0.0}, {1e5}, 0.0};
+  const SweepTrain one{"one", {0.0}, {1e5}, 0.0, {}, {}};
   // dt 20 ms samples at 50 Hz: the band max(30 Hz, 1.5 f1, f3) = 45 Hz cannot be resolved.
   try {
     SpeedSweep(parseScenario(spanYaml(20.0, 5.0, 10, 0.02, 0.01), "coarse.yaml"), {one}, {100.0});
