@@ -337,6 +337,11 @@ int main(int argc, char** argv) {
                   "in tension\n",
                   sum.min_contact_force, sum.max_contact_force, sum.lift_off_events,
                   sum.lift_off_steps);
+      if (sum.departed_vehicles > 0) {
+        std::printf("departed   %ld vehicle(s) taken off the model past the rail line's end, the "
+                    "first at %.3f s (their wheels read 0 N from then on)\n",
+                    sum.departed_vehicles, sum.first_departure);
+      }
     }
     std::printf("timing     %ld steps, %.4f s simulated in %.4f s wall, real-time factor %.1f\n",
                 sum.steps, sum.simulated_time, sum.wall_time, sum.realTimeFactor());

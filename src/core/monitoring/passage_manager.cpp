@@ -234,6 +234,16 @@ void PassageManager::beforeStep(std::vector<PassageEventRecord>& events) {
     sim_.placeInStaticEquilibrium(a.vehicle_ids);
     active_.push_back(std::move(a));
   }
+  // A vehicle the step would carry off the track's end goes off the model now
+  // (VbiSimulation::runsOffTrackEnd); the rest of its train stays on.
+  const double t_next = t + sim_.integrator().dt();
+  departing_.clear();
+  for (const auto& v : sim_.vehicles())
+    if (sim_.runsOffTrackEnd(v, t_next, o_.bridge_end)) departing_.push_back(v.id);
+  for (int id : departing_) {
+    sim_.removeVehicle(id);
+    ++departed_vehicles_;
+  }
 }
 
 void PassageManager::afterStep(std::vector<PassageEventRecord>& events) {

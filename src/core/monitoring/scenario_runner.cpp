@@ -1,7 +1,9 @@
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -66,7 +68,11 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
       }
     }
     if (t.static_start) sim_->placeInStaticEquilibrium(ids);
+    for (const auto& v : sim_->vehicles())
+      roster_.push_back({v.id, v.model.numWheels(), v.model.fullDofNames(), false});
   }
+  bridge_end_ = solid ? scenario_.bridgeExtent(*solid_).second
+                      : scenario_.bridgeExtent(sim_->model()).second;
   if (solid) {
     // A sensor of the 3D model: the deck-top node nearest (x, y), vertical or lateral.
     for (size_t i = 0; i < scenario_.sensors.size(); ++i) {
@@ -114,7 +120,7 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
 
 int ScenarioRunner::numWheels() const {
   int n = 0;
-  for (const auto& v : sim_->vehicles()) n += v.model.numWheels();
+  for (const auto& v : roster_) n += v.wheels;
   return n;
 }
 
@@ -128,9 +134,9 @@ std::vector<std::string> ScenarioRunner::columnNames() const {
   for (int j = 0; j < numWheels(); ++j) c.push_back("wheel" + std::to_string(j) + ".contact_force");
   if (record_vehicle_dofs_) {
     int i = 0;
-    for (const auto& v : sim_->vehicles()) {
+    for (const auto& v : roster_) {
       const std::string prefix = "vehicle" + std::to_string(i++) + ".";
-      for (const auto& name : v.model.fullDofNames()) {
+      for (const auto& name : v.dof_names) {
         c.push_back(prefix + name + ".displacement");
         c.push_back(prefix + name + ".acceleration");
       }
@@ -148,15 +154,51 @@ void ScenarioRunner::currentRow(std::vector<double>& row) const {
     row.push_back(r.velocity);
     row.push_back(r.acceleration);
   }
-  for (const auto& v : sim_->vehicles())
-    for (int j = 0; j < v.contact_force.size(); ++j) row.push_back(v.contact_force[j]);
+  // Each roster vehicle still on the model (matched by id), or null once it has departed.
+  std::vector<const MovingVehicle*> of_roster(roster_.size(), nullptr);
+  for (size_t i = 0; i < roster_.size(); ++i) {
+    for (const auto& v : sim_->vehicles())
+      if (v.id == roster_[i].id) of_roster[i] = &v;
+  }
+  for (size_t i = 0; i < roster_.size(); ++i) {
+    for (int j = 0; j < roster_[i].wheels; ++j)
+      row.push_back(of_roster[i] ? of_roster[i]->contact_force[j] : 0.0);
+  }
   if (record_vehicle_dofs_) {
-    for (const auto& v : sim_->vehicles()) {
-      const Eigen::VectorXd u = v.fullDisplacement(), a = v.fullAcceleration();
+    for (size_t i = 0; i < roster_.size(); ++i) {
+      if (!of_roster[i]) {
+        row.insert(row.end(), 2 * roster_[i].dof_names.size(),
+                   std::numeric_limits<double>::quiet_NaN());
+        continue;
+      }
+      const Eigen::VectorXd u = of_roster[i]->fullDisplacement(),
+                            a = of_roster[i]->fullAcceleration();
       for (int k = 0; k < u.size(); ++k) {
         row.push_back(u[k]);
         row.push_back(a[k]);
       }
+    }
+  }
+}
+
+void ScenarioRunner::addLiftOff(const MovingVehicle& v, RunSummary& sum) {
+  for (const auto& lo : v.lift_off) {
+    sum.lift_off_events += lo.events;
+    sum.lift_off_steps += lo.tension_steps;
+  }
+}
+
+void ScenarioRunner::takeOffDepartedVehicles(RunSummary& sum) {
+  const double t_next = sim_->time() + scenario_.dt;
+  for (auto& r : roster_) {
+    if (r.departed) continue;
+    for (const auto& v : sim_->vehicles()) {
+      if (v.id != r.id || !sim_->runsOffTrackEnd(v, t_next, bridge_end_)) continue;
+      addLiftOff(v, sum);
+      if (sum.departed_vehicles++ == 0) sum.first_departure = sim_->time();
+      r.departed = true;
+      sim_->removeVehicle(r.id);
+      break;
     }
   }
 }
@@ -167,7 +209,6 @@ RunSummary ScenarioRunner::run(const std::function<void(const std::vector<double
   for (const auto& s : sensors_) sum.sensors.push_back({s.name(), {}, {}, {}});
   const long n_steps = static_cast<long>(std::ceil(duration_ / scenario_.dt - 1e-9));
   std::vector<double> row;
-  const int num_wheels = numWheels();
   auto record = [&]() {
     currentRow(row);
     const double t = row[0];
@@ -176,10 +217,13 @@ RunSummary ScenarioRunner::run(const std::function<void(const std::vector<double
       sum.sensors[i].velocity.update(row[2 + 3 * i], t);
       sum.sensors[i].acceleration.update(row[3 + 3 * i], t);
     }
-    const size_t first_force = 1 + 3 * sensors_.size();
-    for (size_t k = first_force; k < first_force + static_cast<size_t>(num_wheels); ++k) {
-      sum.max_contact_force = std::max(sum.max_contact_force, row[k]);
-      sum.min_contact_force = std::min(sum.min_contact_force, row[k]);
+    size_t k = 1 + 3 * sensors_.size();  // the first contact force
+    for (const auto& r : roster_) {
+      for (int j = 0; j < r.wheels; ++j, ++k) {
+        if (r.departed) continue;  // its 0 N is no contact force
+        sum.max_contact_force = std::max(sum.max_contact_force, row[k]);
+        sum.min_contact_force = std::min(sum.min_contact_force, row[k]);
+      }
     }
     if (on_row) on_row(row);
   };
@@ -188,6 +232,7 @@ RunSummary ScenarioRunner::run(const std::function<void(const std::vector<double
   const auto start = std::chrono::steady_clock::now();
   const long progress_every = std::max(1L, n_steps / 100);
   for (long i = 0; i < n_steps; ++i) {
+    takeOffDepartedVehicles(sum);
     sim_->step();
     if (!sim_->coordinates().allFinite()) {
       std::ostringstream os;
@@ -204,12 +249,7 @@ RunSummary ScenarioRunner::run(const std::function<void(const std::vector<double
   sum.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sum.steps = n_steps;
   sum.simulated_time = sim_->time();
-  for (const auto& v : sim_->vehicles()) {
-    for (const auto& lo : v.lift_off) {
-      sum.lift_off_events += lo.events;
-      sum.lift_off_steps += lo.tension_steps;
-    }
-  }
+  for (const auto& v : sim_->vehicles()) addLiftOff(v, sum);
   if (!std::isfinite(sum.min_contact_force)) sum.min_contact_force = 0.0;
   return sum;
 }

@@ -354,6 +354,21 @@ void VbiSimulation::placeInStaticEquilibrium(const std::vector<int>& ids) {
   for (size_t i : chosen) restOnRail(vehicles_[i], condensations_[i].rest);
 }
 
+bool VbiSimulation::runsOffTrackEnd(const MovingVehicle& v, double t_next,
+                                    double x_bridge_end) const {
+  const int nw = v.model.numWheels();
+  if (!(v.model.mass().bottomRightCorner(nw, nw).norm() > 0.0)) return false;
+  double x_end = bridge_->lineGeometry(track_lines_.front()).xEnd();
+  for (int line : track_lines_) x_end = std::min(x_end, bridge_->lineGeometry(line).xEnd());
+  const double front = v.frontPosition(t_next);
+  double rear = front;
+  for (double o : v.wheel_offsets) rear = std::min(rear, front - o);
+  if (!(front > x_end) || !(rear > x_bridge_end)) return false;
+  // The jump a wheel meets there: the rail end's deflection (0 at a support).
+  constexpr double kNoJump = 1e-9;  // m
+  return std::abs(wheelRow(x_end).dot(d_)) > kNoJump;
+}
+
 bool VbiSimulation::removeVehicle(int id) {
   for (size_t i = 0; i < vehicles_.size(); ++i) {
     if (vehicles_[i].id == id) {

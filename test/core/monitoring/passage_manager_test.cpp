@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "vbi_monitor/core/monitoring/passage_manager.h"
 
@@ -82,6 +84,49 @@ TEST(PassageManager, FreeDecayEndsItsDurationAfterLeftEvenWithTheTrainStillOnThe
   EXPECT_EQ(ended_with_wheels_on, 1.0);  // still on the rail (it leaves it at 1.1 s)
   EXPECT_FALSE(pm.busy());
   EXPECT_TRUE(b.sim->vehicles().empty());
+}
+
+// A vehicle goes off the model before the step that would carry it past the end of a rail on
+// pads: on the rigid ground beyond, the jump of the rail end's deflection rang through its wheel
+// at mega-newtons (VbiSimulation::runsOffTrackEnd).
+TEST(PassageManager, VehicleGoesOffTheModelBeforeItRunsOffTheRailsEnd) {
+  StructuralModel model;  // a 10 m beam under a rail on pads from 0 to 25 m, its end free
+  const int rail = model.addLine("rail", 0.0, 25.0, 100, {2.0e11, 3.217e-5, 60.0});
+  const int beam = model.addLine("beam", 0.0, 10.0, 20, {3.0e10, 0.5, 5000.0});
+  model.addSupport({beam, 0.0}, SupportType::kPinned);
+  model.addSupport({beam, 10.0}, SupportType::kPinned);
+  for (double x = 0.25; x <= 25.0 + 1e-9; x += 0.5) {
+    SpringDashpot pad{{rail, x}, std::nullopt, 7.0e7, 6.0e4};
+    if (x < 10.0) pad.b = LinePoint{beam, x};
+    model.addSpringDashpot(pad);
+  }
+  model.assemble();
+  VbiSimulation sim(model, rail, TimeIntegrator::hhtAlpha(1e-3), CouplingSolver::kFactorOnce, 9.81);
+  PassageManager pm(sim, {0.0, 10.0, 1.0, 0.2, {}});
+  PassageRequest r = sprungMass(1, 0.1);
+  r.vehicles[0].wheel_mass = 800.0;
+  r.vehicles[0].suspension_stiffness = 2.0e6;
+  r.vehicles[0].suspension_damping = 2.0e4;
+  ASSERT_EQ(pm.submit(r).type, PassageEventType::kScheduled);
+  std::vector<PassageEventRecord> ev;
+  double last_on = -1.0, largest = 0.0;
+  long tension = 0;
+  while (sim.time() < 1.5) {
+    pm.beforeStep(ev);
+    sim.step();
+    for (const auto& v : sim.vehicles()) {
+      last_on = sim.time();
+      // From 0.5 s: the wheel came onto the rail's free start at 0.1 s with a jump of its own.
+      if (sim.time() > 0.5) largest = std::max(largest, std::abs(v.contact_force[0]));
+      for (const auto& lo : v.lift_off) tension += lo.tension_steps;
+    }
+    pm.afterStep(ev);
+  }
+  EXPECT_EQ(pm.departedVehicles(), 1);
+  // Its front reaches 25 m at 0.1 + 25 / 25 = 1.1 s: the last step it is on ends there.
+  EXPECT_NEAR(last_on, 1.1, 5e-4);
+  EXPECT_EQ(tension, 0);
+  EXPECT_LT(largest, 1.5 * 6550.0 * 9.81) << "it rode the ground beyond the rail";
 }
 
 TEST(PassageManager, OpenPassagesListWaitingAndRunningTrainsUntilTheirFreeDecayEnds) {

@@ -64,7 +64,8 @@ class PassageManager {
   /// Validates and queues a request. Returns SCHEDULED, or REFUSED with the reason in detail
   /// (bad speed, bad vehicle, duplicate id, or too late to enter from rest).
   PassageEventRecord submit(const PassageRequest& r);
-  /// Call before each step: puts due trains on the rail.
+  /// Call before each step: puts due trains on the rail, takes off the vehicles the step would
+  /// carry off the track's end (VbiSimulation::runsOffTrackEnd).
   void beforeStep(std::vector<PassageEventRecord>& events);
   /// Call after each step: ENTERED / LEFT / FREE_DECAY_ENDED, and removes trains off the model.
   /// FREE_DECAY_ENDED comes free_decay s after LEFT, whether or not the train is still on the
@@ -88,6 +89,9 @@ class PassageManager {
   int wheelsOnModel() const;
   long deadlinesMissed() const { return deadlines_missed_; }
   long refusedForWheels() const { return refused_for_wheels_; }
+  /// Vehicles taken off the model as they ran off the track's end
+  /// (VbiSimulation::runsOffTrackEnd), before their train's last axle was off the rail line.
+  long departedVehicles() const { return departed_vehicles_; }
 
   /// Every passage waiting for its entry or still on the model (free decay included), in order
   /// of entry: what a restarted simulator reports as interrupted.
@@ -127,7 +131,8 @@ class PassageManager {
   std::vector<Active> active_;
   std::set<std::uint32_t> seen_ids_;
   double report_offset_ = 0.0;
-  long deadlines_missed_ = 0, refused_for_wheels_ = 0;
+  long deadlines_missed_ = 0, refused_for_wheels_ = 0, departed_vehicles_ = 0;
+  std::vector<int> departing_;  // scratch of beforeStep, kept so a step allocates nothing
 };
 
 }  // namespace vbi

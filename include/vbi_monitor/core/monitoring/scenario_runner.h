@@ -39,6 +39,11 @@ struct RunSummary {
   double min_contact_force = 0.0;  ///< N (negative: tension, i.e. lift-off)
   long lift_off_events = 0;
   long lift_off_steps = 0;  ///< wheel-steps with tension
+  /// Vehicles taken off the model as they ran off the track's end, clear of the bridge
+  /// (VbiSimulation::runsOffTrackEnd), and the time of the first, s. Their wheels read 0 N
+  /// afterwards.
+  long departed_vehicles = 0;
+  double first_departure = 0.0;
 };
 
 class ScenarioRunner {
@@ -71,7 +76,9 @@ class ScenarioRunner {
   void currentRow(std::vector<double>& row) const;
 
   /// Runs to duration(), calling on_row after the initial state and after every step, and
-  /// on_progress about every percent of the run with the fraction done.
+  /// on_progress about every percent of the run with the fraction done. A vehicle that leaves
+  /// the model (VbiSimulation::runsOffTrackEnd) is taken off it before that step; its columns
+  /// stay, its contact forces 0 N and its DOFs NaN from then on.
   RunSummary run(const std::function<void(const std::vector<double>&)>& on_row,
                  const std::function<void(double)>& on_progress = nullptr);
 
@@ -80,8 +87,22 @@ class ScenarioRunner {
  private:
   ScenarioRunner(Scenario scenario, double dt_override, double duration_override, bool timed);
 
+  /// The scenario train's vehicles, in the order of their columns.
+  struct VehicleColumns {
+    int id = 0;
+    int wheels = 0;
+    std::vector<std::string> dof_names;
+    bool departed = false;
+  };
+  /// Takes off the model the vehicles the next step would carry off the track's end
+  /// (VbiSimulation::runsOffTrackEnd), keeping their lift-off counts in sum.
+  void takeOffDepartedVehicles(RunSummary& sum);
+  static void addLiftOff(const MovingVehicle& v, RunSummary& sum);
+
   Scenario scenario_;
   std::unique_ptr<VbiSimulation> sim_;
+  std::vector<VehicleColumns> roster_;
+  double bridge_end_ = 0.0;  // m
   std::shared_ptr<const SolidBridgeModel> solid_;  // the 3D model stepped, or null
   std::vector<SensorPoint> sensors_;
   double duration_ = 0.0;

@@ -189,6 +189,14 @@ class VbiSimulation {
   bool anyWheelOnRail() const;
   /// True if x (m) is on every line of the track the wheels run on.
   bool onTrack(double x) const;
+  /// Whether vehicle v leaves the modelled world in the step to t_next (s): the step would carry
+  /// its leading wheel past the far end of the track onto the rigid ground beyond while the
+  /// rail's end is deflected (a jump that rings through a wheel's mass at mega-newtons, at the
+  /// Nyquist frequency), and its last wheel is past x_bridge_end (m). The drivers of a run take
+  /// such a vehicle off the model before the step (ScenarioRunner, PassageManager). A vehicle
+  /// still partly on the bridge stays (taking it off would unload the bridge), and so do
+  /// massless wheels (moving forces) and wheels leaving a supported end, which meet no jump.
+  bool runsOffTrackEnd(const MovingVehicle& v, double t_next, double x_bridge_end) const;
   /// Sets the stepped bridge state (e.g. an initial static deflection, or rest); sizes must match
   /// stateSize().
   void setBridgeState(const Eigen::VectorXd& d, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
