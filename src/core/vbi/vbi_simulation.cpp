@@ -148,7 +148,9 @@ void VbiSimulation::start(std::unique_ptr<BridgeSolver> given, CouplingSolver mo
     throw std::invalid_argument(plane_ ? "rail line index out of range"
                                        : "track index out of range");
   }
-  track_lines_ = bridge_->trackLines(rail_line_);
+  lines_of_track_.clear();
+  for (int k = 0; k < bridge_->numTracks(); ++k) lines_of_track_.push_back(bridge_->trackLines(k));
+  track_lines_ = lines_of_track_[rail_line_];
   if (kinematics_ == ContactKinematics::kConsistent && integrator_.alpha() != 0.0) {
     std::ostringstream os;
     os << "contact kinematics 'consistent' need Newmark (alpha = 0), not HHT-alpha (alpha "
@@ -214,16 +216,16 @@ void VbiSimulation::setBridgeState(const Eigen::VectorXd& d, const Eigen::Vector
   ++version_;
 }
 
-bool VbiSimulation::onTrack(double x) const {
-  for (int line : track_lines_)
+bool VbiSimulation::onTrack(int track, double x) const {
+  for (int line : lines_of_track_.at(track))
     if (!bridge_->contains({line, x})) return false;
   return true;
 }
 
-InterpolationRow VbiSimulation::wheelRow(double x, int derivative) const {
-  if (!onTrack(x)) return InterpolationRow{};
-  if (reduction_) return reduction_->reduceRow(bridge_->trackRow(rail_line_, x, derivative));
-  return bridge_->trackRow(rail_line_, x, derivative);
+InterpolationRow VbiSimulation::wheelRow(int track, double x, int derivative) const {
+  if (!onTrack(track, x)) return InterpolationRow{};
+  if (reduction_) return reduction_->reduceRow(bridge_->trackRow(track, x, derivative));
+  return bridge_->trackRow(track, x, derivative);
 }
 
 void VbiSimulation::locateWheels(const MovingVehicle& mv, double t,
@@ -232,12 +234,36 @@ void VbiSimulation::locateWheels(const MovingVehicle& mv, double t,
   const int nw = mv.model.numWheels();
   for (int j = 0; j < nw; ++j) {
     const double x = mv.wheelPosition(j, t);
-    rows.push_back(wheelRow(x));
+    rows.push_back(wheelRow(mv.track, x));
     irregularity[j] = irregularity_.elevation(x);
   }
 }
 
 int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed) {
+  return addVehicle(std::move(vehicle), x_front, speed, rail_line_);
+}
+
+int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed, int track) {
+  if (track < 0 || track >= bridge_->numTracks()) {
+    std::ostringstream os;
+    os << "vehicle track = " << track << " is out of range: the bridge has "
+       << bridge_->numTracks() << " track(s), accepted [0, " << bridge_->numTracks() - 1 << "]";
+    throw std::invalid_argument(os.str());
+  }
+  if (reduction_ && track != rail_line_) {
+    // The constructor checked the simulation's own track; another must be physical too.
+    for (int line : lines_of_track_[track]) {
+      for (int d : bridge_->lineDofs(line)) {
+        if (reduction_->reducedIndex(d) < 0) {
+          std::ostringstream os;
+          os << "vehicle track = " << track << ": DOF " << d << " of rail line '"
+             << bridge_->lineGeometry(line).name
+             << "' is not on the reduction's boundary (the rail must stay physical)";
+          throw std::invalid_argument(os.str());
+        }
+      }
+    }
+  }
   if (!(speed > 0.0) || !std::isfinite(speed)) {
     std::ostringstream os;
     os << "vehicle speed = " << speed << " m/s must be finite and > 0";
@@ -260,6 +286,7 @@ int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed
 
   MovingVehicle mv;
   mv.id = next_id_++;
+  mv.track = track;
   mv.speed = speed;
   mv.x_front_start = x_front;
   mv.t_start = t_;
@@ -277,31 +304,34 @@ int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed
 
 void VbiSimulation::reserveColumnsForVehicles() {
   // The factor-once solver keeps a column of L^-1 for each rail DOF a wheel has been on: two
-  // DOFs per rail node between the outermost wheels, plus each wheel's element and a margin
-  // ahead of it. Sized here, when a vehicle comes, so that no step allocates (a model whose
-  // columns all fit in WoodburyBridgeSolver::kEagerBytes has them reserved at once).
+  // DOFs per rail node between the outermost wheels of a track, plus each wheel's element and a
+  // margin ahead of it. Sized here, when a vehicle comes, so that no step allocates (a model
+  // whose columns all fit in WoodburyBridgeSolver::kEagerBytes has them reserved at once).
   if (vehicles_.empty()) return;
-  double x_min = 0.0, x_max = 0.0;
-  int wheels = 0;
-  bool first = true;
-  for (const auto& v : vehicles_) {
-    for (int j = 0; j < v.model.numWheels(); ++j, ++wheels) {
-      const double x = v.wheelPosition(j, t_);
-      x_min = first ? x : std::min(x_min, x);
-      x_max = first ? x : std::max(x_max, x);
-      first = false;
+  long columns = 16;
+  for (int track = 0; track < static_cast<int>(lines_of_track_.size()); ++track) {
+    double x_min = 0.0, x_max = 0.0;
+    int wheels = 0;
+    for (const auto& v : vehicles_) {
+      if (v.track != track) continue;
+      for (int j = 0; j < v.model.numWheels(); ++j, ++wheels) {
+        const double x = v.wheelPosition(j, t_);
+        x_min = wheels == 0 ? x : std::min(x_min, x);
+        x_max = wheels == 0 ? x : std::max(x_max, x);
+      }
     }
+    if (wheels == 0) continue;
+    // The wheels may still be short of the rail: count by the span and the shortest element.
+    const std::vector<int>& lines = lines_of_track_[track];
+    const std::vector<double>& nodes = bridge_->lineGeometry(lines.front()).node_x;
+    double h_min = nodes.back() - nodes.front();
+    for (size_t i = 1; i < nodes.size(); ++i) h_min = std::min(h_min, nodes[i] - nodes[i - 1]);
+    const long spanned =
+        static_cast<long>(std::min(static_cast<double>(nodes.size()),
+                                   std::ceil((x_max - x_min) / h_min) + 2.0));
+    columns += static_cast<long>(lines.size()) * (2 * spanned + 12L * wheels);
   }
-  // The wheels may still be short of the rail: count by the span and the shortest element.
-  const std::vector<double>& nodes = bridge_->lineGeometry(track_lines_.front()).node_x;
-  double h_min = nodes.back() - nodes.front();
-  for (size_t i = 1; i < nodes.size(); ++i) h_min = std::min(h_min, nodes[i] - nodes[i - 1]);
-  const long spanned =
-      static_cast<long>(std::min(static_cast<double>(nodes.size()),
-                                 std::ceil((x_max - x_min) / h_min) + 2.0));
-  const long lines = static_cast<long>(track_lines_.size());
-  solver_->reserveColumns(static_cast<int>(
-      std::min<long>(lines * (2 * spanned + 12L * wheels) + 16, bridge_->numDofs())));
+  solver_->reserveColumns(static_cast<int>(std::min<long>(columns, bridge_->numDofs())));
 }
 
 void VbiSimulation::restOnRail(MovingVehicle& mv, const VehicleCondensation& rest) const {
@@ -368,7 +398,7 @@ bool VbiSimulation::removeVehicle(int id) {
 bool VbiSimulation::anyWheelOnRail() const {
   for (const auto& mv : vehicles_)
     for (int j = 0; j < mv.model.numWheels(); ++j)
-      if (onTrack(mv.wheelPosition(j, t_))) return true;
+      if (onTrack(mv.track, mv.wheelPosition(j, t_))) return true;
   return false;
 }
 
@@ -535,8 +565,8 @@ void VbiSimulation::addConsistentContact(const MovingVehicle& mv, Condensations&
   c.jump.setZero(nw);
   for (int j = 0; j < nw; ++j) {
     const double x = mv.wheelPosition(j, t1);
-    rows_dx_.push_back(wheelRow(x, 1));
-    rows_dxx_.push_back(wheelRow(x, 2));
+    rows_dx_.push_back(wheelRow(mv.track, x, 1));
+    rows_dxx_.push_back(wheelRow(mv.track, x, 2));
     // A wheel stepping onto or off the structure meets a kink of its path where the
     // structure's end has a slope: its velocity jumps by the structure's share there,
     // N d' + v N' d (taken at t_n; O(dt) off), an impulse that the consistent rates, smooth
@@ -545,10 +575,10 @@ void VbiSimulation::addConsistentContact(const MovingVehicle& mv, Condensations&
     // the structure through the wheels coupled to this one (a bar's pitch).
     const bool on1 = onStructure(rows_[off + j]), on0 = onStructure(mv.wheel_rows[j]);
     if (on1 != on0) {
-      const BeamLine& line = bridge_->lineGeometry(track_lines_.front());
+      const BeamLine& line = bridge_->lineGeometry(lines_of_track_[mv.track].front());
       const double x_end = on1 ? line.xStart() : line.xEnd();
       const double share =
-          wheelRow(x_end, 0).dot(v_) + v * wheelRow(x_end, 1).dot(d_);
+          wheelRow(mv.track, x_end, 0).dot(v_) + v * wheelRow(mv.track, x_end, 1).dot(d_);
       c.jump[j] = on1 ? share : -share;
     }
   }

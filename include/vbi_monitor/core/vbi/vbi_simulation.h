@@ -56,6 +56,9 @@ const char* contactKinematicsName(ContactKinematics k);
 /// One vehicle travelling at constant speed along the rail line.
 struct MovingVehicle {
   int id = 0;
+  /// The track its wheels run on (RailBridgeModel::trackLines): the simulation's track() unless
+  /// addVehicle was given another.
+  int track = 0;
   VehicleModel model;
   double speed = 0.0;          ///< m/s, > 0 (towards +x)
   double x_front_start = 0.0;  ///< m, leading axle at t_start
@@ -126,9 +129,15 @@ class VbiSimulation {
                 double gravity, RailIrregularity irregularity = {},
                 ContactKinematics kinematics = ContactKinematics::kAuto);
 
-  /// Adds a vehicle now, leading axle at x_front (m), in static equilibrium on the rail as it is.
-  /// Returns its id.
+  /// Adds a vehicle now, leading axle at x_front (m), in static equilibrium on the rail as it is,
+  /// on the simulation's track(). Returns its id.
   int addVehicle(VehicleModel vehicle, double x_front, double speed);
+  /// The same on another track of the bridge (e.g. a second train on the 3D model's other
+  /// track, at the same time): its wheels run on that track's rows, and the low-rank correction
+  /// takes all wheels of all tracks together. Throws std::invalid_argument for a track out of
+  /// [0, bridge().numTracks()) or, on a reduced bridge, one whose DOFs are not all on the
+  /// reduction's boundary.
+  int addVehicle(VehicleModel vehicle, double x_front, double speed, int track);
   /// Puts the given vehicles and the structure under them in static equilibrium, by
   /// superposition: the structure's static deflection under these vehicles' weight (with their
   /// suspensions) is added to its current state, and the vehicles are set at rest on the rail
@@ -185,10 +194,12 @@ class VbiSimulation {
   /// True if the stepped displacements and velocities are all finite.
   bool stateFinite() const { return d_.allFinite() && v_.allFinite(); }
   const std::vector<MovingVehicle>& vehicles() const { return vehicles_; }
-  /// True while any wheel is on the rail line (on every line of the track).
+  /// True while any wheel is on the rail line (on every line of its vehicle's track).
   bool anyWheelOnRail() const;
-  /// True if x (m) is on every line of the track the wheels run on.
-  bool onTrack(double x) const;
+  /// True if x (m) is on every line of the track the wheels run on (track()).
+  bool onTrack(double x) const { return onTrack(rail_line_, x); }
+  /// True if x (m) is on every line of the given track.
+  bool onTrack(int track, double x) const;
   /// Sets the stepped bridge state (e.g. an initial static deflection, or rest); sizes must match
   /// stateSize().
   void setBridgeState(const Eigen::VectorXd& d, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
@@ -219,8 +230,8 @@ class VbiSimulation {
   };
 
   /// Row of the shape functions (derivative 0) or of their first or second derivative along
-  /// the rail (1/m, 1/m^2) at x; empty off the rail line.
-  InterpolationRow wheelRow(double x, int derivative = 0) const;
+  /// the rail (1/m, 1/m^2) of a track at x; empty off that track.
+  InterpolationRow wheelRow(int track, double x, int derivative = 0) const;
   /// Consistent kinematics, before the solve: the vehicle's N' and N'' rows (appended to
   /// rows_dx_, rows_dxx_), the irregularity's rates and the entry/exit jumps under its wheels,
   /// and its share of the contact terms: columns col_dx, col_dxx of s_all_ and the known part
@@ -251,6 +262,7 @@ class VbiSimulation {
   std::optional<CraigBamptonReduction> reduction_;
   int rail_line_;
   std::vector<int> track_lines_;
+  std::vector<std::vector<int>> lines_of_track_;  // trackLines(k) of every track k
   TimeIntegrator integrator_;
   ContactKinematics kinematics_;
   double gravity_;
