@@ -27,11 +27,13 @@ const char* kUsage =
     "                    [--solid-modes-csv FILE.csv] [--model 2d|3d]\n"
     "                    [--solid-snapshots PREFIX [--snapshot-every S]] [--quiet]\n"
     "  --output FILE.csv  write t, <sensor>.displacement/.velocity/.acceleration (m, m/s,\n"
-    "                     m/s^2, positive up) and wheel<j>.contact_force (N, compression > 0)\n"
+    "                     m/s^2, positive up) and wheel<j>.contact_force (N, compression > 0;\n"
+    "                     a second_train's train2.wheel<j>.contact_force after them)\n"
     "  --dt S             time step in s (overrides time.dt)\n"
     "  --duration S       simulated time in s (overrides time.duration)\n"
     "  --vehicle-dofs     also write vehicle<i>.<dof>.displacement/.acceleration for every\n"
-    "                     vehicle DOF (body bounce m, pitch rad, wheels m)\n"
+    "                     vehicle DOF (body bounce m, pitch rad, wheels m; a second_train's\n"
+    "                     train2.vehicle<i>.<dof>...)\n"
     "  --modes            print the model's lowest eigenfrequencies\n"
     "  --modes-output FILE.csv  write them as mode,frequency_hz,description (quoted), then\n"
     "                     <sensor>.amplitude for each sensor (mass-normalised mode shape at the\n"
@@ -241,10 +243,14 @@ int main(int argc, char** argv) {
     const vbi::SolidBridgeModel* solid = runner.solidModel();
     std::printf("scenario   %s (%s)\n", sc.name.c_str(), scenario_path.c_str());
     if (solid) {
+      std::string second;
+      if (sc.second_train) {
+        second = ", second train on track " + std::to_string(sc.second_train_track + 1);
+      }
       std::printf("solid      3D model: %d DOFs (%d nodes, %d solids, %d rails), train on track "
-                  "%d; set-up (mesh, assembly, reduction, factor, static start) %.2f s\n",
+                  "%d%s; set-up (mesh, assembly, reduction, factor, static start) %.2f s\n",
                   solid->numDofs(), solid->mesh().numNodes(), solid->mesh().numElements(),
-                  solid->numLines(), runner.simulation().track() + 1, setup_s);
+                  solid->numLines(), runner.simulation().track() + 1, second.c_str(), setup_s);
       for (const auto& s : runner.sensors()) {
         const Eigen::Vector3d& p = solid->mesh().nodes[s.node()];
         std::printf("sensor     %-12s deck node %d at (%.3f, %.3f, %.3f) m, %s\n",

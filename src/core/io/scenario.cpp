@@ -159,9 +159,16 @@ std::pair<double, double> Scenario::bridgeExtent(const SolidBridgeModel& model) 
 }
 
 double Scenario::autoDuration(const SolidBridgeModel& model) const {
-  if (!train || train->vehicles.empty()) return 0.0;
   const double x_end = bridgeExtent(model).second;
-  return (x_end + train->length() - train->first_axle_x) / train->speed;
+  auto leaves = [x_end](const TrainSpec& t) {
+    return (x_end + t.length() - t.first_axle_x) / t.speed;
+  };
+  const bool first = train && !train->vehicles.empty();
+  const bool second = second_train && !second_train->vehicles.empty();
+  if (first && second) return std::max(leaves(*train), leaves(*second_train));
+  if (first) return leaves(*train);
+  if (second) return leaves(*second_train);
+  return 0.0;
 }
 
 namespace {

@@ -306,8 +306,12 @@ std::vector<VehicleSpec> vehiclesFromFile(const YamlMap& tm, const std::string& 
   return loadTrainDefinition(path).vehicles;
 }
 
-TrainSpec parseTrain(const YamlMap& tm, const std::string& source) {
-  tm.requireOnly({"speed", "first_axle_x", "static_start", "vehicles", "vehicles_file"});
+/// train, or second_train (which also has `track`, read by parseSecondTrain).
+TrainSpec parseTrain(const YamlMap& tm, const std::string& source, bool second = false) {
+  std::vector<std::string> keys{"speed", "first_axle_x", "static_start", "vehicles",
+                                "vehicles_file"};
+  if (second) keys.push_back("track");
+  tm.requireOnly(keys);
   TrainSpec t;
   t.speed = tm.number("speed", Range{0.0, 200.0, false, true}, "m/s");
   t.first_axle_x = tm.number("first_axle_x", 0.0, Range::any(), "m");
@@ -557,6 +561,28 @@ void parseSolidBridge(const YamlMap& top, Scenario& s) {
   s.solid_bridge = spec;
 }
 
+/// second_train: a train on a track of the 3D model at the same time as `train`; read after
+/// solid_bridge and model, which say whether there is a track for it.
+void parseSecondTrain(const YamlMap& top, Scenario& s) {
+  if (!top.has("second_train")) return;
+  const YamlMap tm = top.map("second_train");
+  if (s.model != BridgeModelKind::k3d) {
+    top.fail("second_train", "needs the 3D model (model: 3d): the vertical-plane model has one "
+                             "track");
+  }
+  s.second_train = parseTrain(tm, s.source, true);
+  const int n = static_cast<int>(s.solid_bridge->geometry.tracks.size());
+  if (tm.has("track")) {
+    s.second_train_track = tm.integer("track", 1, n) - 1;
+  } else if (n == 2) {
+    s.second_train_track = 1 - s.solid_bridge->train_track;  // the other track
+  } else {
+    tm.fail("track", "required: the bridge has " + std::to_string(n) +
+                         " track(s) (solid_bridge.tracks), so there is no other track to default "
+                         "to; accepted [1, " + std::to_string(n) + "]");
+  }
+}
+
 }  // namespace
 
 // The sections in the order they are checked, so that the first error reported is the same
@@ -565,7 +591,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   const YamlMap top(parseYamlText(text, source), source, "");
   top.requireOnly({"name", "description", "gravity", "time", "integrator", "solver",
                    "eigen_analysis", "structure", "track", "train", "sensors", "design_check",
-                   "solid_bridge", "model"});
+                   "solid_bridge", "model", "second_train"});
   Scenario s;
   s.source = source;
   s.name = top.string("name");
@@ -594,6 +620,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   if (s.model == BridgeModelKind::k3d && !s.solid_bridge) {
     top.fail("model", "'3d' needs a solid_bridge section (solid_bridge: {} is the paper's bridge)");
   }
+  parseSecondTrain(top, s);
   return s;
 }
 

@@ -26,15 +26,25 @@ void checkOptions(const LiveSimulationOptions& o) {
   if (o.bridge_start) check("bridge_start", *o.bridge_start, Range::any(), "m");
 }
 
-// The scenario as the runner builds it: its train only if it is to be played.
+// The scenario as the runner builds it: its trains only if they are to be played.
 Scenario withTrainIf(Scenario s, bool keep_train) {
-  if (!keep_train) s.train.reset();
+  if (!keep_train) {
+    s.train.reset();
+    s.second_train.reset();
+  }
   return s;
 }
 }  // namespace
 
 LiveSimulation::LiveSimulation(Scenario scenario, const LiveSimulationOptions& o) : o_(o) {
   checkOptions(o_);
+  if (o_.play_scenario_train && scenario.second_train) {
+    // A passage is one train on the simulation's track: the second would run unreported.
+    throw LiveSimulationOptionError(
+        "play_scenario_train",
+        " = true, but the scenario has a second_train: the live simulation plays one train (the "
+        "scenario's train); run both with vbi_simulate, or leave play_scenario_train false");
+  }
   const std::optional<TrainSpec> train = scenario.train;
   runner_ = std::make_unique<ScenarioRunner>(withTrainIf(std::move(scenario), o_.play_scenario_train),
                                              ScenarioRunner::OpenEnded{});

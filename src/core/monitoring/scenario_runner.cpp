@@ -1,5 +1,6 @@
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -51,22 +52,39 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
                                              scenario_.contact_kinematics);
     }
   }
-  if (scenario_.train) {
-    const auto& t = *scenario_.train;
+  if (scenario_.second_train && !solid) {
+    // The file said model: 3d (the loader checks that), a --model 2d override did not.
+    throw ConfigError(scenario_.source + ": second_train: needs the 3D model (model: 3d): the "
+                                         "vertical-plane model has one track");
+  }
+  // Each train on its track: the first on the simulation's, the second on second_train.track.
+  auto put_on = [&](const TrainSpec& t, const std::string& key, int track) {
     const auto offsets = t.vehicleOffsets();
     std::vector<int> ids;
     for (size_t i = 0; i < t.vehicles.size(); ++i) {
       try {
         ids.push_back(sim_->addVehicle(buildVehicle(t.vehicles[i]), t.first_axle_x - offsets[i],
-                                       t.speed));
+                                       t.speed, track));
       } catch (const std::invalid_argument& e) {
-        throw ConfigError(scenario_.source + ": train.vehicles[" + std::to_string(i) +
+        throw ConfigError(scenario_.source + ": " + key + ".vehicles[" + std::to_string(i) +
                           "] with integrator '" + integratorTypeName(scenario_.integrator) +
                           "': " + e.what());
       }
     }
-    if (t.static_start) sim_->placeInStaticEquilibrium(ids);
+    return ids;
+  };
+  if (scenario_.train) train_ids_ = put_on(*scenario_.train, "train", sim_->track());
+  if (scenario_.second_train) {
+    second_train_ids_ =
+        put_on(*scenario_.second_train, "second_train", scenario_.second_train_track);
   }
+  // Both trains' static deflections together (the bridge carries them at once).
+  std::vector<int> at_rest;
+  if (scenario_.train && scenario_.train->static_start) at_rest = train_ids_;
+  if (scenario_.second_train && scenario_.second_train->static_start) {
+    at_rest.insert(at_rest.end(), second_train_ids_.begin(), second_train_ids_.end());
+  }
+  if (!at_rest.empty()) sim_->placeInStaticEquilibrium(at_rest);
   if (solid) {
     // A sensor of the 3D model: the deck-top node nearest (x, y), vertical or lateral.
     for (size_t i = 0; i < scenario_.sensors.size(); ++i) {
@@ -104,12 +122,17 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
   } else if (scenario_.duration) {
     duration_ = *scenario_.duration;
   } else {
-    if (!scenario_.train) {
+    if (!scenario_.train && !scenario_.second_train) {
       throw ConfigError(scenario_.source +
                         ": time.duration: 'auto' needs a train (give a duration in s)");
     }
     duration_ = auto_duration() + scenario_.free_decay;
   }
+}
+
+bool ScenarioRunner::inSecondTrain(int vehicle_id) const {
+  return std::find(second_train_ids_.begin(), second_train_ids_.end(), vehicle_id) !=
+         second_train_ids_.end();
 }
 
 int ScenarioRunner::numWheels() const {
@@ -125,11 +148,21 @@ std::vector<std::string> ScenarioRunner::columnNames() const {
     c.push_back(s.name() + ".velocity");
     c.push_back(s.name() + ".acceleration");
   }
-  for (int j = 0; j < numWheels(); ++j) c.push_back("wheel" + std::to_string(j) + ".contact_force");
+  // The second train's columns carry its prefix (train2.), its wheels and vehicles numbered
+  // from 0: the first train's names are those of a scenario with one train.
+  int wheel[2] = {0, 0};
+  for (const auto& v : sim_->vehicles()) {
+    const int k = inSecondTrain(v.id) ? 1 : 0;
+    for (int j = 0; j < v.model.numWheels(); ++j)
+      c.push_back(std::string(k ? "train2." : "") + "wheel" + std::to_string(wheel[k]++) +
+                  ".contact_force");
+  }
   if (record_vehicle_dofs_) {
-    int i = 0;
+    int vehicle[2] = {0, 0};
     for (const auto& v : sim_->vehicles()) {
-      const std::string prefix = "vehicle" + std::to_string(i++) + ".";
+      const int k = inSecondTrain(v.id) ? 1 : 0;
+      const std::string prefix =
+          std::string(k ? "train2." : "") + "vehicle" + std::to_string(vehicle[k]++) + ".";
       for (const auto& name : v.model.fullDofNames()) {
         c.push_back(prefix + name + ".displacement");
         c.push_back(prefix + name + ".acceleration");

@@ -1,7 +1,8 @@
 // Stepping the 3D bridge (model: 3d): the wheelset on a track's two rails, the full model against
 // a static solve under a crawling vehicle, and the reduced model (solid_bridge.reduction, modal)
 // against the full one at A2 with the cut-off chosen by a convergence study. A coarse single
-// 12 m span keeps each run to a few thousand DOFs and a few hundred steps.
+// 12 m span keeps each run to a few thousand DOFs and a few hundred steps. Two trains on its
+// two tracks at once: superposition, symmetry and the refusals.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include "vbi_monitor/core/io/scenario_loader.h"
 #include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
+#include "vbi_monitor/core/vbi/vehicle_library.h"
 
 namespace vbi {
 namespace {
@@ -270,6 +272,203 @@ TEST(SolidStepping, ScenarioKeysAreCheckedAndNamed) {
       << message(lateral_2d);
   EXPECT_EQ(message(smallBridge()), "");
   EXPECT_EQ(scenarioOf(smallBridge()).model, BridgeModelKind::k3d);
+}
+
+// Two tracks at once (issue 13): the small span with tracks at y = +-1.5 m, `train` on
+// solid_bridge.train_track and `second_train` on the other.
+std::string twoTracks(const std::string& text) {
+  std::string t = text;
+  const size_t at = t.find("  tracks: [");
+  t.replace(at, t.find('\n', at) - at, "  tracks: [1.5, -1.5]");
+  return t;
+}
+
+/// A train of moving forces, as train or second_train (`key`), its track given if track > 0.
+std::string forces(const std::string& key, double load, double first_axle_x, int track = 0) {
+  return key + ":\n  speed: 20.0\n  first_axle_x: " + std::to_string(first_axle_x) + "\n" +
+         (track > 0 ? "  track: " + std::to_string(track) + "\n" : std::string()) +
+         "  vehicles:\n    - {type: moving_force, load: " + std::to_string(load) + "}\n"
+         "    - {type: moving_force, load: " + std::to_string(0.5 * load) + ", gap: 3.0}\n";
+}
+
+/// smallBridge on two tracks with its sprung train replaced by `trains` (train, second_train).
+std::string twoTrackScenario(const std::string& trains, const std::string& solid_extra = "") {
+  std::string t = twoTracks(smallBridge(solid_extra));
+  const size_t a = t.find("train:\n"), b = t.find("sensors:\n");
+  t.erase(a, b - a);
+  return t + trains;
+}
+
+/// Deck sensors of the two-track runs: centre line vertical and lateral, and the two points
+/// under the tracks' centre lines (mirrored), at mid-span.
+Scenario withDeckSensors(Scenario s) {
+  s.sensors.clear();
+  auto add = [&](const std::string& name, double y, SensorDirection dir) {
+    SensorSpec sp;
+    sp.name = name;
+    sp.line = "rail";
+    sp.x = 6.0;
+    sp.y = y;
+    sp.direction = dir;
+    s.sensors.push_back(sp);
+  };
+  add("centre", 0.0, SensorDirection::kVertical);
+  add("centre_lateral", 0.0, SensorDirection::kLateral);
+  add("left", 1.5, SensorDirection::kVertical);
+  add("right", -1.5, SensorDirection::kVertical);
+  return s;
+}
+
+/// Every CSV row of a run of `text` (0.3 s: the forces reach mid-span).
+std::vector<std::vector<double>> rowsOf(const std::string& text,
+                                        std::vector<std::string>* columns = nullptr) {
+  Scenario s = withDeckSensors(scenarioOf(text));
+  s.duration = 0.3;
+  ScenarioRunner r(std::move(s));
+  if (columns) *columns = r.columnNames();
+  std::vector<std::vector<double>> rows;
+  r.run([&](const std::vector<double>& row) { rows.push_back(row); });
+  return rows;
+}
+
+/// Two trains on two tracks are the sum of each alone (moving forces on a linear bridge) at
+/// the four deck sensors, every step; their wheel columns are each one's.
+void expectSuperposition(const std::string& solid_extra) {
+  const std::string a = forces("train", 1.0e5, -1.0);
+  const std::string b_alone = forces("train", 8.0e4, 2.0);
+  const std::string b = forces("second_train", 8.0e4, 2.0);
+  const auto ra = rowsOf(twoTrackScenario(a, solid_extra));
+  const auto rb = rowsOf(twoTrackScenario(b_alone, solid_extra + "  train_track: 2\n"));
+  std::vector<std::string> columns;
+  const auto rab = rowsOf(twoTrackScenario(a + b, solid_extra), &columns);
+  ASSERT_EQ(columns.size(), 1u + 12u + 4u);
+  EXPECT_EQ(columns[13], "wheel0.contact_force");
+  EXPECT_EQ(columns[15], "train2.wheel0.contact_force");
+  EXPECT_EQ(columns[16], "train2.wheel1.contact_force");
+  ASSERT_EQ(ra.size(), rab.size());
+  ASSERT_EQ(rb.size(), rab.size());
+  double peak = 0.0, worst = 0.0;
+  for (size_t i = 0; i < rab.size(); ++i) {
+    for (size_t k = 1; k <= 12; ++k) {
+      peak = std::max(peak, std::abs(rab[i][k]));
+      worst = std::max(worst, std::abs(rab[i][k] - (ra[i][k] + rb[i][k])));
+    }
+    EXPECT_EQ(rab[i][13], ra[i][13]);
+    EXPECT_EQ(rab[i][15], rb[i][13]);
+  }
+  std::printf("[measured] two tracks: largest reading %.3e, off the sum by %.1e\n", peak, worst);
+  EXPECT_GT(std::abs(rab.back()[1]), 1e-5);  // the forces near mid-span: a millimetre's tenth
+  EXPECT_LT(worst, 1e-9 * peak) << "peak " << peak;
+}
+
+TEST(SolidStepping, TwoTrainsOnTwoTracksAreTheSumOfEachAloneOnTheFullModel) {
+  expectSuperposition("");
+}
+
+TEST(SolidStepping, TwoTrainsOnTwoTracksAreTheSumOfEachAloneOnTheReducedModel) {
+  expectSuperposition(modal(60.0));
+}
+
+TEST(SolidStepping, IdenticalTrainsOnSymmetricTracksNeitherTwistNorSwayTheGirder) {
+  // The same sprung vehicle on each track, the tracks at y = +-1.5 m of a symmetric girder:
+  // the centre line does not move laterally (no torsion, no sway) and mirrored points move
+  // alike; one train alone on track 1 twists it (so the reading means something).
+  const std::string vehicle =
+      "  speed: 20.0\n  first_axle_x: -1.0\n  vehicles:\n"
+      "    - {type: sprung_mass, body_mass: 20000, wheel_mass: 1500,"
+      " suspension_stiffness: 2.0e6, suspension_damping: 2.0e4}\n";
+  const auto both = rowsOf(twoTrackScenario("train:\n" + vehicle + "second_train:\n" + vehicle));
+  const auto one = rowsOf(twoTrackScenario("train:\n" + vehicle));
+  double vertical = 0.0, lateral = 0.0, lateral_one = 0.0, mirror = 0.0, force = 0.0;
+  for (size_t i = 0; i < both.size(); ++i) {
+    const auto& r = both[i];
+    for (int q = 0; q < 3; ++q) {
+      vertical = std::max(vertical, std::abs(r[7 + q]));
+      lateral = std::max(lateral, std::abs(r[4 + q]));
+      lateral_one = std::max(lateral_one, std::abs(one[i][4 + q]));
+      mirror = std::max(mirror, std::abs(r[7 + q] - r[10 + q]));
+    }
+    force = std::max(force, std::abs(r[13] - r[14]));  // wheel0 and train2.wheel0
+  }
+  std::printf("[measured] symmetric trains: vertical under a track %.3e, centre lateral %.1e "
+              "(one train: %.3e), mirrored points differ by %.1e, wheels by %.1e N\n",
+              vertical, lateral, lateral_one, mirror, force);
+  EXPECT_GT(vertical, 1e-5);
+  EXPECT_GT(lateral_one, 1e-3 * vertical);
+  EXPECT_LT(lateral, 1e-9 * vertical) << "one train: " << lateral_one;
+  EXPECT_LT(mirror, 1e-9 * vertical);
+  EXPECT_LT(force, 1e-6);  // N, of about 2e5
+}
+
+TEST(SolidStepping, SecondTrainKeysAreCheckedAndNamed) {
+  auto message = [](const std::string& text) {
+    try {
+      parseScenario(text, "small_3d.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string a = forces("train", 1.0e5, -1.0);
+  EXPECT_EQ(message(twoTrackScenario(a + forces("second_train", 1e5, 0.0))), "");
+  EXPECT_EQ(scenarioOf(twoTrackScenario(a + forces("second_train", 1e5, 0.0)))
+                .second_train_track, 1);  // the other track, 0-based
+  // A track out of range, named with the accepted range.
+  const std::string bad_track = message(twoTrackScenario(a + forces("second_train", 1e5, 0, 3)));
+  EXPECT_NE(bad_track.find("second_train.track: value 3 is out of range: accepted [1, 2]"),
+            std::string::npos) << bad_track;
+  // One track only: no other track to default to.
+  std::string one_track = smallBridge() + forces("second_train", 1e5, 0.0);
+  EXPECT_NE(message(one_track).find("second_train.track: required"), std::string::npos)
+      << message(one_track);
+  EXPECT_EQ(message(smallBridge() + forces("second_train", 1e5, 0.0, 1)), "");  // behind it
+  // The vertical-plane model has one track.
+  std::string planar = twoTrackScenario(a + forces("second_train", 1e5, 0.0));
+  planar.replace(planar.find("model: 3d"), 9, "model: 2d");
+  planar.replace(planar.find("  - {name: A2_lateral"), 0, "#");
+  EXPECT_NE(message(planar).find("second_train: needs the 3D model (model: 3d)"),
+            std::string::npos) << message(planar);
+  // Both trains run towards +x: a direction or a negative speed is refused.
+  std::string reverse = twoTrackScenario(a + forces("second_train", 1e5, 0.0));
+  reverse += "  direction: reverse\n";
+  EXPECT_NE(message(reverse).find("second_train.direction: unknown key 'direction'"),
+            std::string::npos)
+      << message(reverse);
+  std::string negative = twoTrackScenario(a + forces("second_train", 1e5, 0.0));
+  negative.replace(negative.rfind("speed: 20.0"), 11, "speed: -20.0");
+  EXPECT_NE(message(negative).find("second_train.speed"), std::string::npos) << message(negative);
+}
+
+TEST(SolidStepping, SecondTrainRefusalsOutsideTheLoader) {
+  const std::string text =
+      twoTrackScenario(forces("train", 1e5, -1.0) + forces("second_train", 1e5, 0.0));
+  // --model 2d over a file that says 3d.
+  Scenario planar = scenarioOf(text);
+  planar.model = BridgeModelKind::k2d;
+  planar.sensors.resize(1);
+  try {
+    ScenarioRunner r(std::move(planar));
+    ADD_FAILURE() << "a second train on the vertical-plane model was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("second_train: needs the 3D model"), std::string::npos)
+        << e.what();
+  }
+  // The live simulation plays one train.
+  LiveSimulationOptions o;
+  o.sensor_rate = 100.0;
+  o.play_scenario_train = true;
+  EXPECT_THROW(LiveSimulation(scenarioOf(text), o), LiveSimulationOptionError);
+  o.play_scenario_train = false;  // then neither train: the node's passages come by request
+  LiveSimulation live(scenarioOf(text), o);
+  EXPECT_EQ(live.simulation().vehicles().size(), 0u);
+  // The core: a track the bridge does not have.
+  ScenarioRunner r(scenarioOf(text));
+  EXPECT_EQ(r.secondTrainVehicleIds().size(), 2u);
+  EXPECT_EQ(r.simulation().vehicles().back().track, 1);
+  EXPECT_THROW(r.simulation().addVehicle(makeMovingForce(1e4), 0.0, 20.0, 2),
+               std::invalid_argument);
+  EXPECT_THROW(r.simulation().addVehicle(makeMovingForce(1e4), 0.0, 20.0, -1),
+               std::invalid_argument);
 }
 
 }  // namespace

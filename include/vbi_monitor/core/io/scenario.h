@@ -182,6 +182,12 @@ struct Scenario {
   std::optional<double> bridge_start, bridge_end;  ///< m; default: the rail line's extent
   IrregularitySpec irregularity;
   std::optional<TrainSpec> train;
+  /// second_train: another train at the same time on a track of the 3D model (model: 3d only),
+  /// towards +x like the first; its keys as train's, plus track.
+  std::optional<TrainSpec> second_train;
+  /// second_train.track (1-based in the file; default the track other than
+  /// solid_bridge.train_track): the track it runs on, 0-based.
+  int second_train_track = 0;
   std::vector<SensorSpec> sensors;
   std::optional<DesignCheckSpec> design_check;
   std::optional<SolidBridgeSpec> solid_bridge;  ///< the 3D model, if the file describes it
@@ -210,7 +216,8 @@ struct Scenario {
   double autoDuration(const StructuralModel& model) const;
   /// The 3D model's extent: its first to its last bearing line (m).
   std::pair<double, double> bridgeExtent(const SolidBridgeModel& model) const;
-  /// The same for the 3D model: its bridge ends at its last bearing line.
+  /// The same for the 3D model: its bridge ends at its last bearing line; with a second_train,
+  /// when the last wheel of either train has left it.
   double autoDuration(const SolidBridgeModel& model) const;
 };
 

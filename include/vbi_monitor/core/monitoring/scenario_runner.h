@@ -59,13 +59,19 @@ class ScenarioRunner {
   /// The 3D model stepped (scenario model: 3d), or null for the vertical-plane one.
   const SolidBridgeModel* solidModel() const { return solid_.get(); }
   double duration() const { return duration_; }
+  /// All wheels on the model (of both trains).
   int numWheels() const;
+  /// Vehicle ids (VbiSimulation::vehicles()) of the scenario's train and of its second_train
+  /// (empty without one), as put on the model.
+  const std::vector<int>& trainVehicleIds() const { return train_ids_; }
+  const std::vector<int>& secondTrainVehicleIds() const { return second_train_ids_; }
 
   /// Adds vehicle<i>.<dof>.displacement and .acceleration columns (m or rad, and rates) for
   /// every vehicle DOF (body bounce/pitch, wheels) after the contact forces.
   void setRecordVehicleDofs(bool on) { record_vehicle_dofs_ = on; }
 
-  /// CSV columns: t, <sensor>.displacement/.velocity/.acceleration, wheel<j>.contact_force.
+  /// CSV columns: t, <sensor>.displacement/.velocity/.acceleration, wheel<j>.contact_force
+  /// (the train's), train2.wheel<j>.contact_force (the second_train's).
   std::vector<std::string> columnNames() const;
   /// The current values in the order of columnNames().
   void currentRow(std::vector<double>& row) const;
@@ -79,11 +85,13 @@ class ScenarioRunner {
 
  private:
   ScenarioRunner(Scenario scenario, double dt_override, double duration_override, bool timed);
+  bool inSecondTrain(int vehicle_id) const;
 
   Scenario scenario_;
   std::unique_ptr<VbiSimulation> sim_;
   std::shared_ptr<const SolidBridgeModel> solid_;  // the 3D model stepped, or null
   std::vector<SensorPoint> sensors_;
+  std::vector<int> train_ids_, second_train_ids_;
   double duration_ = 0.0;
   bool record_vehicle_dofs_ = false;
 };
