@@ -159,15 +159,21 @@ std::pair<double, double> Scenario::bridgeExtent(const SolidBridgeModel& model) 
 }
 
 double Scenario::autoDuration(const SolidBridgeModel& model) const {
-  const double x_end = bridgeExtent(model).second;
-  auto leaves = [x_end](const TrainSpec& t) {
+  const auto [x_start, x_end] = bridgeExtent(model);
+  auto leaves = [x_end = x_end](const TrainSpec& t) {
     return (x_end + t.length() - t.first_axle_x) / t.speed;
+  };
+  // A reversed second train leaves over the first bearing line.
+  auto second_leaves = [&, x_start = x_start](const TrainSpec& t) {
+    return second_train_direction == TravelDirection::kNegativeX
+               ? (t.first_axle_x + t.length() - x_start) / t.speed
+               : leaves(t);
   };
   const bool first = train && !train->vehicles.empty();
   const bool second = second_train && !second_train->vehicles.empty();
-  if (first && second) return std::max(leaves(*train), leaves(*second_train));
+  if (first && second) return std::max(leaves(*train), second_leaves(*second_train));
   if (first) return leaves(*train);
-  if (second) return leaves(*second_train);
+  if (second) return second_leaves(*second_train);
   return 0.0;
 }
 

@@ -306,11 +306,11 @@ std::vector<VehicleSpec> vehiclesFromFile(const YamlMap& tm, const std::string& 
   return loadTrainDefinition(path).vehicles;
 }
 
-/// train, or second_train (which also has `track`, read by parseSecondTrain).
+/// train, or second_train (which also has `track` and `direction`, read by parseSecondTrain).
 TrainSpec parseTrain(const YamlMap& tm, const std::string& source, bool second = false) {
   std::vector<std::string> keys{"speed", "first_axle_x", "static_start", "vehicles",
                                 "vehicles_file"};
-  if (second) keys.push_back("track");
+  if (second) keys.insert(keys.end(), {"track", "direction"});
   tm.requireOnly(keys);
   TrainSpec t;
   t.speed = tm.number("speed", Range{0.0, 200.0, false, true}, "m/s");
@@ -581,6 +581,9 @@ void parseSecondTrain(const YamlMap& top, Scenario& s) {
                          " track(s) (solid_bridge.tracks), so there is no other track to default "
                          "to; accepted [1, " + std::to_string(n) + "]");
   }
+  s.second_train_direction = tm.choice("direction", {"forward", "reverse"}, "forward") == "reverse"
+                                 ? TravelDirection::kNegativeX
+                                 : TravelDirection::kPositiveX;
 }
 
 }  // namespace

@@ -57,14 +57,18 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
     throw ConfigError(scenario_.source + ": second_train: needs the 3D model (model: 3d): the "
                                          "vertical-plane model has one track");
   }
-  // Each train on its track: the first on the simulation's, the second on second_train.track.
-  auto put_on = [&](const TrainSpec& t, const std::string& key, int track) {
+  // Each train on its track: the first on the simulation's, the second on second_train.track
+  // in its direction (reversed, its vehicles trail at larger x).
+  auto put_on = [&](const TrainSpec& t, const std::string& key, int track,
+                    TravelDirection direction) {
     const auto offsets = t.vehicleOffsets();
+    const double behind = direction == TravelDirection::kNegativeX ? -1.0 : 1.0;
     std::vector<int> ids;
     for (size_t i = 0; i < t.vehicles.size(); ++i) {
       try {
-        ids.push_back(sim_->addVehicle(buildVehicle(t.vehicles[i]), t.first_axle_x - offsets[i],
-                                       t.speed, track));
+        ids.push_back(sim_->addVehicle(buildVehicle(t.vehicles[i]),
+                                       t.first_axle_x - behind * offsets[i], t.speed, track,
+                                       direction));
       } catch (const std::invalid_argument& e) {
         throw ConfigError(scenario_.source + ": " + key + ".vehicles[" + std::to_string(i) +
                           "] with integrator '" + integratorTypeName(scenario_.integrator) +
@@ -73,10 +77,12 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
     }
     return ids;
   };
-  if (scenario_.train) train_ids_ = put_on(*scenario_.train, "train", sim_->track());
+  if (scenario_.train) {
+    train_ids_ = put_on(*scenario_.train, "train", sim_->track(), TravelDirection::kPositiveX);
+  }
   if (scenario_.second_train) {
-    second_train_ids_ =
-        put_on(*scenario_.second_train, "second_train", scenario_.second_train_track);
+    second_train_ids_ = put_on(*scenario_.second_train, "second_train",
+                               scenario_.second_train_track, scenario_.second_train_direction);
   }
   // Both trains' static deflections together (the bridge carries them at once).
   std::vector<int> at_rest;

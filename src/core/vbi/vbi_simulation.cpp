@@ -243,7 +243,8 @@ int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed
   return addVehicle(std::move(vehicle), x_front, speed, rail_line_);
 }
 
-int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed, int track) {
+int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed, int track,
+                              TravelDirection direction) {
   if (track < 0 || track >= bridge_->numTracks()) {
     std::ostringstream os;
     os << "vehicle track = " << track << " is out of range: the bridge has "
@@ -288,6 +289,7 @@ int VbiSimulation::addVehicle(VehicleModel vehicle, double x_front, double speed
   mv.id = next_id_++;
   mv.track = track;
   mv.speed = speed;
+  mv.direction = direction == TravelDirection::kNegativeX ? -1.0 : 1.0;
   mv.x_front_start = x_front;
   mv.t_start = t_;
   mv.wheel_offsets = vehicle.wheelOffsets();
@@ -497,7 +499,7 @@ void VbiSimulation::step() {
     if (mv.consistent_kinematics) {
       // The wheels' rates from the bridge's new ones, and their differences from the Newmark
       // differences of w, which the condensed right-hand side assumed.
-      const double speed = mv.speed;
+      const double speed = mv.velocity();  // dx/dt, signed
       c.wd.resize(nw);
       c.wdd.resize(nw);
       c.da.resize(nw);
@@ -559,7 +561,7 @@ void VbiSimulation::addConsistentContact(const MovingVehicle& mv, Condensations&
   const VehicleCondensation& cond = c.step;
   const int nw = cond.numWheels();
   const int nu = cond.numBodyDofs();
-  const double v = mv.speed;
+  const double v = mv.velocity();  // dx/dt, signed: r' = v r_x, N' d v, ...
   const double a0 = ti.massCoefficient(), a1 = ti.dampingCoefficient();
   const int first = static_cast<int>(rows_dx_.size());
   c.jump.setZero(nw);
@@ -575,8 +577,10 @@ void VbiSimulation::addConsistentContact(const MovingVehicle& mv, Condensations&
     // the structure through the wheels coupled to this one (a bar's pitch).
     const bool on1 = onStructure(rows_[off + j]), on0 = onStructure(mv.wheel_rows[j]);
     if (on1 != on0) {
+      // Running towards +x a wheel comes on at the structure's start and leaves at its end;
+      // towards -x the other way round.
       const BeamLine& line = bridge_->lineGeometry(lines_of_track_[mv.track].front());
-      const double x_end = on1 ? line.xStart() : line.xEnd();
+      const double x_end = on1 == (mv.direction > 0.0) ? line.xStart() : line.xEnd();
       const double share =
           wheelRow(mv.track, x_end, 0).dot(v_) + v * wheelRow(mv.track, x_end, 1).dot(d_);
       c.jump[j] = on1 ? share : -share;

@@ -347,18 +347,26 @@ void expectSuperposition(const std::string& solid_extra) {
   EXPECT_EQ(columns[16], "train2.wheel1.contact_force");
   ASSERT_EQ(ra.size(), rab.size());
   ASSERT_EQ(rb.size(), rab.size());
-  double peak = 0.0, worst = 0.0;
+  // Per column (each sensor's displacement, velocity, acceleration): off the sum by at most
+  // 1e-8 of that column's peak (round-off: measured up to 1.2e-9 on the full model).
+  std::vector<double> peak(13, 0.0), worst(13, 0.0);
   for (size_t i = 0; i < rab.size(); ++i) {
     for (size_t k = 1; k <= 12; ++k) {
-      peak = std::max(peak, std::abs(rab[i][k]));
-      worst = std::max(worst, std::abs(rab[i][k] - (ra[i][k] + rb[i][k])));
+      peak[k] = std::max(peak[k], std::abs(rab[i][k]));
+      worst[k] = std::max(worst[k], std::abs(rab[i][k] - (ra[i][k] + rb[i][k])));
     }
     EXPECT_EQ(rab[i][13], ra[i][13]);
     EXPECT_EQ(rab[i][15], rb[i][13]);
   }
-  std::printf("[measured] two tracks: largest reading %.3e, off the sum by %.1e\n", peak, worst);
-  EXPECT_GT(std::abs(rab.back()[1]), 1e-5);  // the forces near mid-span: a millimetre's tenth
-  EXPECT_LT(worst, 1e-9 * peak) << "peak " << peak;
+  double relative = 0.0;
+  for (size_t k = 1; k <= 12; ++k) {
+    EXPECT_GT(peak[k], 0.0) << columns[k];
+    EXPECT_LT(worst[k], 1e-8 * peak[k]) << columns[k] << ": peak " << peak[k];
+    relative = std::max(relative, worst[k] / peak[k]);
+  }
+  std::printf("[measured] two tracks: centre peak displacement %.3e m, off the sum by at most "
+              "%.1e of a column's peak\n", peak[1], relative);
+  EXPECT_GT(peak[1], 1e-5);  // the forces near mid-span: a tenth of a millimetre
 }
 
 TEST(SolidStepping, TwoTrainsOnTwoTracksAreTheSumOfEachAloneOnTheFullModel) {
@@ -379,25 +387,72 @@ TEST(SolidStepping, IdenticalTrainsOnSymmetricTracksNeitherTwistNorSwayTheGirder
       " suspension_stiffness: 2.0e6, suspension_damping: 2.0e4}\n";
   const auto both = rowsOf(twoTrackScenario("train:\n" + vehicle + "second_train:\n" + vehicle));
   const auto one = rowsOf(twoTrackScenario("train:\n" + vehicle));
-  double vertical = 0.0, lateral = 0.0, lateral_one = 0.0, mirror = 0.0, force = 0.0;
+  // q: displacement, velocity, acceleration.
+  double vertical[3] = {}, lateral[3] = {}, lateral_one[3] = {}, mirror[3] = {}, force = 0.0;
   for (size_t i = 0; i < both.size(); ++i) {
     const auto& r = both[i];
     for (int q = 0; q < 3; ++q) {
-      vertical = std::max(vertical, std::abs(r[7 + q]));
-      lateral = std::max(lateral, std::abs(r[4 + q]));
-      lateral_one = std::max(lateral_one, std::abs(one[i][4 + q]));
-      mirror = std::max(mirror, std::abs(r[7 + q] - r[10 + q]));
+      vertical[q] = std::max(vertical[q], std::abs(r[7 + q]));
+      lateral[q] = std::max(lateral[q], std::abs(r[4 + q]));
+      lateral_one[q] = std::max(lateral_one[q], std::abs(one[i][4 + q]));
+      mirror[q] = std::max(mirror[q], std::abs(r[7 + q] - r[10 + q]));
     }
     force = std::max(force, std::abs(r[13] - r[14]));  // wheel0 and train2.wheel0
   }
-  std::printf("[measured] symmetric trains: vertical under a track %.3e, centre lateral %.1e "
-              "(one train: %.3e), mirrored points differ by %.1e, wheels by %.1e N\n",
-              vertical, lateral, lateral_one, mirror, force);
-  EXPECT_GT(vertical, 1e-5);
-  EXPECT_GT(lateral_one, 1e-3 * vertical);
-  EXPECT_LT(lateral, 1e-9 * vertical) << "one train: " << lateral_one;
-  EXPECT_LT(mirror, 1e-9 * vertical);
+  std::printf("[measured] symmetric trains: displacement under a track %.3e m, centre lateral "
+              "%.1e m (one train: %.3e m), mirrored points differ by %.1e m, wheels by %.1e N\n",
+              vertical[0], lateral[0], lateral_one[0], mirror[0], force);
+  EXPECT_GT(vertical[0], 1e-5);
+  for (int q = 0; q < 3; ++q) {
+    EXPECT_GT(lateral_one[q], 1e-3 * vertical[q]) << q;
+    EXPECT_LT(lateral[q], 1e-8 * lateral_one[q]) << q;
+    EXPECT_LT(mirror[q], 1e-9 * vertical[q]) << q;
+  }
   EXPECT_LT(force, 1e-6);  // N, of about 2e5
+}
+
+TEST(SolidStepping, AReversedTrainCrossesAsTheMirrorImageOfAForwardOne) {
+  // The 12 m span is symmetric about mid-span but for its bearings (fixed at x = 0, sliding at
+  // 12 m): the sprung vehicle from x = -1 m towards +x, and as a reversed second_train from
+  // 13 m towards -x, load A2 (mid-span) alike. Under Newmark the vehicle's wheel mass takes the
+  // consistent contact kinematics, whose rates carry the signed speed (u' = N d' + v N' d).
+  std::string forward = smallBridge();
+  forward.replace(forward.find("{type: hht_alpha, alpha: -0.05}"), 31, "{type: newmark}");
+  std::string reversed = forward;
+  const size_t a = reversed.find("train:\n"), b = reversed.find("sensors:\n");
+  std::string train = reversed.substr(a, b - a);
+  reversed.erase(a, b - a);
+  train.replace(0, 6, "second_train:\n  track: 1\n  direction: reverse\n");
+  train.replace(train.find("first_axle_x: -1.0"), 18, "first_axle_x: 13.0");
+  reversed += train;
+  auto run_all = [](const std::string& text, double& duration, double& x_last) {
+    ScenarioRunner r(scenarioOf(text));
+    duration = r.duration();
+    std::vector<std::vector<double>> rows;
+    r.run([&](const std::vector<double>& row) { rows.push_back(row); });
+    const MovingVehicle& v = r.simulation().vehicles().back();
+    x_last = v.wheelPosition(0, r.simulation().time());
+    return rows;
+  };
+  double t_f = 0.0, t_r = 0.0, x_f = 0.0, x_r = 0.0;
+  const auto f = run_all(forward, t_f, x_f);
+  const auto r = run_all(reversed, t_r, x_r);
+  EXPECT_NEAR(t_r, t_f, 1e-12);  // auto: the reversed one leaves over the first bearing line
+  EXPECT_NEAR(x_r, 12.0 - x_f, 1e-9);
+  ASSERT_EQ(f.size(), r.size());
+  double peak = 0.0, off = 0.0, force_off = 0.0, weight = 21500.0 * 9.81;
+  for (size_t i = 0; i < f.size(); ++i) {
+    peak = std::max(peak, std::abs(f[i][1]));
+    off = std::max(off, std::abs(f[i][1] - r[i][1]));
+    force_off = std::max(force_off, std::abs(f[i][7] - r[i][7]));  // wheel0, train2.wheel0
+  }
+  std::printf("[measured] reversed train: A2 peak %.3e m, mirror off by %.1e m; contact forces "
+              "off by %.1e N\n", peak, off, force_off);
+  EXPECT_GT(peak, 1e-4);
+  // Measured 0.4 % and 0.6 % of the weight (the bearings); with the speed's sign lost in the
+  // consistent kinematics, 4 % and 5.6 %.
+  EXPECT_LT(off, 0.01 * peak);
+  EXPECT_LT(force_off, 0.02 * weight);
 }
 
 TEST(SolidStepping, SecondTrainKeysAreCheckedAndNamed) {
@@ -428,12 +483,13 @@ TEST(SolidStepping, SecondTrainKeysAreCheckedAndNamed) {
   planar.replace(planar.find("  - {name: A2_lateral"), 0, "#");
   EXPECT_NE(message(planar).find("second_train: needs the 3D model (model: 3d)"),
             std::string::npos) << message(planar);
-  // Both trains run towards +x: a direction or a negative speed is refused.
+  // The direction is a word; a negative speed is refused (reverse says it).
   std::string reverse = twoTrackScenario(a + forces("second_train", 1e5, 0.0));
-  reverse += "  direction: reverse\n";
-  EXPECT_NE(message(reverse).find("second_train.direction: unknown key 'direction'"),
-            std::string::npos)
-      << message(reverse);
+  EXPECT_EQ(scenarioOf(reverse + "  direction: reverse\n").second_train_direction,
+            TravelDirection::kNegativeX);
+  EXPECT_NE(message(reverse + "  direction: backwards\n").find("second_train.direction"),
+            std::string::npos) << message(reverse + "  direction: backwards\n");
+  EXPECT_NE(message(reverse + "  speed_sign: -1\n").find("accepted here"), std::string::npos);
   std::string negative = twoTrackScenario(a + forces("second_train", 1e5, 0.0));
   negative.replace(negative.rfind("speed: 20.0"), 11, "speed: -20.0");
   EXPECT_NE(message(negative).find("second_train.speed"), std::string::npos) << message(negative);

@@ -182,12 +182,15 @@ struct Scenario {
   std::optional<double> bridge_start, bridge_end;  ///< m; default: the rail line's extent
   IrregularitySpec irregularity;
   std::optional<TrainSpec> train;
-  /// second_train: another train at the same time on a track of the 3D model (model: 3d only),
-  /// towards +x like the first; its keys as train's, plus track.
+  /// second_train: another train at the same time on a track of the 3D model (model: 3d only);
+  /// its keys as train's, plus track and direction.
   std::optional<TrainSpec> second_train;
   /// second_train.track (1-based in the file; default the track other than
   /// solid_bridge.train_track): the track it runs on, 0-based.
   int second_train_track = 0;
+  /// second_train.direction: forward (towards +x, as train) or reverse (towards -x: its
+  /// first_axle_x is its leading axle's, the train behind it at larger x).
+  TravelDirection second_train_direction = TravelDirection::kPositiveX;
   std::vector<SensorSpec> sensors;
   std::optional<DesignCheckSpec> design_check;
   std::optional<SolidBridgeSpec> solid_bridge;  ///< the 3D model, if the file describes it

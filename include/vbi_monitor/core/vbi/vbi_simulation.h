@@ -53,6 +53,12 @@ enum class ContactKinematics {
 /// The word for `k` in scenario files: "auto", "newmark_differences" or "consistent".
 const char* contactKinematicsName(ContactKinematics k);
 
+/// Which way a vehicle runs along x: its leading axle first, the others behind it.
+enum class TravelDirection {
+  kPositiveX = 1,   ///< towards +x (every train of the vertical-plane model)
+  kNegativeX = -1,  ///< towards -x (a train on the other track of a two-track bridge)
+};
+
 /// One vehicle travelling at constant speed along the rail line.
 struct MovingVehicle {
   int id = 0;
@@ -60,7 +66,10 @@ struct MovingVehicle {
   /// addVehicle was given another.
   int track = 0;
   VehicleModel model;
-  double speed = 0.0;          ///< m/s, > 0 (towards +x)
+  double speed = 0.0;          ///< m/s, > 0, along `direction`
+  /// +1 towards +x, -1 towards -x (TravelDirection): the sign of dx/dt and of the axles'
+  /// offsets (behind the leading axle, so at larger x when running towards -x).
+  double direction = 1.0;
   double x_front_start = 0.0;  ///< m, leading axle at t_start
   double t_start = 0.0;        ///< s
   Eigen::VectorXd q, qd, qdd;  ///< reduced DOFs [free bodies; wheels], m or rad, and rates
@@ -71,8 +80,12 @@ struct MovingVehicle {
   Eigen::VectorXd external_load;             ///< reduced gravity + applied loads (constant)
   bool consistent_kinematics = false;        ///< its wheels use ContactKinematics::kConsistent
 
-  double frontPosition(double t) const { return x_front_start + speed * (t - t_start); }
-  double wheelPosition(int j, double t) const { return frontPosition(t) - wheel_offsets[j]; }
+  /// dx/dt of every axle, m/s (direction * speed).
+  double velocity() const { return direction * speed; }
+  double frontPosition(double t) const { return x_front_start + velocity() * (t - t_start); }
+  double wheelPosition(int j, double t) const {
+    return frontPosition(t) - direction * wheel_offsets[j];
+  }
   /// Full DOFs (body bounce/pitch then wheels) from the reduced ones.
   Eigen::VectorXd fullDisplacement() const { return model.fullFromReduced() * q; }
   Eigen::VectorXd fullVelocity() const { return model.fullFromReduced() * qd; }
@@ -137,7 +150,9 @@ class VbiSimulation {
   /// takes all wheels of all tracks together. Throws std::invalid_argument for a track out of
   /// [0, bridge().numTracks()) or, on a reduced bridge, one whose DOFs are not all on the
   /// reduction's boundary.
-  int addVehicle(VehicleModel vehicle, double x_front, double speed, int track);
+  /// direction: the way it runs (towards -x its axles trail at larger x than x_front).
+  int addVehicle(VehicleModel vehicle, double x_front, double speed, int track,
+                 TravelDirection direction = TravelDirection::kPositiveX);
   /// Puts the given vehicles and the structure under them in static equilibrium, by
   /// superposition: the structure's static deflection under these vehicles' weight (with their
   /// suspensions) is added to its current state, and the vehicles are set at rest on the rail
