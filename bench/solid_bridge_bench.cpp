@@ -12,7 +12,8 @@
 //     modes: solid_bridge.reduction method modal), with the counters of bench_common.h (rtf,
 //     base_solves_per_step, ...);
 //   - step against wheels: (b) under n sprung axles (HSLM-A1's axle load), n = 16 to 200,
-//     evenly over the rails (bridge and approaches).
+//     evenly over the rails (bridge and approaches), on one track (16 to 100) or half on each
+//     of the two tracks at once (64 to 200; HSLM-A1 has 50 axles: 100 is it on both tracks).
 // Counters: dofs, nnz_K (and f1_hz for the eigen-analysis). After the runs, the growth of each
 // time with the DOFs is fitted as t = c dofs^p by least squares on the logarithms and printed,
 // for the CPU time (the process's: the work is single-threaded; on a busy machine the wall time
@@ -236,6 +237,7 @@ enum class Stepping { kFull, kRefactor, kReduced };
 struct Train {
   std::vector<vbi::VehicleModel> vehicles;
   std::vector<double> offsets;  // m
+  std::vector<int> tracks;      // each vehicle's track (0: y = +2.5 m, 1: y = -2.5 m)
   double length = 0.0;          // m, leading to last axle
   double speed = 0.0;           // m/s
 };
@@ -246,28 +248,35 @@ Train caseStudyTrain() {
   Train out;
   for (const auto& v : t.vehicles) out.vehicles.push_back(vbi::buildVehicle(v));
   out.offsets = t.vehicleOffsets();
+  out.tracks.assign(out.vehicles.size(), 0);
   out.length = t.length();
   out.speed = t.speed;
   return out;
 }
 
 /// n sprung axles at HSLM-A1's axle load (large_model_bench's sprung HSLM-A1 axle), evenly over
-/// `length` m, 60 km/h. 200 axles on the bridge's 145 m of rail are 0.7 m apart: a load case for
-/// the cost of the coupling, not a train.
-Train sprungAxles(int n, double length) {
+/// `length` m of each of `tracks` tracks (n / tracks a track), 60 km/h. 100 axles on the
+/// bridge's 145 m of rail are 1.4 m apart: a load case for the cost of the coupling, not a
+/// train.
+Train sprungAxles(int n, double length, int tracks) {
   const double load = vbi::hslmAParameters(1).axle_load, wheel = 2000.0;
   Train out;
-  const double spacing = length / std::max(1, n - 1);
-  for (int i = 0; i < n; ++i) {
-    out.vehicles.push_back(vbi::makeSprungMass(load / kGravity - wheel, wheel, 1.2e6, 3.0e4));
-    out.offsets.push_back(i * spacing);
+  for (int k = 0; k < tracks; ++k) {
+    const int on_track = n / tracks + (k < n % tracks ? 1 : 0);
+    const double spacing = length / std::max(1, on_track - 1);
+    for (int i = 0; i < on_track; ++i) {
+      out.vehicles.push_back(vbi::makeSprungMass(load / kGravity - wheel, wheel, 1.2e6, 3.0e4));
+      out.offsets.push_back(i * spacing);
+      out.tracks.push_back(k);
+    }
   }
-  out.length = out.offsets.back();
+  out.length = *std::max_element(out.offsets.begin(), out.offsets.end());
   out.speed = 60.0 / 3.6;
   return out;
 }
 
-/// The 3D bridge under a train on track 0 (y = +2.5 m), every wheel on [x_begin, x_end]: the deck
+/// The 3D bridge under a train on track 0 (y = +2.5 m), or on both tracks at once (the wheel
+/// scaling's larger counts), every wheel on [x_begin, x_end]: the deck
 /// (the case study's train), or the rails (the long trains, partly on the approaches).
 class SolidCase : public vbi_bench::StepCase {
  public:
@@ -308,7 +317,7 @@ class SolidCase : public vbi_bench::StepCase {
     std::vector<int> ids;
     for (size_t i = 0; i < train_.vehicles.size(); ++i) {
       ids.push_back(sim_->addVehicle(train_.vehicles[i], x_front_ - train_.offsets[i],
-                                     train_.speed));
+                                     train_.speed, train_.tracks[i]));
     }
     sim_->placeInStaticEquilibrium(ids);
     for (long i = 0; i < warmup_; ++i) sim_->step();
@@ -357,14 +366,21 @@ std::vector<Sample>& wheelSamples() {
   return s;
 }
 
+/// The same on two tracks at once.
+std::vector<Sample>& twoTrackWheelSamples() {
+  static std::vector<Sample> s;
+  return s;
+}
+
 void BM_StepWheels(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
+  const int n = static_cast<int>(state.range(0)), tracks = static_cast<int>(state.range(1));
   const vbi::BeamLine& rail = steppedModel(kCaseApproach)->lineGeometry(0);
   // The axles over the whole rail but the margins, a metre and 0.5 s of travel at 60 km/h.
   const double length = rail.node_x.back() - rail.node_x.front() - 2.0 * kMargin - 1.0 -
                         0.5 * 60.0 / 3.6;
-  SolidCase c(Stepping::kReduced, sprungAxles(n, length), kCaseApproach, false);
+  SolidCase c(Stepping::kReduced, sprungAxles(n, length, tracks), kCaseApproach, false);
   vbi_bench::runStepBenchmark(state, c);
+  state.counters["tracks"] = tracks;
   // For the growth fit: CPU and wall time of 200 steps after 3 on a fresh reset.
   c.reset();
   for (int i = 0; i < 3; ++i) c.sim().step();
@@ -374,7 +390,8 @@ void BM_StepWheels(benchmark::State& state) {
   w.start();
   for (long i = 0; i < steps; ++i) c.sim().step();
   w.stop();
-  wheelSamples().push_back({static_cast<double>(n), w.cpu / steps, w.wall / steps});
+  (tracks == 1 ? wheelSamples() : twoTrackWheelSamples())
+      .push_back({static_cast<double>(n), w.cpu / steps, w.wall / steps});
 }
 
 /// p of the least-squares fit log t = log c + p log n (n: the DOFs, or the wheels).
@@ -389,11 +406,15 @@ double growthExponent(const std::vector<Sample>& s, double Sample::*time) {
 }
 
 void printGrowth() {
-  if (wheelSamples().size() >= 2) {
-    const auto& s = wheelSamples();
+  const std::pair<const char*, const std::vector<Sample>*> wheel_series[] = {
+      {"reduced step, one track", &wheelSamples()},
+      {"reduced step, two tracks", &twoTrackWheelSamples()}};
+  for (const auto& [what, series] : wheel_series) {
+    const auto& s = *series;
+    if (s.size() < 2) continue;
     std::printf("growth  %-30s t ~ wheels^%.2f CPU, ^%.2f wall  (%zu trains, %.0f to %.0f "
                 "wheels)\n",
-                "reduced step", growthExponent(s, &Sample::cpu), growthExponent(s, &Sample::wall),
+                what, growthExponent(s, &Sample::cpu), growthExponent(s, &Sample::wall),
                 s.size(), s.front().dofs, s.back().dofs);
   }
   for (const auto& [what, s] : samples()) {
@@ -424,8 +445,10 @@ BENCHMARK_CAPTURE(BM_Step, case_study/full, Stepping::kFull)
     ->UseRealTime()->Iterations(200)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Step, case_study/reduced, Stepping::kReduced)
     ->UseRealTime()->Iterations(2000)->Unit(benchmark::kMicrosecond);
+// {wheels, tracks}: one track to 100, both tracks from 64 (the overlap compares the two).
 BENCHMARK(BM_StepWheels)
-    ->Arg(16)->Arg(32)->Arg(64)->Arg(100)->Arg(200)
+    ->Args({16, 1})->Args({32, 1})->Args({64, 1})->Args({100, 1})
+    ->Args({64, 2})->Args({100, 2})->Args({200, 2})
     ->UseRealTime()->Iterations(300)->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char** argv) {
