@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -525,6 +526,26 @@ TEST(SolidStepping, SecondTrainRefusalsOutsideTheLoader) {
                std::invalid_argument);
   EXPECT_THROW(r.simulation().addVehicle(makeMovingForce(1e4), 0.0, 20.0, -1),
                std::invalid_argument);
+  // A reduced bridge whose second track's rails are not kept physical: refused for a vehicle
+  // there, not for one on the first track.
+  auto model = std::make_shared<const SolidBridgeModel>(scenarioOf(text).buildSolidModel());
+  std::vector<int> rails;
+  for (int line : model->trackLines(0)) {
+    const std::vector<int> d = model->lineDofs(line);
+    rails.insert(rails.end(), d.begin(), d.end());
+  }
+  CraigBamptonReduction first_only(model->massMatrix(), model->dampingMatrix(),
+                                   model->stiffnessMatrix(), rails, 60.0, false);
+  VbiSimulation reduced(model, std::move(first_only), 0, TimeIntegrator::hhtAlpha(0.002, -0.05),
+                        CouplingSolver::kFactorOnce, 9.81);
+  EXPECT_NO_THROW(reduced.addVehicle(makeMovingForce(1e4), 0.0, 20.0, 0));
+  try {
+    reduced.addVehicle(makeMovingForce(1e4), 0.0, 20.0, 1);
+    ADD_FAILURE() << "a vehicle on a reduced track was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not on the reduction's boundary"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
