@@ -239,7 +239,7 @@ void PassageManager::beforeStep(std::vector<PassageEventRecord>& events) {
   const double t_next = t + sim_.integrator().dt();
   departing_.clear();
   for (const auto& v : sim_.vehicles())
-    if (sim_.runsOffTrackEnd(v, t_next, o_.bridge_end)) departing_.push_back(v.id);
+    if (sim_.runsOffTrackEnd(v, t_next, o_.bridge_start, o_.bridge_end)) departing_.push_back(v.id);
   for (int id : departing_) {
     sim_.removeVehicle(id);
     ++departed_vehicles_;

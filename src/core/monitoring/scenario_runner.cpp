@@ -53,26 +53,53 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
                                              scenario_.contact_kinematics);
     }
   }
-  if (scenario_.train) {
-    const auto& t = *scenario_.train;
+  if (scenario_.second_train && !solid) {
+    // The file said model: 3d (the loader checks that), a --model 2d override did not.
+    throw ConfigError(scenario_.source + ": second_train: needs the 3D model (model: 3d): the "
+                                         "vertical-plane model has one track");
+  }
+  // Each train on its track: the first on the simulation's, the second on second_train.track
+  // in its direction (reversed, its vehicles trail at larger x).
+  auto put_on = [&](const TrainSpec& t, const std::string& key, int track,
+                    TravelDirection direction) {
     const auto offsets = t.vehicleOffsets();
+    const double behind = direction == TravelDirection::kNegativeX ? -1.0 : 1.0;
     std::vector<int> ids;
     for (size_t i = 0; i < t.vehicles.size(); ++i) {
       try {
-        ids.push_back(sim_->addVehicle(buildVehicle(t.vehicles[i]), t.first_axle_x - offsets[i],
-                                       t.speed));
+        ids.push_back(sim_->addVehicle(buildVehicle(t.vehicles[i]),
+                                       t.first_axle_x - behind * offsets[i], t.speed, track,
+                                       direction));
       } catch (const std::invalid_argument& e) {
-        throw ConfigError(scenario_.source + ": train.vehicles[" + std::to_string(i) +
+        throw ConfigError(scenario_.source + ": " + key + ".vehicles[" + std::to_string(i) +
                           "] with integrator '" + integratorTypeName(scenario_.integrator) +
                           "': " + e.what());
       }
     }
-    if (t.static_start) sim_->placeInStaticEquilibrium(ids);
-    for (const auto& v : sim_->vehicles())
-      roster_.push_back({v.id, v.model.numWheels(), v.model.fullDofNames(), false});
+    return ids;
+  };
+  if (scenario_.train) {
+    train_ids_ = put_on(*scenario_.train, "train", sim_->track(), TravelDirection::kPositiveX);
   }
-  bridge_end_ = solid ? scenario_.bridgeExtent(*solid_).second
-                      : scenario_.bridgeExtent(sim_->model()).second;
+  if (scenario_.second_train) {
+    second_train_ids_ = put_on(*scenario_.second_train, "second_train",
+                               scenario_.second_train_track, scenario_.second_train_direction);
+  }
+  // Both trains' static deflections together (the bridge carries them at once).
+  std::vector<int> at_rest;
+  if (scenario_.train && scenario_.train->static_start) at_rest = train_ids_;
+  if (scenario_.second_train && scenario_.second_train->static_start) {
+    at_rest.insert(at_rest.end(), second_train_ids_.begin(), second_train_ids_.end());
+  }
+  if (!at_rest.empty()) sim_->placeInStaticEquilibrium(at_rest);
+  // The columns' vehicles, in the order they went on (the first train's, then the second's).
+  for (const auto& v : sim_->vehicles()) {
+    roster_.push_back({v.id, v.model.numWheels(), v.model.fullDofNames(), inSecondTrain(v.id),
+                       false});
+  }
+  const auto extent = solid ? scenario_.bridgeExtent(*solid_) : scenario_.bridgeExtent(sim_->model());
+  bridge_start_ = extent.first;
+  bridge_end_ = extent.second;
   if (solid) {
     // A sensor of the 3D model: the deck-top node nearest (x, y), vertical or lateral.
     for (size_t i = 0; i < scenario_.sensors.size(); ++i) {
@@ -110,12 +137,17 @@ ScenarioRunner::ScenarioRunner(Scenario s, double dt_override, double duration_o
   } else if (scenario_.duration) {
     duration_ = *scenario_.duration;
   } else {
-    if (!scenario_.train) {
+    if (!scenario_.train && !scenario_.second_train) {
       throw ConfigError(scenario_.source +
                         ": time.duration: 'auto' needs a train (give a duration in s)");
     }
     duration_ = auto_duration() + scenario_.free_decay;
   }
+}
+
+bool ScenarioRunner::inSecondTrain(int vehicle_id) const {
+  return std::find(second_train_ids_.begin(), second_train_ids_.end(), vehicle_id) !=
+         second_train_ids_.end();
 }
 
 int ScenarioRunner::numWheels() const {
@@ -131,11 +163,21 @@ std::vector<std::string> ScenarioRunner::columnNames() const {
     c.push_back(s.name() + ".velocity");
     c.push_back(s.name() + ".acceleration");
   }
-  for (int j = 0; j < numWheels(); ++j) c.push_back("wheel" + std::to_string(j) + ".contact_force");
+  // The second train's columns carry its prefix (train2.), its wheels and vehicles numbered
+  // from 0: the first train's names are those of a scenario with one train.
+  int wheel[2] = {0, 0};
+  for (const auto& v : roster_) {
+    const int k = v.second_train ? 1 : 0;
+    for (int j = 0; j < v.wheels; ++j)
+      c.push_back(std::string(k ? "train2." : "") + "wheel" + std::to_string(wheel[k]++) +
+                  ".contact_force");
+  }
   if (record_vehicle_dofs_) {
-    int i = 0;
+    int vehicle[2] = {0, 0};
     for (const auto& v : roster_) {
-      const std::string prefix = "vehicle" + std::to_string(i++) + ".";
+      const int k = v.second_train ? 1 : 0;
+      const std::string prefix =
+          std::string(k ? "train2." : "") + "vehicle" + std::to_string(vehicle[k]++) + ".";
       for (const auto& name : v.dof_names) {
         c.push_back(prefix + name + ".displacement");
         c.push_back(prefix + name + ".acceleration");
@@ -193,7 +235,7 @@ void ScenarioRunner::takeOffDepartedVehicles(RunSummary& sum) {
   for (auto& r : roster_) {
     if (r.departed) continue;
     for (const auto& v : sim_->vehicles()) {
-      if (v.id != r.id || !sim_->runsOffTrackEnd(v, t_next, bridge_end_)) continue;
+      if (v.id != r.id || !sim_->runsOffTrackEnd(v, t_next, bridge_start_, bridge_end_)) continue;
       addLiftOff(v, sum);
       if (sum.departed_vehicles++ == 0) sum.first_departure = sim_->time();
       r.departed = true;

@@ -1,12 +1,14 @@
 // Stepping the 3D bridge (model: 3d): the wheelset on a track's two rails, the full model against
 // a static solve under a crawling vehicle, and the reduced model (solid_bridge.reduction, modal)
 // against the full one at A2 with the cut-off chosen by a convergence study. A coarse single
-// 12 m span keeps each run to a few thousand DOFs and a few hundred steps.
+// 12 m span keeps each run to a few thousand DOFs and a few hundred steps. Two trains on its
+// two tracks at once: superposition, symmetry and the refusals.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "vbi_monitor/core/io/scenario_loader.h"
 #include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
+#include "vbi_monitor/core/vbi/vehicle_library.h"
 
 namespace vbi {
 namespace {
@@ -270,6 +273,279 @@ TEST(SolidStepping, ScenarioKeysAreCheckedAndNamed) {
       << message(lateral_2d);
   EXPECT_EQ(message(smallBridge()), "");
   EXPECT_EQ(scenarioOf(smallBridge()).model, BridgeModelKind::k3d);
+}
+
+// Two tracks at once (issue 13): the small span with tracks at y = +-1.5 m, `train` on
+// solid_bridge.train_track and `second_train` on the other.
+std::string twoTracks(const std::string& text) {
+  std::string t = text;
+  const size_t at = t.find("  tracks: [");
+  t.replace(at, t.find('\n', at) - at, "  tracks: [1.5, -1.5]");
+  return t;
+}
+
+/// A train of moving forces, as train or second_train (`key`), its track given if track > 0.
+std::string forces(const std::string& key, double load, double first_axle_x, int track = 0) {
+  return key + ":\n  speed: 20.0\n  first_axle_x: " + std::to_string(first_axle_x) + "\n" +
+         (track > 0 ? "  track: " + std::to_string(track) + "\n" : std::string()) +
+         "  vehicles:\n    - {type: moving_force, load: " + std::to_string(load) + "}\n"
+         "    - {type: moving_force, load: " + std::to_string(0.5 * load) + ", gap: 3.0}\n";
+}
+
+/// smallBridge on two tracks with its sprung train replaced by `trains` (train, second_train).
+std::string twoTrackScenario(const std::string& trains, const std::string& solid_extra = "") {
+  std::string t = twoTracks(smallBridge(solid_extra));
+  const size_t a = t.find("train:\n"), b = t.find("sensors:\n");
+  t.erase(a, b - a);
+  return t + trains;
+}
+
+/// Deck sensors of the two-track runs: centre line vertical and lateral, and the two points
+/// under the tracks' centre lines (mirrored), at mid-span.
+Scenario withDeckSensors(Scenario s) {
+  s.sensors.clear();
+  auto add = [&](const std::string& name, double y, SensorDirection dir) {
+    SensorSpec sp;
+    sp.name = name;
+    sp.line = "rail";
+    sp.x = 6.0;
+    sp.y = y;
+    sp.direction = dir;
+    s.sensors.push_back(sp);
+  };
+  add("centre", 0.0, SensorDirection::kVertical);
+  add("centre_lateral", 0.0, SensorDirection::kLateral);
+  add("left", 1.5, SensorDirection::kVertical);
+  add("right", -1.5, SensorDirection::kVertical);
+  return s;
+}
+
+/// Every CSV row of a run of `text` (0.3 s: the forces reach mid-span).
+std::vector<std::vector<double>> rowsOf(const std::string& text,
+                                        std::vector<std::string>* columns = nullptr) {
+  Scenario s = withDeckSensors(scenarioOf(text));
+  s.duration = 0.3;
+  ScenarioRunner r(std::move(s));
+  if (columns) *columns = r.columnNames();
+  std::vector<std::vector<double>> rows;
+  r.run([&](const std::vector<double>& row) { rows.push_back(row); });
+  return rows;
+}
+
+/// Two trains on two tracks are the sum of each alone (moving forces on a linear bridge) at
+/// the four deck sensors, every step; their wheel columns are each one's.
+void expectSuperposition(const std::string& solid_extra) {
+  const std::string a = forces("train", 1.0e5, -1.0);
+  const std::string b_alone = forces("train", 8.0e4, 2.0);
+  const std::string b = forces("second_train", 8.0e4, 2.0);
+  const auto ra = rowsOf(twoTrackScenario(a, solid_extra));
+  const auto rb = rowsOf(twoTrackScenario(b_alone, solid_extra + "  train_track: 2\n"));
+  std::vector<std::string> columns;
+  const auto rab = rowsOf(twoTrackScenario(a + b, solid_extra), &columns);
+  ASSERT_EQ(columns.size(), 1u + 12u + 4u);
+  EXPECT_EQ(columns[13], "wheel0.contact_force");
+  EXPECT_EQ(columns[15], "train2.wheel0.contact_force");
+  EXPECT_EQ(columns[16], "train2.wheel1.contact_force");
+  ASSERT_EQ(ra.size(), rab.size());
+  ASSERT_EQ(rb.size(), rab.size());
+  // Per column (each sensor's displacement, velocity, acceleration): off the sum by at most
+  // 1e-8 of that column's peak (round-off: measured up to 1.2e-9 on the full model).
+  std::vector<double> peak(13, 0.0), worst(13, 0.0);
+  for (size_t i = 0; i < rab.size(); ++i) {
+    for (size_t k = 1; k <= 12; ++k) {
+      peak[k] = std::max(peak[k], std::abs(rab[i][k]));
+      worst[k] = std::max(worst[k], std::abs(rab[i][k] - (ra[i][k] + rb[i][k])));
+    }
+    EXPECT_EQ(rab[i][13], ra[i][13]);
+    EXPECT_EQ(rab[i][15], rb[i][13]);
+  }
+  double relative = 0.0;
+  for (size_t k = 1; k <= 12; ++k) {
+    EXPECT_GT(peak[k], 0.0) << columns[k];
+    EXPECT_LT(worst[k], 1e-8 * peak[k]) << columns[k] << ": peak " << peak[k];
+    relative = std::max(relative, worst[k] / peak[k]);
+  }
+  std::printf("[measured] two tracks: centre peak displacement %.3e m, off the sum by at most "
+              "%.1e of a column's peak\n", peak[1], relative);
+  EXPECT_GT(peak[1], 1e-5);  // the forces near mid-span: a tenth of a millimetre
+}
+
+TEST(SolidStepping, TwoTrainsOnTwoTracksAreTheSumOfEachAloneOnTheFullModel) {
+  expectSuperposition("");
+}
+
+TEST(SolidStepping, TwoTrainsOnTwoTracksAreTheSumOfEachAloneOnTheReducedModel) {
+  expectSuperposition(modal(60.0));
+}
+
+TEST(SolidStepping, IdenticalTrainsOnSymmetricTracksNeitherTwistNorSwayTheGirder) {
+  // The same sprung vehicle on each track, the tracks at y = +-1.5 m of a symmetric girder:
+  // the centre line does not move laterally (no torsion, no sway) and mirrored points move
+  // alike; one train alone on track 1 twists it (so the reading means something).
+  const std::string vehicle =
+      "  speed: 20.0\n  first_axle_x: -1.0\n  vehicles:\n"
+      "    - {type: sprung_mass, body_mass: 20000, wheel_mass: 1500,"
+      " suspension_stiffness: 2.0e6, suspension_damping: 2.0e4}\n";
+  const auto both = rowsOf(twoTrackScenario("train:\n" + vehicle + "second_train:\n" + vehicle));
+  const auto one = rowsOf(twoTrackScenario("train:\n" + vehicle));
+  // q: displacement, velocity, acceleration.
+  double vertical[3] = {}, lateral[3] = {}, lateral_one[3] = {}, mirror[3] = {}, force = 0.0;
+  for (size_t i = 0; i < both.size(); ++i) {
+    const auto& r = both[i];
+    for (int q = 0; q < 3; ++q) {
+      vertical[q] = std::max(vertical[q], std::abs(r[7 + q]));
+      lateral[q] = std::max(lateral[q], std::abs(r[4 + q]));
+      lateral_one[q] = std::max(lateral_one[q], std::abs(one[i][4 + q]));
+      mirror[q] = std::max(mirror[q], std::abs(r[7 + q] - r[10 + q]));
+    }
+    force = std::max(force, std::abs(r[13] - r[14]));  // wheel0 and train2.wheel0
+  }
+  std::printf("[measured] symmetric trains: displacement under a track %.3e m, centre lateral "
+              "%.1e m (one train: %.3e m), mirrored points differ by %.1e m, wheels by %.1e N\n",
+              vertical[0], lateral[0], lateral_one[0], mirror[0], force);
+  EXPECT_GT(vertical[0], 1e-5);
+  for (int q = 0; q < 3; ++q) {
+    EXPECT_GT(lateral_one[q], 1e-3 * vertical[q]) << q;
+    EXPECT_LT(lateral[q], 1e-8 * lateral_one[q]) << q;
+    EXPECT_LT(mirror[q], 1e-9 * vertical[q]) << q;
+  }
+  EXPECT_LT(force, 1e-6);  // N, of about 2e5
+}
+
+TEST(SolidStepping, AReversedTrainCrossesAsTheMirrorImageOfAForwardOne) {
+  // The 12 m span is symmetric about mid-span but for its bearings (fixed at x = 0, sliding at
+  // 12 m): the sprung vehicle from x = -1 m towards +x, and as a reversed second_train from
+  // 13 m towards -x, load A2 (mid-span) alike. Under Newmark the vehicle's wheel mass takes the
+  // consistent contact kinematics, whose rates carry the signed speed (u' = N d' + v N' d).
+  std::string forward = smallBridge();
+  forward.replace(forward.find("{type: hht_alpha, alpha: -0.05}"), 31, "{type: newmark}");
+  std::string reversed = forward;
+  const size_t a = reversed.find("train:\n"), b = reversed.find("sensors:\n");
+  std::string train = reversed.substr(a, b - a);
+  reversed.erase(a, b - a);
+  train.replace(0, 6, "second_train:\n  track: 1\n  direction: reverse\n");
+  train.replace(train.find("first_axle_x: -1.0"), 18, "first_axle_x: 13.0");
+  reversed += train;
+  auto run_all = [](const std::string& text, double& duration, double& x_last) {
+    ScenarioRunner r(scenarioOf(text));
+    duration = r.duration();
+    std::vector<std::vector<double>> rows;
+    r.run([&](const std::vector<double>& row) { rows.push_back(row); });
+    const MovingVehicle& v = r.simulation().vehicles().back();
+    x_last = v.wheelPosition(0, r.simulation().time());
+    return rows;
+  };
+  double t_f = 0.0, t_r = 0.0, x_f = 0.0, x_r = 0.0;
+  const auto f = run_all(forward, t_f, x_f);
+  const auto r = run_all(reversed, t_r, x_r);
+  EXPECT_NEAR(t_r, t_f, 1e-12);  // auto: the reversed one leaves over the first bearing line
+  EXPECT_NEAR(x_r, 12.0 - x_f, 1e-9);
+  ASSERT_EQ(f.size(), r.size());
+  double peak = 0.0, off = 0.0, force_off = 0.0, weight = 21500.0 * 9.81;
+  for (size_t i = 0; i < f.size(); ++i) {
+    peak = std::max(peak, std::abs(f[i][1]));
+    off = std::max(off, std::abs(f[i][1] - r[i][1]));
+    force_off = std::max(force_off, std::abs(f[i][7] - r[i][7]));  // wheel0, train2.wheel0
+  }
+  std::printf("[measured] reversed train: A2 peak %.3e m, mirror off by %.1e m; contact forces "
+              "off by %.1e N\n", peak, off, force_off);
+  EXPECT_GT(peak, 1e-4);
+  // Measured 0.4 % and 0.6 % of the weight (the bearings); with the speed's sign lost in the
+  // consistent kinematics, 4 % and 5.6 %.
+  EXPECT_LT(off, 0.01 * peak);
+  EXPECT_LT(force_off, 0.02 * weight);
+}
+
+TEST(SolidStepping, SecondTrainKeysAreCheckedAndNamed) {
+  auto message = [](const std::string& text) {
+    try {
+      parseScenario(text, "small_3d.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string a = forces("train", 1.0e5, -1.0);
+  EXPECT_EQ(message(twoTrackScenario(a + forces("second_train", 1e5, 0.0))), "");
+  EXPECT_EQ(scenarioOf(twoTrackScenario(a + forces("second_train", 1e5, 0.0)))
+                .second_train_track, 1);  // the other track, 0-based
+  // A track out of range, named with the accepted range.
+  const std::string bad_track = message(twoTrackScenario(a + forces("second_train", 1e5, 0, 3)));
+  EXPECT_NE(bad_track.find("second_train.track: value 3 is out of range: accepted [1, 2]"),
+            std::string::npos) << bad_track;
+  // One track only: no other track to default to.
+  std::string one_track = smallBridge() + forces("second_train", 1e5, 0.0);
+  EXPECT_NE(message(one_track).find("second_train.track: required"), std::string::npos)
+      << message(one_track);
+  EXPECT_EQ(message(smallBridge() + forces("second_train", 1e5, 0.0, 1)), "");  // behind it
+  // The vertical-plane model has one track.
+  std::string planar = twoTrackScenario(a + forces("second_train", 1e5, 0.0));
+  planar.replace(planar.find("model: 3d"), 9, "model: 2d");
+  planar.replace(planar.find("  - {name: A2_lateral"), 0, "#");
+  EXPECT_NE(message(planar).find("second_train: needs the 3D model (model: 3d)"),
+            std::string::npos) << message(planar);
+  // The direction is a word; a negative speed is refused (reverse says it).
+  std::string reverse = twoTrackScenario(a + forces("second_train", 1e5, 0.0));
+  EXPECT_EQ(scenarioOf(reverse + "  direction: reverse\n").second_train_direction,
+            TravelDirection::kNegativeX);
+  EXPECT_NE(message(reverse + "  direction: backwards\n").find("second_train.direction"),
+            std::string::npos) << message(reverse + "  direction: backwards\n");
+  EXPECT_NE(message(reverse + "  speed_sign: -1\n").find("accepted here"), std::string::npos);
+  std::string negative = twoTrackScenario(a + forces("second_train", 1e5, 0.0));
+  negative.replace(negative.rfind("speed: 20.0"), 11, "speed: -20.0");
+  EXPECT_NE(message(negative).find("second_train.speed"), std::string::npos) << message(negative);
+}
+
+TEST(SolidStepping, SecondTrainRefusalsOutsideTheLoader) {
+  const std::string text =
+      twoTrackScenario(forces("train", 1e5, -1.0) + forces("second_train", 1e5, 0.0));
+  // --model 2d over a file that says 3d.
+  Scenario planar = scenarioOf(text);
+  planar.model = BridgeModelKind::k2d;
+  planar.sensors.resize(1);
+  try {
+    ScenarioRunner r(std::move(planar));
+    ADD_FAILURE() << "a second train on the vertical-plane model was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("second_train: needs the 3D model"), std::string::npos)
+        << e.what();
+  }
+  // The live simulation plays one train.
+  LiveSimulationOptions o;
+  o.sensor_rate = 100.0;
+  o.play_scenario_train = true;
+  EXPECT_THROW(LiveSimulation(scenarioOf(text), o), LiveSimulationOptionError);
+  o.play_scenario_train = false;  // then neither train: the node's passages come by request
+  LiveSimulation live(scenarioOf(text), o);
+  EXPECT_EQ(live.simulation().vehicles().size(), 0u);
+  // The core: a track the bridge does not have.
+  ScenarioRunner r(scenarioOf(text));
+  EXPECT_EQ(r.secondTrainVehicleIds().size(), 2u);
+  EXPECT_EQ(r.simulation().vehicles().back().track, 1);
+  EXPECT_THROW(r.simulation().addVehicle(makeMovingForce(1e4), 0.0, 20.0, 2),
+               std::invalid_argument);
+  EXPECT_THROW(r.simulation().addVehicle(makeMovingForce(1e4), 0.0, 20.0, -1),
+               std::invalid_argument);
+  // A reduced bridge whose second track's rails are not kept physical: refused for a vehicle
+  // there, not for one on the first track.
+  auto model = std::make_shared<const SolidBridgeModel>(scenarioOf(text).buildSolidModel());
+  std::vector<int> rails;
+  for (int line : model->trackLines(0)) {
+    const std::vector<int> d = model->lineDofs(line);
+    rails.insert(rails.end(), d.begin(), d.end());
+  }
+  CraigBamptonReduction first_only(model->massMatrix(), model->dampingMatrix(),
+                                   model->stiffnessMatrix(), rails, 60.0, false);
+  VbiSimulation reduced(model, std::move(first_only), 0, TimeIntegrator::hhtAlpha(0.002, -0.05),
+                        CouplingSolver::kFactorOnce, 9.81);
+  EXPECT_NO_THROW(reduced.addVehicle(makeMovingForce(1e4), 0.0, 20.0, 0));
+  try {
+    reduced.addVehicle(makeMovingForce(1e4), 0.0, 20.0, 1);
+    ADD_FAILURE() << "a vehicle on a reduced track was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not on the reduction's boundary"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -64,13 +64,19 @@ class ScenarioRunner {
   /// The 3D model stepped (scenario model: 3d), or null for the vertical-plane one.
   const SolidBridgeModel* solidModel() const { return solid_.get(); }
   double duration() const { return duration_; }
+  /// All wheels on the model (of both trains).
   int numWheels() const;
+  /// Vehicle ids (VbiSimulation::vehicles()) of the scenario's train and of its second_train
+  /// (empty without one), as put on the model.
+  const std::vector<int>& trainVehicleIds() const { return train_ids_; }
+  const std::vector<int>& secondTrainVehicleIds() const { return second_train_ids_; }
 
   /// Adds vehicle<i>.<dof>.displacement and .acceleration columns (m or rad, and rates) for
   /// every vehicle DOF (body bounce/pitch, wheels) after the contact forces.
   void setRecordVehicleDofs(bool on) { record_vehicle_dofs_ = on; }
 
-  /// CSV columns: t, <sensor>.displacement/.velocity/.acceleration, wheel<j>.contact_force.
+  /// CSV columns: t, <sensor>.displacement/.velocity/.acceleration, wheel<j>.contact_force
+  /// (the train's), train2.wheel<j>.contact_force (the second_train's).
   std::vector<std::string> columnNames() const;
   /// The current values in the order of columnNames().
   void currentRow(std::vector<double>& row) const;
@@ -86,12 +92,14 @@ class ScenarioRunner {
 
  private:
   ScenarioRunner(Scenario scenario, double dt_override, double duration_override, bool timed);
+  bool inSecondTrain(int vehicle_id) const;
 
   /// The scenario train's vehicles, in the order of their columns.
   struct VehicleColumns {
     int id = 0;
     int wheels = 0;
     std::vector<std::string> dof_names;
+    bool second_train = false;  // its columns carry the prefix train2.
     bool departed = false;
   };
   /// Takes off the model the vehicles the next step would carry off the track's end
@@ -102,9 +110,10 @@ class ScenarioRunner {
   Scenario scenario_;
   std::unique_ptr<VbiSimulation> sim_;
   std::vector<VehicleColumns> roster_;
-  double bridge_end_ = 0.0;  // m
+  double bridge_start_ = 0.0, bridge_end_ = 0.0;  // m
   std::shared_ptr<const SolidBridgeModel> solid_;  // the 3D model stepped, or null
   std::vector<SensorPoint> sensors_;
+  std::vector<int> train_ids_, second_train_ids_;
   double duration_ = 0.0;
   bool record_vehicle_dofs_ = false;
 };

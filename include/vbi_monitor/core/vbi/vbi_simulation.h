@@ -53,11 +53,23 @@ enum class ContactKinematics {
 /// The word for `k` in scenario files: "auto", "newmark_differences" or "consistent".
 const char* contactKinematicsName(ContactKinematics k);
 
+/// Which way a vehicle runs along x: its leading axle first, the others behind it.
+enum class TravelDirection {
+  kPositiveX = 1,   ///< towards +x (every train of the vertical-plane model)
+  kNegativeX = -1,  ///< towards -x (a train on the other track of a two-track bridge)
+};
+
 /// One vehicle travelling at constant speed along the rail line.
 struct MovingVehicle {
   int id = 0;
+  /// The track its wheels run on (RailBridgeModel::trackLines): the simulation's track() unless
+  /// addVehicle was given another.
+  int track = 0;
   VehicleModel model;
-  double speed = 0.0;          ///< m/s, > 0 (towards +x)
+  double speed = 0.0;          ///< m/s, > 0, along `direction`
+  /// +1 towards +x, -1 towards -x (TravelDirection): the sign of dx/dt and of the axles'
+  /// offsets (behind the leading axle, so at larger x when running towards -x).
+  double direction = 1.0;
   double x_front_start = 0.0;  ///< m, leading axle at t_start
   double t_start = 0.0;        ///< s
   Eigen::VectorXd q, qd, qdd;  ///< reduced DOFs [free bodies; wheels], m or rad, and rates
@@ -68,8 +80,12 @@ struct MovingVehicle {
   Eigen::VectorXd external_load;             ///< reduced gravity + applied loads (constant)
   bool consistent_kinematics = false;        ///< its wheels use ContactKinematics::kConsistent
 
-  double frontPosition(double t) const { return x_front_start + speed * (t - t_start); }
-  double wheelPosition(int j, double t) const { return frontPosition(t) - wheel_offsets[j]; }
+  /// dx/dt of every axle, m/s (direction * speed).
+  double velocity() const { return direction * speed; }
+  double frontPosition(double t) const { return x_front_start + velocity() * (t - t_start); }
+  double wheelPosition(int j, double t) const {
+    return frontPosition(t) - direction * wheel_offsets[j];
+  }
   /// Full DOFs (body bounce/pitch then wheels) from the reduced ones.
   Eigen::VectorXd fullDisplacement() const { return model.fullFromReduced() * q; }
   Eigen::VectorXd fullVelocity() const { return model.fullFromReduced() * qd; }
@@ -126,9 +142,17 @@ class VbiSimulation {
                 double gravity, RailIrregularity irregularity = {},
                 ContactKinematics kinematics = ContactKinematics::kAuto);
 
-  /// Adds a vehicle now, leading axle at x_front (m), in static equilibrium on the rail as it is.
-  /// Returns its id.
+  /// Adds a vehicle now, leading axle at x_front (m), in static equilibrium on the rail as it is,
+  /// on the simulation's track(). Returns its id.
   int addVehicle(VehicleModel vehicle, double x_front, double speed);
+  /// The same on another track of the bridge (e.g. a second train on the 3D model's other
+  /// track, at the same time): its wheels run on that track's rows, and the low-rank correction
+  /// takes all wheels of all tracks together. Throws std::invalid_argument for a track out of
+  /// [0, bridge().numTracks()) or, on a reduced bridge, one whose DOFs are not all on the
+  /// reduction's boundary.
+  /// direction: the way it runs (towards -x its axles trail at larger x than x_front).
+  int addVehicle(VehicleModel vehicle, double x_front, double speed, int track,
+                 TravelDirection direction = TravelDirection::kPositiveX);
   /// Puts the given vehicles and the structure under them in static equilibrium, by
   /// superposition: the structure's static deflection under these vehicles' weight (with their
   /// suspensions) is added to its current state, and the vehicles are set at rest on the rail
@@ -185,18 +209,22 @@ class VbiSimulation {
   /// True if the stepped displacements and velocities are all finite.
   bool stateFinite() const { return d_.allFinite() && v_.allFinite(); }
   const std::vector<MovingVehicle>& vehicles() const { return vehicles_; }
-  /// True while any wheel is on the rail line (on every line of the track).
+  /// True while any wheel is on the rail line (on every line of its vehicle's track).
   bool anyWheelOnRail() const;
-  /// True if x (m) is on every line of the track the wheels run on.
-  bool onTrack(double x) const;
+  /// True if x (m) is on every line of the track the wheels run on (track()).
+  bool onTrack(double x) const { return onTrack(rail_line_, x); }
+  /// True if x (m) is on every line of the given track.
+  bool onTrack(int track, double x) const;
   /// Whether vehicle v leaves the modelled world in the step to t_next (s): the step would carry
-  /// its leading wheel past the far end of the track onto the rigid ground beyond while the
-  /// rail's end is deflected (a jump that rings through a wheel's mass at mega-newtons, at the
-  /// Nyquist frequency), and its last wheel is past x_bridge_end (m). The drivers of a run take
+  /// its leading wheel past the far end of its track (in its direction) onto the rigid ground
+  /// beyond while the rail's end is deflected (a jump that rings through a wheel's mass at
+  /// mega-newtons, at the Nyquist frequency), and its last wheel is off the bridge
+  /// [x_bridge_start, x_bridge_end] (m) on that side. The drivers of a run take
   /// such a vehicle off the model before the step (ScenarioRunner, PassageManager). A vehicle
   /// still partly on the bridge stays (taking it off would unload the bridge), and so do
   /// massless wheels (moving forces) and wheels leaving a supported end, which meet no jump.
-  bool runsOffTrackEnd(const MovingVehicle& v, double t_next, double x_bridge_end) const;
+  bool runsOffTrackEnd(const MovingVehicle& v, double t_next, double x_bridge_start,
+                       double x_bridge_end) const;
   /// Sets the stepped bridge state (e.g. an initial static deflection, or rest); sizes must match
   /// stateSize().
   void setBridgeState(const Eigen::VectorXd& d, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
@@ -227,8 +255,8 @@ class VbiSimulation {
   };
 
   /// Row of the shape functions (derivative 0) or of their first or second derivative along
-  /// the rail (1/m, 1/m^2) at x; empty off the rail line.
-  InterpolationRow wheelRow(double x, int derivative = 0) const;
+  /// the rail (1/m, 1/m^2) of a track at x; empty off that track.
+  InterpolationRow wheelRow(int track, double x, int derivative = 0) const;
   /// Consistent kinematics, before the solve: the vehicle's N' and N'' rows (appended to
   /// rows_dx_, rows_dxx_), the irregularity's rates and the entry/exit jumps under its wheels,
   /// and its share of the contact terms: columns col_dx, col_dxx of s_all_ and the known part
@@ -259,6 +287,7 @@ class VbiSimulation {
   std::optional<CraigBamptonReduction> reduction_;
   int rail_line_;
   std::vector<int> track_lines_;
+  std::vector<std::vector<int>> lines_of_track_;  // trackLines(k) of every track k
   TimeIntegrator integrator_;
   ContactKinematics kinematics_;
   double gravity_;
