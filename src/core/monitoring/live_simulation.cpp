@@ -137,7 +137,8 @@ void LiveSimulation::resumeClock(double t) { runner_->simulation().resetClock(t)
 SensorModes LiveSimulation::sensorModes() {
   SensorModes m;
   VbiSimulation& sim = runner_->simulation();
-  const ModalResult modes = runner_->eigenAnalysis();
+  // The modes of the bridge as stepped (a reduced one's own): what its free decay shows.
+  const ModalResult modes = runner_->steppedEigenAnalysis();
   std::vector<std::string> desc;
   if (const SolidBridgeModel* solid = runner_->solidModel()) {
     for (const auto& d : describeSolidModes(*solid, modes)) desc.push_back(d.text);

@@ -221,4 +221,21 @@ ModalResult ScenarioRunner::eigenAnalysis() const {
   return computeModes(structure.stiffnessMatrix(), structure.massMatrix(), o);
 }
 
+ModalResult ScenarioRunner::steppedEigenAnalysis() const {
+  const CraigBamptonReduction* r = sim_->reduction();
+  if (!r) return eigenAnalysis();
+  EigenAnalysisOptions o;
+  o.num_modes = scenario_.num_modes;
+  // A small reduced model is solved dense: its modal block couples densely to the boundary, and
+  // the shift-invert iteration did not converge on one (the 12 m test span at 60 Hz, 846 DOFs).
+  o.dense_limit = 2000;
+  ModalResult m = computeModes(r->stiffnessMatrix(), r->massMatrix(), o);
+  Eigen::MatrixXd shapes(r->numFullDofs(), m.shapes.cols());
+  for (Eigen::Index i = 0; i < m.shapes.cols(); ++i) {
+    shapes.col(i) = r->recover(Eigen::VectorXd(m.shapes.col(i)));
+  }
+  m.shapes = std::move(shapes);
+  return m;
+}
+
 }  // namespace vbi

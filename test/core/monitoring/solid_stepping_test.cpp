@@ -15,6 +15,7 @@
 #include "vbi_monitor/core/io/scenario_loader.h"
 #include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
+#include "vbi_monitor/core/signal/modal_identification.h"
 
 namespace vbi {
 namespace {
@@ -243,6 +244,64 @@ TEST(SolidStepping, TheLiveSimulationRunsThe3DModel) {
   ASSERT_FALSE(m.descriptions.empty());
   EXPECT_NE(m.descriptions[0].find("vertical bending of span 1"), std::string::npos)
       << m.descriptions[0];
+}
+
+TEST(SolidStepping, TheLiveSimulationPublishesTheModesOfTheBridgeItSteps) {
+  // A reduced bridge vibrates in its reduced model's modes, not the full model's: at a 25 Hz
+  // cut-off (a coarse one, so the two differ clearly) its free decay at A2 is 4.8 % above the
+  // full model's first vertical bending (15.84 against 15.12 Hz) and 0.4 % below the reduced
+  // model's. The modes the simulator node publishes, against which the analysis node judges
+  // that decay (1 % tolerance), are the stepped model's.
+  std::string text = smallBridge(modal(25.0));
+  text.replace(text.find("free_decay: 0.6"), 15, "free_decay: 2.2");
+  const Record red = run(text);
+  LiveSimulationOptions o;
+  o.sensor_rate = 100.0;
+  LiveSimulation live(scenarioOf(text), o);
+  const SensorModes m = live.sensorModes();
+  const ScenarioRunner full_runner(scenarioOf(smallBridge()));
+  const ModalResult full = full_runner.eigenAnalysis();
+  // The mode moving A2 most (vertically) is the first vertical bending.
+  const size_t ns = m.sensor_names.size();
+  size_t vertical = 0;
+  for (size_t i = 0; i < m.frequencies_hz.size(); ++i) {
+    if (std::abs(m.sensor_amplitudes[i * ns]) > std::abs(m.sensor_amplitudes[vertical * ns]))
+      vertical = i;
+  }
+  EXPECT_NE(m.descriptions[vertical].find("vertical bending of span 1"), std::string::npos)
+      << m.descriptions[vertical];
+  double full_vertical = 0.0;
+  for (Eigen::Index i = 0; i < full.frequencies_hz.size(); ++i) {
+    if (std::abs(full.frequencies_hz[i] / m.frequencies_hz[vertical] - 1.0) <
+        std::abs(full_vertical / m.frequencies_hz[vertical] - 1.0))
+      full_vertical = full.frequencies_hz[i];
+  }
+  // The free decay's dominant peak, as the analysis node finds it (2 s from 0.1 s after the
+  // wheel has left).
+  std::vector<double> window;
+  for (size_t i = 0; i < red.t.size(); ++i)
+    if (red.t[i] > red.left_at + 0.1 && window.size() < 1000) window.push_back(red.v[i]);
+  ModalIdentificationOptions id;
+  id.peaks.min_hz = 5.0;
+  id.peaks.max_hz = 40.0;
+  const double decay =
+      identifyModes(Eigen::Map<const Eigen::VectorXd>(window.data(), window.size()), 500.0, id)
+          .at(0)
+          .frequency_hz;
+  std::printf("free decay %.4f Hz; stepped model %.4f Hz, full model %.4f Hz\n", decay,
+              m.frequencies_hz[vertical], full_vertical);
+  EXPECT_NEAR(decay / m.frequencies_hz[vertical], 1.0, 0.01);
+  EXPECT_GT(std::abs(decay / full_vertical - 1.0), 0.03);
+  // The shapes are the full model's DOFs (T phi), read by the sensors as any state.
+  const ModalResult stepped = ScenarioRunner(scenarioOf(text)).steppedEigenAnalysis();
+  ASSERT_EQ(stepped.shapes.rows(), live.simulation().bridge().numDofs());
+  EXPECT_NEAR(std::abs(live.sensorPoints()[0].row().dot(stepped.shapes.col(vertical))),
+              std::abs(m.sensor_amplitudes[vertical * ns]), 1e-12);
+  // Without a reduction they are the full model's.
+  const ModalResult unreduced = full_runner.steppedEigenAnalysis();
+  ASSERT_EQ(unreduced.frequencies_hz.size(), full.frequencies_hz.size());
+  for (Eigen::Index i = 0; i < full.frequencies_hz.size(); ++i)
+    EXPECT_EQ(unreduced.frequencies_hz[i], full.frequencies_hz[i]);
 }
 
 TEST(SolidStepping, ScenarioKeysAreCheckedAndNamed) {

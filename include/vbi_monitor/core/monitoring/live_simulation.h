@@ -116,12 +116,17 @@ class LiveSimulation {
   /// Passages waiting or still on the model (free decay included): for a restart checkpoint.
   std::vector<OpenPassage> openPassages() const { return passages_->openPassages(); }
   ModalResult eigenAnalysis() const { return runner_->eigenAnalysis(); }
-  /// The eigen-analysis with mode descriptions and sensor amplitudes.
+  /// The eigen-analysis of the bridge as stepped (ScenarioRunner::steppedEigenAnalysis: a
+  /// reduced bridge's own modes) with mode descriptions and sensor amplitudes.
   SensorModes sensorModes();
 
   const Scenario& scenario() const { return runner_->scenario(); }
   /// The coupled model as it stands (e.g. for a BridgeLayout snapshot).
   const VbiSimulation& simulation() const { return runner_->simulation(); }
+  /// The 3D model stepped, or nullptr for the vertical-plane one.
+  const SolidBridgeModel* solidModel() const { return runner_->solidModel(); }
+  /// The sensors, in scenario order (3D: each a node of solidModel()).
+  const std::vector<SensorPoint>& sensorPoints() const { return runner_->sensors(); }
   const LiveSimulationOptions& options() const { return o_; }
   double time() const;            ///< s of simulated time
   double dt() const;              ///< s, the time step

@@ -75,7 +75,12 @@ class ScenarioRunner {
   RunSummary run(const std::function<void(const std::vector<double>&)>& on_row,
                  const std::function<void(double)>& on_progress = nullptr);
 
+  /// The lowest modes of the full model (the scenario's eigen_analysis.modes).
   ModalResult eigenAnalysis() const;
+  /// The lowest modes of the bridge as stepped: of a reduced bridge its reduced model's (the
+  /// shapes recovered to the full model's DOFs, T phi, still mass-normalised), which is what
+  /// its free vibration shows; without a reduction, eigenAnalysis().
+  ModalResult steppedEigenAnalysis() const;
 
  private:
   ScenarioRunner(Scenario scenario, double dt_override, double duration_override, bool timed);
