@@ -126,6 +126,7 @@ add_library(vbi_monitor_core
   src/core/monitoring/live_simulation.cpp
   src/core/monitoring/real_time_pacer.cpp
   src/core/monitoring/bridge_snapshot.cpp
+  src/core/monitoring/solid_bridge_snapshot.cpp
   src/core/monitoring/speed_sweep.cpp
   src/core/monitoring/passage_design_check.cpp
   src/core/monitoring/sweep_report.cpp

@@ -235,6 +235,7 @@ visualization_msgs::MarkerArray toMarkers(const vbi::BridgeSnapshot& s, const Ma
   for (const auto& v : s.vehicles) {
     Marker m = marker(header, "vehicles", v.id, Marker::CUBE);
     m.pose.position = point(v.x, v.deformedZ(k));
+    m.pose.position.y = v.y;
     // Pitch about y: a positive angle lowers the front (+x), as a positive body pitch does.
     const double half = 0.5 * v.drawnPitch(k);
     m.pose.orientation.y = std::sin(half);
@@ -245,7 +246,10 @@ visualization_msgs::MarkerArray toMarkers(const vbi::BridgeSnapshot& s, const Ma
     m.color = rgba(0.2f, 0.75f, 0.3f, 0.85f);
     out.markers.push_back(m);
     for (size_t j = 0; j < v.wheel_x.size(); ++j) {
-      wheels.points.push_back(point(v.wheel_x[j], v.wheel_z + 0.45 + k * v.wheel_w[j]));
+      for (double y : v.wheel_y) {
+        wheels.points.push_back(point(v.wheel_x[j], v.wheel_z + 0.45 + k * v.wheel_w[j]));
+        wheels.points.back().y = y;
+      }
     }
   }
   if (!wheels.points.empty()) out.markers.push_back(wheels);
@@ -283,8 +287,111 @@ visualization_msgs::MarkerArray toMarkers(const vbi::BridgeSnapshot& s, const Ma
   return out;
 }
 
+namespace {
+geometry_msgs::Point point3(const Eigen::Vector3d& p) {
+  geometry_msgs::Point q;
+  q.x = p.x();
+  q.y = p.y();
+  q.z = p.z();
+  return q;
+}
+}  // namespace
+
+visualization_msgs::MarkerArray toMarkers(const vbi::SolidBridgeSnapshot& s,
+                                          const MarkerStyle& style,
+                                          const std_msgs::Header& header) {
+  using visualization_msgs::Marker;
+  const double k = style.displacement_scale;
+  auto colour = [&](const vbi::SolidSnapshotPoint& p) {
+    return diverging(style.color_by_acceleration ? p.a : p.v, style.color_range);
+  };
+  visualization_msgs::MarkerArray out;
+  Marker clear;
+  clear.header = header;
+  clear.action = Marker::DELETEALL;
+  out.markers.push_back(clear);
+
+  // The solids' edges in grey (their colour would double the message); the deck coloured.
+  Marker outline = marker(header, "outline", 0, Marker::LINE_LIST);
+  outline.scale.x = 0.08;
+  outline.color = rgba(0.55f, 0.55f, 0.6f);
+  for (const auto& e : s.outline) {
+    outline.points.push_back(point3(s.points[e[0]].drawn(k)));
+    outline.points.push_back(point3(s.points[e[1]].drawn(k)));
+  }
+  if (!outline.points.empty()) out.markers.push_back(outline);
+  Marker deck = marker(header, "deck", 0, Marker::TRIANGLE_LIST);
+  for (const auto& t : s.deck) {
+    for (int c : t) {
+      deck.points.push_back(point3(s.points[c].drawn(k)));
+      deck.colors.push_back(colour(s.points[c]));
+    }
+  }
+  if (!deck.points.empty()) out.markers.push_back(deck);
+  for (size_t r = 0; r < s.rails.size(); ++r) {
+    Marker m = marker(header, "rails", static_cast<int>(r), Marker::LINE_STRIP);
+    m.scale.x = 0.12;
+    for (int i : s.rails[r].points) {
+      m.points.push_back(point3(s.points[i].drawn(k)));
+      m.colors.push_back(colour(s.points[i]));
+    }
+    if (m.points.size() > 1) out.markers.push_back(m);
+  }
+
+  Marker wheels = marker(header, "wheels", 0, Marker::SPHERE_LIST);
+  wheels.scale.x = wheels.scale.y = wheels.scale.z = 0.9;
+  wheels.color = rgba(0.2f, 0.2f, 0.2f);
+  for (const auto& v : s.vehicles) {
+    Marker m = marker(header, "vehicles", v.id, Marker::CUBE);
+    m.pose.position = point(v.x, v.deformedZ(k));
+    m.pose.position.y = v.y;
+    const double half = 0.5 * v.drawnPitch(k);
+    m.pose.orientation.y = std::sin(half);
+    m.pose.orientation.w = std::cos(half);
+    m.scale.x = v.length;
+    m.scale.y = 3.0;
+    m.scale.z = v.height;
+    m.color = rgba(0.2f, 0.75f, 0.3f, 0.85f);
+    out.markers.push_back(m);
+    for (size_t j = 0; j < v.wheel_x.size(); ++j) {
+      for (double y : v.wheel_y) {
+        wheels.points.push_back(point(v.wheel_x[j], v.wheel_z + 0.45 + k * v.wheel_w[j]));
+        wheels.points.back().y = y;
+      }
+    }
+  }
+  if (!wheels.points.empty()) out.markers.push_back(wheels);
+
+  Marker sensors = marker(header, "sensors", 0, Marker::SPHERE_LIST);
+  sensors.scale.x = sensors.scale.y = sensors.scale.z = 0.8;
+  sensors.color = rgba(1.0f, 0.85f, 0.0f);
+  double x0 = 0.0;
+  for (size_t i = 0; i < s.sensors.size(); ++i) {
+    const Eigen::Vector3d p = s.points[s.sensors[i].point].drawn(k);
+    sensors.points.push_back(point3(p));
+    Marker name = marker(header, "sensor_names", static_cast<int>(i), Marker::TEXT_VIEW_FACING);
+    name.pose.position = point3(p + Eigen::Vector3d(0.0, 0.0, 1.2));
+    name.scale.z = 1.0;
+    name.color = sensors.color;
+    name.text = s.sensors[i].name;
+    out.markers.push_back(name);
+    x0 += p.x() / static_cast<double>(s.sensors.size());
+  }
+  if (!sensors.points.empty()) out.markers.push_back(sensors);
+
+  Marker time = marker(header, "time", 0, Marker::TEXT_VIEW_FACING);
+  time.pose.position = point(x0, -2.0);
+  time.scale.z = 2.0;
+  std::ostringstream label;
+  label << std::fixed << std::setprecision(2) << "t = " << s.time << " s" << std::defaultfloat
+        << std::setprecision(6) << ", displacements x " << k;
+  time.text = label.str();
+  out.markers.push_back(time);
+  return out;
+}
+
 std::vector<geometry_msgs::TransformStamped> bridgeTransforms(
-    const std::vector<vbi::SnapshotSensor>& sensors, const std::string& world_frame,
+    const std::vector<vbi::SensorFrame>& sensors, const std::string& world_frame,
     const std::string& bridge_frame, const std::string& frame_prefix,
     const geometry_msgs::Vector3& origin, const ros::Time& stamp) {
   std::vector<geometry_msgs::TransformStamped> out;
@@ -298,9 +405,9 @@ std::vector<geometry_msgs::TransformStamped> bridgeTransforms(
   for (const auto& s : sensors) {
     t.header.frame_id = bridge_frame;
     t.child_frame_id = frame_prefix + s.name;
-    t.transform.translation.x = s.at.x;
-    t.transform.translation.y = 0.0;
-    t.transform.translation.z = s.at.z;
+    t.transform.translation.x = s.x;
+    t.transform.translation.y = s.y;
+    t.transform.translation.z = s.z;
     out.push_back(t);
   }
   return out;

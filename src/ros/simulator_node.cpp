@@ -130,10 +130,14 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   p_.bridge_end = live_->bridgeEnd();
   vbi::BridgeLayoutOptions layout;
   layout.line_spacing = p_.line_spacing;
-  // The line drawing (RViz markers, the sensors' frames) is of the vertical-plane model.
+  // The drawing (RViz markers, the sensors' frames): lines of the vertical-plane model, or the
+  // 3D model's mesh.
   if (live_->simulation().isPlanar()) {
     layout_ = std::make_unique<vbi::BridgeLayout>(live_->scenario(),
                                                   live_->simulation().model(), layout);
+  } else if (const vbi::SolidBridgeModel* solid = live_->solidModel()) {
+    solid_layout_ = std::make_unique<vbi::SolidBridgeLayout>(live_->scenario(), *solid,
+                                                             live_->sensorPoints());
   }
 
   if (p_.state_rate > 0.0) {
@@ -442,36 +446,51 @@ void SimulatorNode::publishClock(const ros::Time& t) {
 }
 
 void SimulatorNode::publishFrames() {
-  if (!layout_) return;
+  if (!layout_ && !solid_layout_) return;
   geometry_msgs::Vector3 origin;
   origin.x = p_.bridge_origin[0];
   origin.y = p_.bridge_origin[1];
   origin.z = p_.bridge_origin[2];
-  static_frames_.sendTransform(bridgeTransforms(layout_->sensorsAtRest(), p_.world_frame,
+  const std::vector<vbi::SensorFrame> sensors =
+      layout_ ? layout_->sensorFrames() : solid_layout_->sensorFrames();
+  static_frames_.sendTransform(bridgeTransforms(sensors, p_.world_frame,
                                                 p_.bridge_frame, p_.frame_prefix, origin,
                                                 stamp(live_->time())));
 }
 
 void SimulatorNode::publishVisualization() {
   // Off the real-time path unless someone looks, and then only a few times per wall second.
-  if (!layout_ || p_.visualization_rate <= 0.0 || marker_pub_.getNumSubscribers() == 0) return;
+  if ((!layout_ && !solid_layout_) || p_.visualization_rate <= 0.0 ||
+      marker_pub_.getNumSubscribers() == 0) {
+    return;
+  }
   const ros::WallTime now = ros::WallTime::now();
   if (now < next_markers_) return;
   next_markers_ = now + ros::WallDuration(1.0 / p_.visualization_rate);
-  const vbi::BridgeSnapshot s = layout_->snapshot(live_->simulation());
   MarkerStyle style = p_.marker_style;
-  if (style.color_range == 0.0) {
-    for (const auto& line : s.lines) {
-      for (double x : style.color_by_acceleration ? line.a : line.v) {
-        if (std::isfinite(x)) color_seen_ = std::max(color_seen_, std::abs(x));
-      }
-    }
-    style.color_range = std::max(color_seen_, 1e-9);
-  }
+  auto see = [&](double x) {
+    if (std::isfinite(x)) color_seen_ = std::max(color_seen_, std::abs(x));
+  };
   std_msgs::Header header;
   header.stamp = stamp(live_->time());
   header.frame_id = p_.bridge_frame;
-  marker_pub_.publish(toMarkers(s, style, header));
+  if (layout_) {
+    const vbi::BridgeSnapshot s = layout_->snapshot(live_->simulation());
+    if (style.color_range == 0.0) {
+      for (const auto& line : s.lines) {
+        for (double x : style.color_by_acceleration ? line.a : line.v) see(x);
+      }
+      style.color_range = std::max(color_seen_, 1e-9);
+    }
+    marker_pub_.publish(toMarkers(s, style, header));
+  } else {
+    const vbi::SolidBridgeSnapshot s = solid_layout_->snapshot(live_->simulation());
+    if (style.color_range == 0.0) {
+      for (const auto& p : s.points) see(style.color_by_acceleration ? p.a : p.v);
+      style.color_range = std::max(color_seen_, 1e-9);
+    }
+    marker_pub_.publish(toMarkers(s, style, header));
+  }
   ++pictures_published_;
 }
 

@@ -21,6 +21,7 @@
 #include "vbi_monitor/TrainPassage.h"
 #include "vbi_monitor/VehicleDescription.h"
 #include "vbi_monitor/core/monitoring/bridge_snapshot.h"
+#include "vbi_monitor/core/monitoring/solid_bridge_snapshot.h"
 #include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/free_decay_monitor.h"
 #include "vbi_monitor/core/monitoring/passage_design_check.h"
@@ -65,11 +66,18 @@ struct MarkerStyle {
 visualization_msgs::MarkerArray toMarkers(const vbi::BridgeSnapshot& s, const MarkerStyle& style,
                                           const std_msgs::Header& header);
 
+/// The 3D model's snapshot as RViz markers under `header`: a DELETEALL first, then namespaces
+/// "outline" (the solids' edges, grey), "deck" (the girders' top surface, coloured as the 2D
+/// lines), "rails" (a strip per rail, coloured), "vehicles" (a box each on its track), "wheels"
+/// (on both rails), "sensors", "sensor_names" and "time".
+visualization_msgs::MarkerArray toMarkers(const vbi::SolidBridgeSnapshot& s,
+                                          const MarkerStyle& style, const std_msgs::Header& header);
+
 /// The static frames of a bridge: `bridge_frame` in `world_frame` at `origin` (m, no rotation:
 /// x along the track, z up), and one frame per sensor, frame_prefix + name as on its samples,
-/// at the sensor's place at rest.
+/// at the sensor's place at rest (REP-103 axes, no rotation).
 std::vector<geometry_msgs::TransformStamped> bridgeTransforms(
-    const std::vector<vbi::SnapshotSensor>& sensors, const std::string& world_frame,
+    const std::vector<vbi::SensorFrame>& sensors, const std::string& world_frame,
     const std::string& bridge_frame, const std::string& frame_prefix,
     const geometry_msgs::Vector3& origin, const ros::Time& stamp);
 

@@ -18,6 +18,7 @@
 #include "vbi_monitor/TrainPassage.h"
 #include "vbi_monitor/ros/async_param_writer.h"
 #include "vbi_monitor/core/monitoring/bridge_snapshot.h"
+#include "vbi_monitor/core/monitoring/solid_bridge_snapshot.h"
 #include "vbi_monitor/core/monitoring/sequence_gap_counter.h"
 #include "vbi_monitor/core/monitoring/live_simulation.h"
 #include "vbi_monitor/core/monitoring/real_time_pacer.h"
@@ -107,7 +108,8 @@ class SimulatorNode {
   std::vector<ros::Publisher> imu_pubs_, velocity_pubs_;
   ros::Publisher marker_pub_;
   tf2_ros::StaticTransformBroadcaster static_frames_;
-  std::unique_ptr<vbi::BridgeLayout> layout_;
+  std::unique_ptr<vbi::BridgeLayout> layout_;             ///< the vertical-plane model's drawing
+  std::unique_ptr<vbi::SolidBridgeLayout> solid_layout_;  ///< or the 3D model's
   ros::WallTime next_markers_;
   double color_seen_ = 0.0;  ///< largest |velocity| or |acceleration| drawn so far
   long pictures_published_ = 0;  ///< marker arrays on visualization/bridge

@@ -24,6 +24,45 @@ int lineIndex(const StructuralModel& model, const std::string& name) {
 }
 }  // namespace
 
+SnapshotVehicle snapshotVehicle(const MovingVehicle& mv, double t, double rail_z, double gravity,
+                                double height, double overhang, double clearance) {
+  SnapshotVehicle out;
+  out.id = mv.id;
+  out.type = mv.model.typeName();
+  const Eigen::VectorXd full = mv.fullDisplacement();
+  const int wheels = mv.model.numWheels();
+  const int first_wheel = static_cast<int>(full.size()) - wheels;
+  const double front = mv.frontPosition(t);
+  double last_axle = 0.0, mean_w = 0.0;
+  for (int j = 0; j < wheels; ++j) {
+    out.wheel_x.push_back(front - mv.wheel_offsets[j]);
+    out.wheel_w.push_back(full[first_wheel + j]);
+    last_axle = std::max(last_axle, mv.wheel_offsets[j]);
+    mean_w += full[first_wheel + j] / wheels;
+  }
+  out.length = last_axle + 2.0 * overhang;
+  out.height = height;
+  out.wheel_z = rail_z;
+  out.z = rail_z + clearance + 0.5 * height;
+  const auto& bodies = mv.model.bodies();
+  const auto heaviest = std::max_element(
+      bodies.begin(), bodies.end(),
+      [](const VehicleModel::Body& p, const VehicleModel::Body& q) { return p.mass < q.mass; });
+  if (heaviest != bodies.end()) {
+    const Eigen::VectorXd rest = BridgeLayout::restOnRigidRail(mv.model, gravity);
+    out.x = front + heaviest->x;
+    out.bounce = full[heaviest->bounce_dof] - rest[heaviest->bounce_dof];
+    if (heaviest->pitch_dof >= 0) {
+      out.pitch = full[heaviest->pitch_dof] - rest[heaviest->pitch_dof];
+    }
+  } else {
+    // A moving force or mass: no body, the box rides on the wheels.
+    out.x = front - 0.5 * last_axle;
+    out.bounce = mean_w;
+  }
+  return out;
+}
+
 BridgeLayout::BridgeLayout(const Scenario& scenario, const StructuralModel& model,
                            const BridgeLayoutOptions& o)
     : o_(o), gravity_(scenario.gravity) {
@@ -118,6 +157,12 @@ std::vector<SnapshotSensor> BridgeLayout::sensorsAtRest() const {
   return out;
 }
 
+std::vector<SensorFrame> BridgeLayout::sensorFrames() const {
+  std::vector<SensorFrame> out;
+  for (const auto& s : sensors_) out.push_back({s.at_rest.name, s.at_rest.at.x, 0.0, s.at_rest.at.z});
+  return out;
+}
+
 BridgeSnapshot BridgeLayout::snapshot(const VbiSimulation& sim) const {
   const Eigen::VectorXd& d = sim.displacement();
   const Eigen::VectorXd& v = sim.velocity();
@@ -154,41 +199,8 @@ BridgeSnapshot BridgeLayout::snapshot(const VbiSimulation& sim) const {
 
   const double rail_z = line_z_[sim.railLine()];
   for (const auto& mv : sim.vehicles()) {
-    SnapshotVehicle out;
-    out.id = mv.id;
-    out.type = mv.model.typeName();
-    const Eigen::VectorXd full = mv.fullDisplacement();
-    const int wheels = mv.model.numWheels();
-    const int first_wheel = static_cast<int>(full.size()) - wheels;
-    const double front = mv.frontPosition(sim.time());
-    double last_axle = 0.0, mean_w = 0.0;
-    for (int j = 0; j < wheels; ++j) {
-      out.wheel_x.push_back(front - mv.wheel_offsets[j]);
-      out.wheel_w.push_back(full[first_wheel + j]);
-      last_axle = std::max(last_axle, mv.wheel_offsets[j]);
-      mean_w += full[first_wheel + j] / wheels;
-    }
-    out.length = last_axle + 2.0 * o_.vehicle_overhang;
-    out.height = o_.vehicle_height;
-    out.wheel_z = rail_z;
-    out.z = rail_z + o_.vehicle_clearance + 0.5 * o_.vehicle_height;
-    const auto& bodies = mv.model.bodies();
-    const auto heaviest = std::max_element(
-        bodies.begin(), bodies.end(),
-        [](const VehicleModel::Body& p, const VehicleModel::Body& q) { return p.mass < q.mass; });
-    if (heaviest != bodies.end()) {
-      const Eigen::VectorXd rest = restOnRigidRail(mv.model, gravity_);
-      out.x = front + heaviest->x;
-      out.bounce = full[heaviest->bounce_dof] - rest[heaviest->bounce_dof];
-      if (heaviest->pitch_dof >= 0) {
-        out.pitch = full[heaviest->pitch_dof] - rest[heaviest->pitch_dof];
-      }
-    } else {
-      // A moving force or mass: no body, the box rides on the wheels.
-      out.x = front - 0.5 * last_axle;
-      out.bounce = mean_w;
-    }
-    s.vehicles.push_back(out);
+    s.vehicles.push_back(snapshotVehicle(mv, sim.time(), rail_z, gravity_, o_.vehicle_height,
+                                         o_.vehicle_overhang, o_.vehicle_clearance));
   }
 
   for (const auto& r : sensors_) {

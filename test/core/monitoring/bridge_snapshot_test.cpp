@@ -7,6 +7,7 @@
 
 #include "vbi_monitor/core/io/scenario_loader.h"
 #include "vbi_monitor/core/monitoring/scenario_runner.h"
+#include "vbi_monitor/core/monitoring/solid_bridge_snapshot.h"
 
 namespace vbi {
 namespace {
@@ -156,6 +157,127 @@ TEST(BridgeSnapshot, RefusesANonPositiveLineSpacingNamingIt) {
     FAIL() << "a line spacing of 0 was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("line_spacing = 0 is out of range: accepted > 0 m"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// The 3D model's picture: the small reduced bridge the rostests run (test/ros/small_bridge_3d.yaml).
+Scenario smallSolidBridge() {
+  return loadScenario(std::string(VBI_SOURCE_DIR) + "/test/ros/small_bridge_3d.yaml");
+}
+
+TEST(SolidBridgeSnapshot, AtRestTheOutlineDeckRailsAndSensorsStandOnTheirNodesAboveTheGround) {
+  ScenarioRunner runner(withoutTrain(smallSolidBridge()), ScenarioRunner::OpenEnded{});
+  const SolidBridgeModel& model = *runner.solidModel();
+  const SolidMesh& mesh = model.mesh();
+  const SolidBridgeLayout layout(runner.scenario(), model, runner.sensors());
+  const SolidBridgeSnapshot s = layout.snapshot(runner.simulation());
+  // Lifted so the lowest node (the bearings' base, 1.8 m below the deck top) is the ground.
+  double lowest = 0.0;
+  for (const auto& p : mesh.nodes) lowest = std::min(lowest, p.z());
+  EXPECT_DOUBLE_EQ(layout.groundOffset(), -lowest);
+  EXPECT_NEAR(layout.groundOffset(), 1.5 + 0.3, 1e-9);
+  double below = 1e9;
+  for (const auto& p : s.points) {
+    EXPECT_TRUE(p.at.allFinite());
+    EXPECT_EQ(p.u, Eigen::Vector3d::Zero());
+    below = std::min(below, p.at.z());
+  }
+  EXPECT_GE(below, 0.0);
+  // Fewer points than nodes (decimated), yet every part: outline, deck, both rails.
+  EXPECT_LT(layout.numPoints(), mesh.numNodes() / 2);
+  EXPECT_GT(s.outline.size(), 50u);
+  ASSERT_FALSE(s.deck.empty());
+  for (const auto& t : s.deck) {
+    for (int c : t) EXPECT_DOUBLE_EQ(s.points[c].at.z(), layout.groundOffset());  // deck top
+    // Counter-clockwise seen from above: the normal points up.
+    const Eigen::Vector3d n =
+        (s.points[t[1]].at - s.points[t[0]].at).cross(s.points[t[2]].at - s.points[t[0]].at);
+    EXPECT_GT(n.z(), 0.0);
+  }
+  ASSERT_EQ(s.rails.size(), 2u);
+  for (size_t r = 0; r < 2; ++r) {
+    EXPECT_EQ(s.rails[r].name, mesh.rails[r].name);
+    const auto& first = s.points[s.rails[r].points.front()].at;
+    const auto& last = s.points[s.rails[r].points.back()].at;
+    EXPECT_DOUBLE_EQ(first.x(), mesh.rails[r].node_x.front());
+    EXPECT_DOUBLE_EQ(last.x(), mesh.rails[r].node_x.back());
+    EXPECT_DOUBLE_EQ(first.y(), mesh.rails[r].y);
+    EXPECT_LT(s.rails[r].points.size(), mesh.rails[r].node_x.size() / 2);
+  }
+  // The sensors' frames: their deck nodes, lifted as the rest.
+  const std::vector<SensorFrame> frames = layout.sensorFrames();
+  ASSERT_EQ(frames.size(), runner.sensors().size());
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const Eigen::Vector3d& node = mesh.nodes[runner.sensors()[i].node()];
+    EXPECT_EQ(frames[i].name, runner.sensors()[i].name());
+    EXPECT_DOUBLE_EQ(frames[i].x, node.x());
+    EXPECT_DOUBLE_EQ(frames[i].y, node.y());
+    EXPECT_DOUBLE_EQ(frames[i].z, node.z() + layout.groundOffset());
+    EXPECT_EQ(s.points[s.sensors[i].point].at, Eigen::Vector3d(frames[i].x, frames[i].y, frames[i].z));
+  }
+  EXPECT_DOUBLE_EQ(frames[0].x, 6.0);
+  EXPECT_DOUBLE_EQ(frames[0].y, 0.0);
+  EXPECT_NEAR(frames[2].y, 1.5, 0.75);
+  // A finer station spacing draws more.
+  SolidLayoutOptions fine;
+  fine.station_spacing = 0.5;
+  EXPECT_GT(SolidBridgeLayout(runner.scenario(), model, runner.sensors(), fine).numPoints(),
+            layout.numPoints());
+}
+
+TEST(SolidBridgeSnapshot, PointsFollowTheReducedStateAndTheWheelsetRidesBothRails) {
+  ScenarioRunner runner(smallSolidBridge(), ScenarioRunner::OpenEnded{});
+  VbiSimulation& sim = runner.simulation();
+  ASSERT_TRUE(sim.reduction());
+  for (int k = 0; k < 200; ++k) sim.step();  // the wheel at 7 m on the 12 m span
+  const SolidBridgeModel& model = *runner.solidModel();
+  const SolidBridgeLayout layout(runner.scenario(), model, runner.sensors());
+  const SolidBridgeSnapshot s = layout.snapshot(sim);
+  EXPECT_DOUBLE_EQ(s.time, sim.time());
+  // Every drawn point reads the stepped state as the physical field recovered whole.
+  const Eigen::VectorXd& d = sim.displacement();
+  const Eigen::VectorXd& v = sim.velocity();
+  double sag = 0.0;
+  for (const auto& t : s.deck) {
+    for (int c : t) sag = std::min(sag, s.points[c].u.z());
+  }
+  EXPECT_LT(sag, -1e-5);  // the deck bends under the wheelset
+  for (size_t i = 0; i < s.sensors.size(); ++i) {
+    const SolidSnapshotPoint& p = s.points[s.sensors[i].point];
+    const int node = runner.sensors()[i].node();
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(p.u[k], model.nodeRow(node, static_cast<Axis>(k)).dot(d), 1e-15);
+    }
+    EXPECT_NEAR(p.v, model.nodeRow(node, Axis::kZ).dot(v), 1e-12);
+    EXPECT_EQ(p.drawn(100.0), p.at + 100.0 * p.u);
+  }
+  // The vehicle on its track: box on the centre line, a wheel on each rail.
+  ASSERT_EQ(s.vehicles.size(), 1u);
+  const SnapshotVehicle& car = s.vehicles[0];
+  EXPECT_NEAR(car.wheel_x[0], 7.0, 1e-9);
+  EXPECT_DOUBLE_EQ(car.y, 0.0);
+  ASSERT_EQ(car.wheel_y.size(), 2u);
+  EXPECT_DOUBLE_EQ(car.wheel_y[0], model.mesh().rails[0].y);
+  EXPECT_DOUBLE_EQ(car.wheel_y[1], model.mesh().rails[1].y);
+  EXPECT_DOUBLE_EQ(car.wheel_z, model.mesh().rails[0].z + layout.groundOffset());
+  EXPECT_LT(car.wheel_w[0], -1e-5);
+  // The rails sag under it.
+  double rail_sag = 0.0;
+  for (int i : s.rails[0].points) rail_sag = std::min(rail_sag, s.points[i].u.z());
+  EXPECT_LT(rail_sag, car.wheel_w[0] * 0.5);
+}
+
+TEST(SolidBridgeSnapshot, RefusesANonPositiveStationSpacingNamingIt) {
+  ScenarioRunner runner(withoutTrain(smallSolidBridge()), ScenarioRunner::OpenEnded{});
+  SolidLayoutOptions o;
+  o.station_spacing = -1.0;
+  try {
+    SolidBridgeLayout layout(runner.scenario(), *runner.solidModel(), runner.sensors(), o);
+    FAIL() << "a station spacing of -1 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("station_spacing = -1 is out of range: accepted > 0 m"),
               std::string::npos)
         << e.what();
   }

@@ -54,6 +54,7 @@ struct SnapshotVehicle {
   int id = 0;
   std::string type;
   double x = 0.0;       ///< m, centre of the box along the track
+  double y = 0.0;       ///< m, centre of the box across (the track's centre line; 2D: 0)
   double z = 0.0;       ///< m, drawn height of the box's centre at rest
   /// m, the body's vertical displacement (positive up) from where it rests on a rigid, even
   /// rail (its suspension's static sag taken out: that sag, magnified, would bury the box).
@@ -64,6 +65,9 @@ struct SnapshotVehicle {
   double length = 0.0, height = 0.0;  ///< m, the box
   double wheel_z = 0.0;               ///< m, drawn height of the rail at rest
   std::vector<double> wheel_x, wheel_w;  ///< m: each wheel's position and displacement
+  /// m: each wheel is drawn once at every one of these y (2D: one at 0; a 3D wheelset: on its
+  /// track's two rails).
+  std::vector<double> wheel_y{0.0};
   double deformedZ(double scale) const { return z + scale * bounce; }
   /// The box's drawn pitch angle (rad) when displacements are magnified `scale` times: the body
   /// stays rigid and its ends follow their magnified displacements.
@@ -76,6 +80,18 @@ struct SnapshotSensor {
   double v = 0.0;  ///< m/s
   double a = 0.0;  ///< m/s^2 (gravity excluded)
 };
+
+/// Where a sensor's TF frame stands in the bridge frame (m), as its samples' frame_id names it.
+struct SensorFrame {
+  std::string name;
+  double x = 0.0, y = 0.0, z = 0.0;
+};
+
+/// The drawn box and wheels of a vehicle on the model at time t: its heaviest body's bounce and
+/// pitch from its rest on a rigid, even rail (gravity m/s^2), the box `clearance` above the
+/// rail's drawn height rail_z (m), `overhang` beyond the first and last axle, `height` high.
+SnapshotVehicle snapshotVehicle(const MovingVehicle& mv, double t, double rail_z, double gravity,
+                                double height, double overhang, double clearance);
 
 struct BridgeSnapshot {
   double time = 0.0;  ///< s of simulated time
@@ -102,8 +118,10 @@ class BridgeLayout {
   /// 0) under gravity `gravity` (m/s^2): its suspension's static sag.
   static Eigen::VectorXd restOnRigidRail(const VehicleModel& vehicle, double gravity);
 
-  /// The sensors at rest (w, v, a zero): where their frames stand.
+  /// The sensors at rest (w, v, a zero).
   std::vector<SnapshotSensor> sensorsAtRest() const;
+  /// Where their frames stand (y = 0, the vertical plane).
+  std::vector<SensorFrame> sensorFrames() const;
   /// The state of `sim` (whose model this layout was made from).
   BridgeSnapshot snapshot(const VbiSimulation& sim) const;
 
