@@ -94,6 +94,8 @@ TEST(EndToEnd, IdentifiedFirstFrequencyMatchesTheModel) {
             std::string::npos) << c->verdict;
   EXPECT_EQ(c->header.frame_id, privateString("frame_id", "bridge/midspan"));
   EXPECT_LT(std::abs(c->relative_errors[0]), c->tolerance) << c->verdict;
+  // The matched mode's kind, when the test names one (3D: "vertical bending").
+  EXPECT_NE(c->verdict.find(privateString("mode_named", "")), std::string::npos) << c->verdict;
   EXPECT_NEAR(c->window_end.toSec() - c->window_start.toSec(), privateDouble("window", 10.0), 1e-6);
   // Keep the record (if any) running long enough to take this message too.
   ros::WallDuration(1.0).sleep();
@@ -999,6 +1001,97 @@ TEST(Visualization, MarkersShowTheBridgeAndAVehicleAndTfReachesTheSensors) {
            std::stol(stats["visualization pictures published"]) > 0;
   };
   EXPECT_TRUE(spinUntil(counted, 10.0));
+}
+
+// 13. The 3D model drawn (solid_bridge.test): the markers of the 12 m span, the wheelset on both
+// rails once the passage is on, and the sensor frames at their deck nodes.
+TEST(SolidBridge, MarkersDrawThe3dModelAndTfReachesItsSensorFrames) {
+  ros::NodeHandle nh;
+  const std::string ns = privateString("ns", "/bridge");
+  const std::string prefix = privateString("frame_prefix", "bridge/");
+  auto spinUntil = [](const std::function<bool()>& done, double wall_s) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_s);
+    while (ros::ok() && !done() && ros::WallTime::now() < end) {
+      ros::spinOnce();
+      ros::WallDuration(0.01).sleep();
+    }
+    return done();
+  };
+  visualization_msgs::MarkerArray::ConstPtr first, with_vehicle;
+  ros::Subscriber markers = nh.subscribe<visualization_msgs::MarkerArray>(
+      ns + "/visualization/bridge", 10, [&](const visualization_msgs::MarkerArray::ConstPtr& m) {
+        if (!first) first = m;
+        if (!with_vehicle && findMarker(*m, "vehicles")) with_vehicle = m;
+      });
+  ASSERT_TRUE(spinUntil([&] { return bool(first); }, 40.0)) << "no markers";
+  EXPECT_EQ(first->markers.front().action, visualization_msgs::Marker::DELETEALL);
+  for (const auto& m : first->markers) {
+    if (m.action == visualization_msgs::Marker::DELETEALL) continue;
+    EXPECT_EQ(m.header.frame_id, prefix + "bridge") << m.ns;
+    for (const auto& p : m.points) {
+      ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) << m.ns;
+      EXPECT_GE(p.z, -0.5) << m.ns;  // above the ground (the bearings' base)
+    }
+  }
+  const auto* outline = findMarker(*first, "outline");
+  ASSERT_TRUE(outline);
+  EXPECT_EQ(outline->type, visualization_msgs::Marker::LINE_LIST);
+  EXPECT_GT(outline->points.size(), 100u);
+  EXPECT_EQ(outline->points.size() % 2, 0u);
+  const auto* deck = findMarker(*first, "deck");
+  ASSERT_TRUE(deck);
+  EXPECT_EQ(deck->type, visualization_msgs::Marker::TRIANGLE_LIST);
+  EXPECT_GT(deck->points.size(), 0u);
+  EXPECT_EQ(deck->points.size() % 3, 0u);
+  EXPECT_EQ(deck->colors.size(), deck->points.size());
+  for (int r = 0; r < 2; ++r) {
+    const auto* rail = findMarker(*first, "rails", r);
+    ASSERT_TRUE(rail) << r;
+    EXPECT_EQ(rail->type, visualization_msgs::Marker::LINE_STRIP);
+    EXPECT_EQ(rail->colors.size(), rail->points.size());
+    EXPECT_NEAR(rail->points.front().x, -25.0, 1e-9);  // 25 m approaches
+    EXPECT_GE(rail->points.back().x, 12.0 + 25.0);  // and beyond the span's end
+  }
+  const auto* sensors = findMarker(*first, "sensors");
+  ASSERT_TRUE(sensors);
+  EXPECT_EQ(sensors->points.size(), 3u);
+  EXPECT_TRUE(findMarker(*first, "sensor_names"));
+  EXPECT_TRUE(findMarker(*first, "time"));
+
+  // The sprung mass on the track: its box on the centre line, its wheel on both rails.
+  ASSERT_TRUE(spinUntil([&] { return bool(with_vehicle); }, 30.0)) << "no vehicle drawn";
+  const auto* box = findMarker(*with_vehicle, "vehicles");
+  EXPECT_EQ(box->type, visualization_msgs::Marker::CUBE);
+  EXPECT_NEAR(box->pose.position.y, 0.0, 1e-9);
+  const auto* wheels = findMarker(*with_vehicle, "wheels");
+  ASSERT_TRUE(wheels);
+  ASSERT_EQ(wheels->points.size(), 2u);
+  EXPECT_NEAR(wheels->points[0].y, -wheels->points[1].y, 1e-9);
+  EXPECT_NEAR(std::abs(wheels->points[0].y), 0.75, 1e-9);  // rails 1.5 m apart
+
+  // TF: the world frame reaches every sensor frame, the samples' frame_id, at its deck node:
+  // A2 at mid-span on the axis, on the deck top (1.5 m girder on 0.3 m bearings above ground).
+  sensor_msgs::Imu::ConstPtr sample;
+  ros::Subscriber imu = nh.subscribe<sensor_msgs::Imu>(
+      ns + "/sensors/A2/imu", 10, [&](const sensor_msgs::Imu::ConstPtr& m) { sample = m; });
+  ASSERT_TRUE(spinUntil([&] { return bool(sample); }, 20.0)) << "no samples";
+  EXPECT_EQ(sample->header.frame_id, prefix + "A2");
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  std::string why;
+  for (const char* name : {"A2", "A2_lateral", "quarter"}) {
+    EXPECT_TRUE(buffer.canTransform("map", prefix + name, ros::Time(0), ros::Duration(10.0), &why))
+        << name << ": " << why;
+  }
+  geometry_msgs::TransformStamped t;
+  ASSERT_NO_THROW(t = buffer.lookupTransform("map", prefix + "A2", ros::Time(0)));
+  EXPECT_NEAR(t.transform.translation.x, 6.0, 1e-9);
+  EXPECT_NEAR(t.transform.translation.y, 0.0, 1e-9);
+  EXPECT_NEAR(t.transform.translation.z, 1.8, 1e-9);
+  EXPECT_DOUBLE_EQ(t.transform.rotation.w, 1.0);  // REP-103 axes: x along, y left, z up
+  ASSERT_NO_THROW(t = buffer.lookupTransform("map", prefix + "quarter", ros::Time(0)));
+  EXPECT_NEAR(t.transform.translation.y, 1.5, 0.75);
+  EXPECT_NEAR(t.transform.translation.x, 3.0, 0.75);
 }
 
 TEST(Visualization, BadParametersStopTheSimulatorNamingThem) {
