@@ -3,7 +3,7 @@
      the free decay at A2 analysed against the eigen-analysis. Ends by itself.
      roslaunch vbi_monitor paper_case_study.launch [model:=3d] [record:=true bag:=PATH] [rviz:=true] [real_time_factor:=1] -->
 <launch>
-  <arg name="model" default="2d" doc="2d: the vertical-plane model (config/scenarios/paper_case_study.yaml); 3d: the 3D model, reduced (config/solid/paper_case_study_3d.yaml; no RViz drawing of it yet)"/>
+  <arg name="model" default="2d" doc="2d: the vertical-plane model (config/scenarios/paper_case_study.yaml); 3d: the 3D model, reduced (config/solid/paper_case_study_3d.yaml; about a minute of set-up; drawn in RViz as its mesh; judged against the reduced model modes)"/>
   <arg name="record" default="false" doc="record a bag with vbi_recorder (every lost message counted)"/>
   <arg name="overwrite" default="false" doc="replace an existing bag at the path"/>
   <arg name="bag" default="paper_case_study.bag" doc="bag path (relative: in ROS_HOME)"/>

@@ -190,6 +190,37 @@ visualization_msgs::Marker marker(const std_msgs::Header& header, const std::str
   m.color = rgba(1.0f, 1.0f, 1.0f);
   return m;
 }
+
+// A box per vehicle (namespace "vehicles", id = vehicle id) and its wheels ("wheels"), each
+// wheel on every rail its vehicle's wheel_y names; displacements magnified k times.
+void addVehicles(const std::vector<vbi::SnapshotVehicle>& vehicles, double k,
+                 const std_msgs::Header& header, visualization_msgs::MarkerArray& out) {
+  using visualization_msgs::Marker;
+  Marker wheels = marker(header, "wheels", 0, Marker::SPHERE_LIST);
+  wheels.scale.x = wheels.scale.y = wheels.scale.z = 0.9;  // m, a wheel's diameter
+  wheels.color = rgba(0.2f, 0.2f, 0.2f);
+  for (const auto& v : vehicles) {
+    Marker m = marker(header, "vehicles", v.id, Marker::CUBE);
+    m.pose.position = point(v.x, v.deformedZ(k));
+    m.pose.position.y = v.y;
+    // Pitch about y: a positive angle lowers the front (+x), as a positive body pitch does.
+    const double half = 0.5 * v.drawnPitch(k);
+    m.pose.orientation.y = std::sin(half);
+    m.pose.orientation.w = std::cos(half);
+    m.scale.x = v.length;
+    m.scale.y = 3.0;  // m, a car's width
+    m.scale.z = v.height;
+    m.color = rgba(0.2f, 0.75f, 0.3f, 0.85f);
+    out.markers.push_back(m);
+    for (size_t j = 0; j < v.wheel_x.size(); ++j) {
+      for (double y : v.wheel_y) {
+        wheels.points.push_back(point(v.wheel_x[j], v.wheel_z + 0.45 + k * v.wheel_w[j]));
+        wheels.points.back().y = y;
+      }
+    }
+  }
+  if (!wheels.points.empty()) out.markers.push_back(wheels);
+}
 }  // namespace
 
 visualization_msgs::MarkerArray toMarkers(const vbi::BridgeSnapshot& s, const MarkerStyle& style,
@@ -229,30 +260,7 @@ visualization_msgs::MarkerArray toMarkers(const vbi::BridgeSnapshot& s, const Ma
     if (!m->points.empty()) out.markers.push_back(*m);
   }
 
-  Marker wheels = marker(header, "wheels", 0, Marker::SPHERE_LIST);
-  wheels.scale.x = wheels.scale.y = wheels.scale.z = 0.9;  // m, a wheel's diameter
-  wheels.color = rgba(0.2f, 0.2f, 0.2f);
-  for (const auto& v : s.vehicles) {
-    Marker m = marker(header, "vehicles", v.id, Marker::CUBE);
-    m.pose.position = point(v.x, v.deformedZ(k));
-    m.pose.position.y = v.y;
-    // Pitch about y: a positive angle lowers the front (+x), as a positive body pitch does.
-    const double half = 0.5 * v.drawnPitch(k);
-    m.pose.orientation.y = std::sin(half);
-    m.pose.orientation.w = std::cos(half);
-    m.scale.x = v.length;
-    m.scale.y = 3.0;  // m, a car's width
-    m.scale.z = v.height;
-    m.color = rgba(0.2f, 0.75f, 0.3f, 0.85f);
-    out.markers.push_back(m);
-    for (size_t j = 0; j < v.wheel_x.size(); ++j) {
-      for (double y : v.wheel_y) {
-        wheels.points.push_back(point(v.wheel_x[j], v.wheel_z + 0.45 + k * v.wheel_w[j]));
-        wheels.points.back().y = y;
-      }
-    }
-  }
-  if (!wheels.points.empty()) out.markers.push_back(wheels);
+  addVehicles(s.vehicles, k, header, out);
 
   Marker sensors = marker(header, "sensors", 0, Marker::SPHERE_LIST);
   sensors.scale.x = sensors.scale.y = sensors.scale.z = 0.8;
@@ -338,29 +346,7 @@ visualization_msgs::MarkerArray toMarkers(const vbi::SolidBridgeSnapshot& s,
     if (m.points.size() > 1) out.markers.push_back(m);
   }
 
-  Marker wheels = marker(header, "wheels", 0, Marker::SPHERE_LIST);
-  wheels.scale.x = wheels.scale.y = wheels.scale.z = 0.9;
-  wheels.color = rgba(0.2f, 0.2f, 0.2f);
-  for (const auto& v : s.vehicles) {
-    Marker m = marker(header, "vehicles", v.id, Marker::CUBE);
-    m.pose.position = point(v.x, v.deformedZ(k));
-    m.pose.position.y = v.y;
-    const double half = 0.5 * v.drawnPitch(k);
-    m.pose.orientation.y = std::sin(half);
-    m.pose.orientation.w = std::cos(half);
-    m.scale.x = v.length;
-    m.scale.y = 3.0;
-    m.scale.z = v.height;
-    m.color = rgba(0.2f, 0.75f, 0.3f, 0.85f);
-    out.markers.push_back(m);
-    for (size_t j = 0; j < v.wheel_x.size(); ++j) {
-      for (double y : v.wheel_y) {
-        wheels.points.push_back(point(v.wheel_x[j], v.wheel_z + 0.45 + k * v.wheel_w[j]));
-        wheels.points.back().y = y;
-      }
-    }
-  }
-  if (!wheels.points.empty()) out.markers.push_back(wheels);
+  addVehicles(s.vehicles, k, header, out);
 
   Marker sensors = marker(header, "sensors", 0, Marker::SPHERE_LIST);
   sensors.scale.x = sensors.scale.y = sensors.scale.z = 0.8;

@@ -232,16 +232,21 @@ SolidBridgeSnapshot SolidBridgeLayout::snapshot(const VbiSimulation& sim) const 
   SolidBridgeSnapshot s;
   s.time = sim.time();
   s.points.reserve(points_.size());
+  // From the stepped coordinates: a reduced bridge's rows are recovered one by one (T's rows),
+  // and only the displacement across, not the rates (what readPoint would add).
+  const CraigBamptonReduction* reduction = sim.reduction();
+  auto value = [&](const InterpolationRow& row, const Eigen::VectorXd& q) {
+    return reduction ? reduction->recover(row, q) : row.dot(q);
+  };
   for (const auto& p : points_) {
     SolidSnapshotPoint out;
     out.at = p.at;
-    const SensorReading z = sim.readPoint(p.rows[2]);
-    out.u.z() = z.displacement;
-    out.v = z.velocity;
-    out.a = z.acceleration;
+    out.u.z() = value(p.rows[2], sim.coordinates());
+    out.v = value(p.rows[2], sim.coordinateVelocities());
+    out.a = value(p.rows[2], sim.coordinateAccelerations());
     if (!p.vertical_only) {
-      out.u.x() = sim.readPoint(p.rows[0]).displacement;
-      out.u.y() = sim.readPoint(p.rows[1]).displacement;
+      out.u.x() = value(p.rows[0], sim.coordinates());
+      out.u.y() = value(p.rows[1], sim.coordinates());
     }
     s.points.push_back(out);
   }
