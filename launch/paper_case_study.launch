@@ -35,7 +35,7 @@
     <arg name="overwrite" value="$(arg overwrite)"/>
     <arg name="bag" value="$(arg bag)"/>
     <arg name="rviz" value="$(arg rviz)"/>
-    <arg name="rviz_config" value="$(find vbi_monitor)/config/rviz/paper_case_study.rviz"/>
+    <arg name="rviz_config" value="$(eval find('vbi_monitor') + '/config/rviz/paper_case_study' + ('_3d' if arg('model') == '3d' else '') + '.rviz')"/>
     <arg name="displacement_scale" value="$(arg displacement_scale)"/>
     <arg name="line_spacing" value="3"/>
   </include>

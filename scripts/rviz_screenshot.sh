@@ -4,13 +4,21 @@
 # the screen a few seconds after the simulator logs that the train entered. Needs the build
 # (scripts/build.sh) and xvfb, rviz, imagemagick (scripts/install_deps.sh).
 #   bash scripts/rviz_screenshot.sh [OUT.png]     (default: docs/figures/rviz_paper_case_study.png)
+# VBI_SCREENSHOT_MODEL=3d: the 3D model (about a minute of set-up first; default OUT
+# docs/figures/rviz_paper_case_study_3d.png).
 # VBI_SCREENSHOT_DELAY (s, default 3.5): wall time from the entry to the picture (at 60 km/h the
 # leading axle is then about 58 m onto the 104.7 m bridge). VBI_SCREENSHOT_PORT: the launch's
 # master port (default 11421).
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
-out="$(realpath -m "${1:-docs/figures/rviz_paper_case_study.png}")"
+model="${VBI_SCREENSHOT_MODEL:-2d}"
+case "$model" in
+  2d) default_out=docs/figures/rviz_paper_case_study.png ;;
+  3d) default_out=docs/figures/rviz_paper_case_study_3d.png ;;
+  *) echo "rviz_screenshot: VBI_SCREENSHOT_MODEL=$model: accepted 2d | 3d" >&2; exit 2 ;;
+esac
+out="$(realpath -m "${1:-$default_out}")"
 delay="${VBI_SCREENSHOT_DELAY:-3.5}"
 port="${VBI_SCREENSHOT_PORT:-11421}"
 for tool in Xvfb rviz import; do
@@ -40,11 +48,11 @@ for _ in $(seq 100); do [ -s "$work/display" ] && break; sleep 0.1; done
 export DISPLAY=":$(cat "$work/display")"
 export LIBGL_ALWAYS_SOFTWARE=1  # no GPU behind Xvfb: Mesa's software renderer
 
-echo "rviz_screenshot: paper_case_study.launch rviz:=true real_time_factor:=1 on $DISPLAY"
-roslaunch -p "$port" vbi_monitor paper_case_study.launch rviz:=true real_time_factor:=1 \
+echo "rviz_screenshot: paper_case_study.launch model:=$model rviz:=true real_time_factor:=1 on $DISPLAY"
+roslaunch -p "$port" vbi_monitor paper_case_study.launch model:="$model" rviz:=true real_time_factor:=1 \
   >"$work/launch.log" 2>&1 &
 launch_pid=$!
-for _ in $(seq 1800); do
+for _ in $(seq 4200); do  # up to 7 min: the 3D model's set-up on a busy machine
   grep -q "passage 1 entered" "$work/launch.log" && break
   kill -0 "$launch_pid" 2>/dev/null || break
   sleep 0.1
