@@ -1,6 +1,7 @@
 #include "vbi_monitor/core/monitoring/solid_bridge_snapshot.h"
 
 #include <algorithm>
+#include <bitset>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -89,46 +90,45 @@ SolidBridgeLayout::SolidBridgeLayout(const Scenario& scenario, const SolidBridge
 
   // The outer surface: faces of one element only, each with its outward axis (0..5: -x, +x,
   // -y, +y, -z, +z; the mesh is a grid, so every face is normal to an axis).
-  std::map<std::array<int, 4>, std::pair<int, int>> faces;  // sorted nodes -> (count, normal)
-  std::vector<std::array<int, 4>> face_nodes;
-  std::map<std::array<int, 4>, int> face_index;
+  struct Face {
+    int count = 0;
+    int normal = 0;
+    std::array<int, 4> nodes{};
+  };
+  std::map<std::array<int, 4>, Face> faces;  // by its sorted nodes
   for (int e = 0; e < mesh.numElements(); ++e) {
     const auto& hex = mesh.hexahedra[e];
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (int n : hex) centre += mesh.nodes[n] / 8.0;
     for (const auto& f : kFaces) {
-      std::array<int, 4> nodes{hex[f[0]], hex[f[1]], hex[f[2]], hex[f[3]]};
+      const std::array<int, 4> nodes{hex[f[0]], hex[f[1]], hex[f[2]], hex[f[3]]};
       std::array<int, 4> sorted = nodes;
       std::sort(sorted.begin(), sorted.end());
-      auto& entry = faces[sorted];
-      if (++entry.first > 1) continue;
-      int normal = 0;
+      Face& face = faces[sorted];
+      if (++face.count > 1) continue;
+      face.nodes = nodes;
       for (int axis = 0; axis < 3; ++axis) {
         const double c = mesh.nodes[nodes[0]][axis];
         bool flat = true;
         for (int n : nodes) flat = flat && std::abs(mesh.nodes[n][axis] - c) < kSame;
-        if (flat) normal = 2 * axis + (c > centre[axis] ? 1 : 0);
+        if (flat) face.normal = 2 * axis + (c > centre[axis] ? 1 : 0);
       }
-      entry.second = normal;
-      face_index[sorted] = static_cast<int>(face_nodes.size());
-      face_nodes.push_back(nodes);
     }
   }
   // Feature edges: where outer faces of different normals meet (the corners of every part).
-  std::map<std::pair<int, int>, int> edge_normals;  // (low, high node) -> bit per normal
-  for (const auto& [sorted, entry] : faces) {
-    if (entry.first != 1) continue;
-    const auto& nodes = face_nodes[face_index.at(sorted)];
+  std::map<std::pair<int, int>, std::bitset<6>> edge_normals;  // (low, high node) -> normals
+  for (const auto& entry : faces) {
+    const Face& face = entry.second;
+    if (face.count != 1) continue;
     for (int i = 0; i < 4; ++i) {
-      const int a = nodes[i], b = nodes[(i + 1) % 4];
-      edge_normals[{std::min(a, b), std::max(a, b)}] |= 1 << entry.second;
+      const int a = face.nodes[i], b = face.nodes[(i + 1) % 4];
+      edge_normals[{std::min(a, b), std::max(a, b)}].set(face.normal);
     }
   }
-  std::vector<std::pair<int, int>> along_x;
   std::set<int> junctions;  // nodes on a drawn edge across x: kept on the lines along x
   std::map<int, int> next_x, degree_x;
   for (const auto& [edge, normals] : edge_normals) {
-    if (__builtin_popcount(static_cast<unsigned>(normals)) < 2) continue;
+    if (normals.count() < 2) continue;
     const Eigen::Vector3d d = mesh.nodes[edge.second] - mesh.nodes[edge.first];
     if (std::abs(d.x()) > kSame) {
       const bool forward = d.x() > 0.0;
