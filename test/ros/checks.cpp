@@ -94,8 +94,6 @@ TEST(EndToEnd, IdentifiedFirstFrequencyMatchesTheModel) {
             std::string::npos) << c->verdict;
   EXPECT_EQ(c->header.frame_id, privateString("frame_id", "bridge/midspan"));
   EXPECT_LT(std::abs(c->relative_errors[0]), c->tolerance) << c->verdict;
-  // The matched mode's kind, when the test names one (3D: "vertical bending").
-  EXPECT_NE(c->verdict.find(privateString("mode_named", "")), std::string::npos) << c->verdict;
   EXPECT_NEAR(c->window_end.toSec() - c->window_start.toSec(), privateDouble("window", 10.0), 1e-6);
   // Keep the record (if any) running long enough to take this message too.
   ros::WallDuration(1.0).sleep();
@@ -1003,8 +1001,9 @@ TEST(Visualization, MarkersShowTheBridgeAndAVehicleAndTfReachesTheSensors) {
   EXPECT_TRUE(spinUntil(counted, 10.0));
 }
 
-// 13. The 3D model drawn (solid_bridge.test): the markers of the 12 m span, the wheelset on both
-// rails once the passage is on, and the sensor frames at their deck nodes.
+// 13. The 3D model in the simulator node (solid_bridge.test): the markers of the 12 m span, the
+// wheelset on both rails once the passage is on, the sensor frames at their deck nodes, then
+// the analysis verdict at A2.
 TEST(SolidBridge, MarkersDrawThe3dModelAndTfReachesItsSensorFrames) {
   ros::NodeHandle nh;
   const std::string ns = privateString("ns", "/bridge");
@@ -1092,6 +1091,17 @@ TEST(SolidBridge, MarkersDrawThe3dModelAndTfReachesItsSensorFrames) {
   ASSERT_NO_THROW(t = buffer.lookupTransform("map", prefix + "quarter", ros::Time(0)));
   EXPECT_NEAR(t.transform.translation.y, 1.5, 0.75);
   EXPECT_NEAR(t.transform.translation.x, 3.0, 0.75);
+
+  // The same run's free decay judged at A2 against the stepped 3D model's eigenfrequencies
+  // (latched: here even if it came while the above waited).
+  const auto c = waitFor<vbi_monitor::ModalComparison>(ns + "/analysis/modal_comparison", 40.0);
+  ASSERT_TRUE(c) << "no modal comparison published";
+  ASSERT_FALSE(c->identified_frequencies.empty());
+  EXPECT_TRUE(c->within_tolerance) << c->verdict;
+  EXPECT_EQ(c->model_modes[0], 1) << c->verdict;
+  EXPECT_NE(c->verdict.find("vertical bending of span 1"), std::string::npos) << c->verdict;
+  EXPECT_EQ(c->header.frame_id, prefix + "A2");
+  EXPECT_LT(std::abs(c->relative_errors[0]), c->tolerance) << c->verdict;
 }
 
 TEST(Visualization, BadParametersStopTheSimulatorNamingThem) {
