@@ -49,6 +49,58 @@ SparseMatrix block(const SparseMatrix& a, const std::vector<int>& rows,
   return b;
 }
 
+/// X^T A X with A sparse symmetric, made exactly symmetric.
+Eigen::MatrixXd gram(const SparseMatrix& a, const Eigen::MatrixXd& x) {
+  const Eigen::MatrixXd ax = a * x;
+  Eigen::MatrixXd g = x.transpose() * ax;
+  return 0.5 * (g + g.transpose());
+}
+
+/// The static correction vectors (the header's X): the interior's static response to each
+/// boundary pattern, scaled to unit M_ii-norm, less its part in the kept modes phi (twice, for
+/// orthogonality to rounding), M_ii-orthonormalised through the eigenvectors of its Gram matrix
+/// (directions with an eigenvalue under 1e-10 of the largest dropped: dependent patterns, or
+/// responses the modes already carry), and rotated onto the Ritz vectors of K_ii in their span,
+/// so the reduced stiffness and mass are diagonal on the modes and the corrections alike
+/// (phi^T K_ii x = omega^2 phi^T M_ii x = 0). frequencies_hz: their Ritz frequencies.
+Eigen::MatrixXd staticCorrection(const SparseCholesky& k_ii_factor, const SparseMatrix& k_ii,
+                                 const SparseMatrix& m_ii, const SparseMatrix& k_ib,
+                                 const Eigen::MatrixXd& phi, const Eigen::MatrixXd& patterns,
+                                 Eigen::VectorXd& frequencies_hz) {
+  const Eigen::MatrixXd load = -(k_ib * patterns);
+  Eigen::MatrixXd x = k_ii_factor.solve(load);
+  for (int j = 0; j < x.cols(); ++j) {
+    const double norm2 = x.col(j).dot(m_ii * x.col(j));
+    if (norm2 > 0.0) x.col(j) /= std::sqrt(norm2);
+  }
+  for (int pass = 0; pass < 2 && phi.cols() > 0; ++pass) {
+    const Eigen::MatrixXd mx = m_ii * x;
+    x -= phi * (phi.transpose() * mx);
+  }
+  // M-orthonormalise: x V Lambda^-1/2 on the kept eigenpairs of x^T M x, twice (the second
+  // pass on a Gram matrix close to I removes the rounding of the first).
+  for (int pass = 0; pass < 2 && x.cols() > 0; ++pass) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> g(gram(m_ii, x));
+    const Eigen::VectorXd& lambda = g.eigenvalues();  // ascending
+    const double largest = lambda.size() > 0 ? lambda[lambda.size() - 1] : 0.0;
+    int first = 0;
+    while (first < lambda.size() && !(lambda[first] > 1e-10 * largest)) ++first;
+    const int kept = static_cast<int>(lambda.size()) - first;
+    const Eigen::MatrixXd v = g.eigenvectors().rightCols(kept);
+    x = x * v * lambda.tail(kept).cwiseSqrt().cwiseInverse().asDiagonal();
+  }
+  if (x.cols() == 0) {
+    frequencies_hz.resize(0);
+    return x;
+  }
+  // Ritz vectors of (K_ii, M_ii) in span(x), x now M_ii-orthonormal.
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz(gram(k_ii, x));
+  x = x * ritz.eigenvectors();
+  constexpr double kTwoPi = 6.28318530717958647692;
+  frequencies_hz = ritz.eigenvalues().cwiseMax(0.0).cwiseSqrt() / kTwoPi;
+  return x;
+}
+
 /// T^T A T, made exactly symmetric (CHOLMOD reads one triangle).
 SparseMatrix project(const SparseMatrix& a, const SparseMatrix& t) {
   const SparseMatrix at = a * t;
@@ -88,7 +140,8 @@ std::vector<int> couplingBoundary(const SparseMatrix& m, const SparseMatrix& c,
 CraigBamptonReduction::CraigBamptonReduction(const SparseMatrix& m, const SparseMatrix& c,
                                              const SparseMatrix& k,
                                              const std::vector<int>& boundary, double cutoff_hz,
-                                             bool constraint_modes)
+                                             bool constraint_modes,
+                                             const Eigen::MatrixXd& boundary_patterns)
     : boundary_(boundary), cutoff_hz_(cutoff_hz) {
   requireSquareSameSize(m, c, k, "Craig-Bampton reduction");
   if (!std::isfinite(cutoff_hz) || !(cutoff_hz > 0.0)) {
@@ -117,6 +170,24 @@ CraigBamptonReduction::CraigBamptonReduction(const SparseMatrix& m, const Sparse
   }
   const int nb = static_cast<int>(boundary_.size());
   const int ni = static_cast<int>(interior.size());
+  const int np = static_cast<int>(boundary_patterns.cols());
+  if (np > 0) {
+    if (constraint_modes) {
+      throw std::invalid_argument(
+          "Craig-Bampton reduction: a static correction is for the modal reduction only (the "
+          "constraint modes already are the exact static correction)");
+    }
+    if (boundary_patterns.rows() != nb) {
+      std::ostringstream os;
+      os << "Craig-Bampton reduction: the static correction's patterns have "
+         << boundary_patterns.rows() << " rows, the interface " << nb << " DOFs";
+      throw std::invalid_argument(os.str());
+    }
+    if (!boundary_patterns.allFinite()) {
+      throw std::invalid_argument(
+          "Craig-Bampton reduction: a static correction pattern has a non-finite entry");
+    }
+  }
 
   // Static constraint modes, only for the boundary DOFs coupled to the interior (the others,
   // e.g. the rail's, have Psi = 0).
@@ -127,9 +198,8 @@ CraigBamptonReduction::CraigBamptonReduction(const SparseMatrix& m, const Sparse
   for (int j = 0; j < nb && constraint_modes; ++j)
     if (k_ib.col(j).nonZeros() > 0) coupled.push_back(j);
   constraint_modes_ = static_cast<int>(coupled.size());
-  Eigen::MatrixXd psi;
-  if (!coupled.empty()) {
-    SparseCholesky factor;
+  SparseCholesky factor;
+  if (!coupled.empty() || np > 0) {
     try {
       factor.compute(k_ii);
     } catch (const std::runtime_error& e) {
@@ -138,6 +208,9 @@ CraigBamptonReduction::CraigBamptonReduction(const SparseMatrix& m, const Sparse
                       "held is not positive definite (an unsupported part of the structure?): ") +
           e.what());
     }
+  }
+  Eigen::MatrixXd psi;
+  if (!coupled.empty()) {
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(ni, static_cast<int>(coupled.size()));
     for (size_t c2 = 0; c2 < coupled.size(); ++c2) rhs.col(c2) = -k_ib.col(coupled[c2]);
     psi = factor.solve(rhs);
@@ -162,10 +235,15 @@ CraigBamptonReduction::CraigBamptonReduction(const SparseMatrix& m, const Sparse
     throw std::invalid_argument(os.str());
   }
   mode_frequencies_hz_ = modes.frequencies_hz.head(kept);
+  const Eigen::MatrixXd correction =
+      np > 0 ? staticCorrection(factor, k_ii, m_ii, k_ib, modes.shapes.leftCols(kept),
+                                boundary_patterns, correction_frequencies_hz_)
+             : Eigen::MatrixXd();
+  const int nx = static_cast<int>(correction.cols());
 
   // T: identity on the boundary, [Psi Phi] on the interior rows.
   std::vector<Eigen::Triplet<double>> t;
-  t.reserve(static_cast<size_t>(nb) + static_cast<size_t>(ni) * (coupled.size() + kept));
+  t.reserve(static_cast<size_t>(nb) + static_cast<size_t>(ni) * (coupled.size() + kept + nx));
   for (int j = 0; j < nb; ++j) t.emplace_back(boundary_[j], j, 1.0);
   for (size_t c2 = 0; c2 < coupled.size(); ++c2) {
     for (int r = 0; r < ni; ++r) {
@@ -178,7 +256,13 @@ CraigBamptonReduction::CraigBamptonReduction(const SparseMatrix& m, const Sparse
       if (v != 0.0) t.emplace_back(interior[r], nb + md, v);
     }
   }
-  SparseMatrix tc(n, nb + kept);
+  for (int x = 0; x < nx; ++x) {
+    for (int r = 0; r < ni; ++r) {
+      const double v = correction(r, x);
+      if (v != 0.0) t.emplace_back(interior[r], nb + kept + x, v);
+    }
+  }
+  SparseMatrix tc(n, nb + kept + nx);
   tc.setFromTriplets(t.begin(), t.end());
   transformation_ = tc;
   m_ = project(m, tc);

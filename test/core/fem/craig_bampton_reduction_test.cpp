@@ -134,6 +134,112 @@ TEST(CraigBamptonReduction, DampingIsTheFullModelsProjected) {
   EXPECT_LT((Eigen::MatrixXd(r.dampingMatrix()) - rayleigh - cd).norm(), 1e-9 * c.norm());
 }
 
+/// Smooth deterministic boundary displacement patterns (one a column).
+Eigen::MatrixXd smoothPatterns(int rows, int count) {
+  Eigen::MatrixXd u(rows, count);
+  for (int j = 0; j < count; ++j)
+    for (int i = 0; i < rows; ++i) u(i, j) = std::sin(0.03 * (j + 1) * i + 0.2 * j);
+  return u;
+}
+
+/// The modal reduction under the rail (the rail's DOFs the boundary, no constraint modes), with
+/// the static correction of `patterns`.
+CraigBamptonReduction modalUnderRail(const StructuralModel& m, int rail, double cutoff_hz,
+                                     const Eigen::MatrixXd& patterns) {
+  return CraigBamptonReduction(m.massMatrix(), m.dampingMatrix(), m.stiffnessMatrix(),
+                               m.lineDofs(rail), cutoff_hz, false, patterns);
+}
+
+/// Interior error of the reduced static response to the boundary held at u_b, against the full
+/// model's -K_ii^-1 K_ib u_b (relative, 2-norm).
+double staticInteriorError(const StructuralModel& m, const CraigBamptonReduction& r,
+                           const Eigen::VectorXd& u_b) {
+  const int nb = r.numBoundaryDofs(), nq = r.numReducedDofs() - nb;
+  // Reduced: K_qq q = -K_qb u_b.
+  const Eigen::MatrixXd k = Eigen::MatrixXd(r.stiffnessMatrix());
+  const Eigen::VectorXd q_i =
+      k.bottomRightCorner(nq, nq).ldlt().solve(-k.bottomLeftCorner(nq, nb) * u_b);
+  Eigen::VectorXd q(nb + nq);
+  q << u_b, q_i;
+  const Eigen::VectorXd reduced = r.recover(q);
+  // Full: the boundary held at u_b by a stiff penalty on it (1e12 of K's scale), no load.
+  Eigen::VectorXd full_u_b = Eigen::VectorXd::Zero(m.numDofs());
+  for (int j = 0; j < nb; ++j) full_u_b[r.boundary()[j]] = u_b[j];
+  SparseMatrix held = m.stiffnessMatrix();
+  const double penalty = 1e12 * held.coeffs().cwiseAbs().maxCoeff();
+  for (int d : r.boundary()) held.coeffRef(d, d) += penalty;
+  SparseCholesky f;
+  f.compute(held);
+  const Eigen::VectorXd full = f.solve(Eigen::VectorXd(penalty * full_u_b));
+  Eigen::VectorXd diff = reduced - full;
+  for (int d : r.boundary()) diff[d] = 0.0;
+  Eigen::VectorXd interior = full;
+  for (int d : r.boundary()) interior[d] = 0.0;
+  return diff.norm() / interior.norm();
+}
+
+TEST(CraigBamptonReduction, TheStaticCorrectionIsMOrthonormalAndExactForItsPatterns) {
+  int rail = 0;
+  const StructuralModel m = partlyFastenedModel(rail);
+  const int nb = static_cast<int>(m.lineDofs(rail).size());
+  const Eigen::MatrixXd patterns = smoothPatterns(nb, 4);
+  const CraigBamptonReduction plain = modalUnderRail(m, rail, 60.0, Eigen::MatrixXd());
+  const CraigBamptonReduction r = modalUnderRail(m, rail, 60.0, patterns);
+  EXPECT_EQ(r.numConstraintModes(), 0);
+  EXPECT_EQ(r.numModes(), plain.numModes());
+  ASSERT_EQ(r.numCorrectionVectors(), 4);
+  EXPECT_EQ(r.numReducedDofs(), nb + r.numModes() + 4);
+  EXPECT_EQ(plain.numCorrectionVectors(), 0);
+  // Above the modes kept: the corrections carry the quasi-static part of the stiffer ones.
+  EXPECT_GT(r.correctionFrequenciesHz()[0], r.modeFrequenciesHz().maxCoeff());
+  // On the interior coordinates (modes, then corrections), mass I and stiffness diagonal.
+  const int nq = r.numModes() + r.numCorrectionVectors();
+  const Eigen::MatrixXd mq = Eigen::MatrixXd(r.massMatrix()).bottomRightCorner(nq, nq);
+  const Eigen::MatrixXd kq = Eigen::MatrixXd(r.stiffnessMatrix()).bottomRightCorner(nq, nq);
+  EXPECT_LT((mq - Eigen::MatrixXd::Identity(nq, nq)).norm(), 1e-9);
+  const Eigen::VectorXd kd = kq.diagonal();
+  EXPECT_LT((kq - Eigen::MatrixXd(kd.asDiagonal())).norm(), 1e-9 * kd.maxCoeff());
+  for (int j = 0; j < r.numCorrectionVectors(); ++j) {
+    const double w = 2.0 * 3.14159265358979323846 * r.correctionFrequenciesHz()[j];
+    EXPECT_NEAR(kd[r.numModes() + j], w * w, 1e-9 * w * w);
+  }
+  // The boundary held at a pattern (or a combination of them): the interior's static response
+  // is the full model's, to rounding; without the correction it is far from it.
+  const Eigen::VectorXd mix = patterns.col(1) - 0.5 * patterns.col(3);
+  EXPECT_LT(staticInteriorError(m, r, patterns.col(1)), 1e-7);
+  EXPECT_LT(staticInteriorError(m, r, mix), 1e-7);
+  EXPECT_GT(staticInteriorError(m, plain, patterns.col(1)), 0.01);
+  // A pattern not in the set is not reproduced exactly (so the check above can fail).
+  EXPECT_GT(staticInteriorError(m, r, smoothPatterns(nb, 6).col(5)), 1e-4);
+}
+
+TEST(CraigBamptonReduction, TheStaticCorrectionDropsDependentPatternsAndRefusesBadOnes) {
+  int rail = 0;
+  const StructuralModel m = partlyFastenedModel(rail);
+  const int nb = static_cast<int>(m.lineDofs(rail).size());
+  const Eigen::MatrixXd a = smoothPatterns(nb, 2);
+  Eigen::MatrixXd dependent(nb, 4);
+  dependent << a.col(0), a.col(1), 2.0 * a.col(0), a.col(0) - 3.0 * a.col(1);
+  EXPECT_EQ(modalUnderRail(m, rail, 60.0, dependent).numCorrectionVectors(), 2);
+  auto message = [&](bool constraint_modes, const Eigen::MatrixXd& p) -> std::string {
+    try {
+      CraigBamptonReduction(m.massMatrix(), m.dampingMatrix(), m.stiffnessMatrix(),
+                            m.lineDofs(rail), 60.0, constraint_modes, p);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_NE(message(true, a).find("modal reduction only"), std::string::npos);
+  EXPECT_NE(message(false, smoothPatterns(nb - 1, 2)).find("have " + std::to_string(nb - 1) +
+                                                          " rows, the interface " +
+                                                          std::to_string(nb) + " DOFs"),
+            std::string::npos);
+  Eigen::MatrixXd nan = a;
+  nan(3, 1) = std::nan("");
+  EXPECT_NE(message(false, nan).find("non-finite"), std::string::npos);
+}
+
 TEST(CraigBamptonReduction, RefusesBadInput) {
   int rail = 0;
   const StructuralModel m = partlyFastenedModel(rail);

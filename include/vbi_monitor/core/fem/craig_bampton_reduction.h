@@ -8,7 +8,13 @@
 // full model stays a M_r + b K_r, and discrete dashpots are projected: the full model's damping
 // on the reduced subspace, nothing added). Generic over the sparse matrices: it knows nothing of
 // beams, lines or solids. Without the constraint modes (Psi = 0) it is a fixed-interface modal
-// reduction.
+// reduction, which a static correction can complete: the interior's static response to a few
+// given boundary displacement patterns (modal truncation augmentation),
+//     X = -K_ii^-1 K_ib U_b,  less its part in the kept modes (M_ii-orthogonal to Phi),
+// M_ii-orthonormalised (near-dependent ones dropped) and made K_ii-orthogonal (Ritz vectors of
+// the residual), appended to the interior basis: u_i = Phi eta + X xi. So the interior follows a
+// smooth boundary motion quasi-statically without one constraint mode per boundary DOF, and the
+// static response to any boundary displacement in the span of U_b is exact.
 #pragma once
 
 #include <Eigen/Dense>
@@ -37,9 +43,16 @@ class CraigBamptonReduction {
   /// constraint_modes = false drops the static constraint modes (Psi = 0): the interior moves
   /// in its fixed-interface modes alone (a modal reduction, cheaper with a large boundary, exact
   /// for nothing, converging as the cut-off rises).
+  /// boundary_patterns (numBoundaryDofs() x p, rows in `boundary` order): boundary displacement
+  /// patterns whose static interior response is added as correction vectors (the static
+  /// correction above; only without constraint modes, which already are the exact one: throws
+  /// std::invalid_argument otherwise, or for a wrong number of rows or a non-finite entry). A
+  /// pattern whose response is (nearly) in the span of the kept modes and the previous ones adds
+  /// nothing.
   CraigBamptonReduction(const SparseMatrix& m, const SparseMatrix& c, const SparseMatrix& k,
                         const std::vector<int>& boundary, double cutoff_hz,
-                        bool constraint_modes = true);
+                        bool constraint_modes = true,
+                        const Eigen::MatrixXd& boundary_patterns = Eigen::MatrixXd());
 
   int numFullDofs() const { return static_cast<int>(transformation_.rows()); }
   int numReducedDofs() const { return static_cast<int>(transformation_.cols()); }
@@ -48,12 +61,18 @@ class CraigBamptonReduction {
   /// Boundary DOFs that carry a static constraint mode (coupled to the interior).
   int numConstraintModes() const { return constraint_modes_; }
   double cutoffHz() const { return cutoff_hz_; }
+  /// Static correction vectors kept (after near-dependent ones are dropped).
+  int numCorrectionVectors() const { return static_cast<int>(correction_frequencies_hz_.size()); }
+  /// Rayleigh-quotient frequencies of the correction vectors (Ritz values of K_ii, M_ii on
+  /// them), ascending, Hz: how stiff the quasi-static part they carry is.
+  const Eigen::VectorXd& correctionFrequenciesHz() const { return correction_frequencies_hz_; }
   /// Fixed-interface natural frequencies kept, ascending, Hz.
   const Eigen::VectorXd& modeFrequenciesHz() const { return mode_frequencies_hz_; }
   /// Boundary DOFs (full numbering), in the order of the first reduced coordinates.
   const std::vector<int>& boundary() const { return boundary_; }
 
-  /// Reduced matrices, numbering q = [boundary DOFs in boundary() order; modal coordinates].
+  /// Reduced matrices, numbering q = [boundary DOFs in boundary() order; modal coordinates;
+  /// correction coordinates].
   const SparseMatrix& massMatrix() const { return m_; }
   const SparseMatrix& dampingMatrix() const { return c_; }
   const SparseMatrix& stiffnessMatrix() const { return k_; }
@@ -80,6 +99,7 @@ class CraigBamptonReduction {
   int constraint_modes_ = 0;
   double cutoff_hz_ = 0.0;
   Eigen::VectorXd mode_frequencies_hz_;
+  Eigen::VectorXd correction_frequencies_hz_;
   Eigen::SparseMatrix<double, Eigen::RowMajor> transformation_;
   SparseMatrix m_, c_, k_;
 };
