@@ -266,6 +266,13 @@ int main(int argc, char** argv) {
                                          : "the rail and the DOFs under its fasteners",
                   r->numConstraintModes(), r->numModes(), r->cutoffHz(),
                   r->modeFrequenciesHz()[r->numModes() - 1]);
+      if (r->numCorrectionVectors() > 0) {
+        std::printf("           + %d static correction vectors (%d patterns a rail and girder; "
+                    "Ritz frequencies %.1f to %.1f Hz)\n",
+                    r->numCorrectionVectors(), spec.static_patterns_per_span,
+                    r->correctionFrequenciesHz()[0],
+                    r->correctionFrequenciesHz()[r->numCorrectionVectors() - 1]);
+      }
     }
     std::printf("duration   %.4f s (%ld steps)\n", runner.duration(),
                 static_cast<long>(std::ceil(runner.duration() / sc.dt - 1e-9)));

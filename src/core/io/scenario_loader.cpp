@@ -218,11 +218,26 @@ RayleighSpec parseRayleigh(const YamlMap& rd) {
   return r;
 }
 
-ReductionSpec parseReduction(const YamlMap& rm) {
-  rm.requireOnly({"method", "cutoff_hz"});
+/// structure.reduction, or with `solid` solid_bridge.reduction (which also has static_correction:
+/// its patterns follow the 3D model's girders).
+ReductionSpec parseReduction(const YamlMap& rm, bool solid) {
+  if (solid) {
+    rm.requireOnly({"method", "cutoff_hz", "static_correction"});
+  } else {
+    rm.requireOnly({"method", "cutoff_hz"});
+  }
   ReductionSpec r;
   r.method = rm.choice("method", {"craig_bampton", "modal"});
   r.cutoff_hz = rm.number("cutoff_hz", kPositive, "Hz");
+  if (solid && rm.has("static_correction")) {
+    if (r.method != "modal") {
+      rm.fail("static_correction", "is for method: modal only (craig_bampton's constraint modes "
+                                   "already are the exact static correction)");
+    }
+    const YamlMap sc = rm.map("static_correction");
+    sc.requireOnly({"patterns_per_span"});
+    r.static_patterns_per_span = sc.integer("patterns_per_span", 1, 64);
+  }
   return r;
 }
 
@@ -245,7 +260,7 @@ void parseStructure(const YamlMap& top, Scenario& s) {
     }
   }
   if (st.has("rayleigh_damping")) s.rayleigh = parseRayleigh(st.map("rayleigh_damping"));
-  if (st.has("reduction")) s.reduction = parseReduction(st.map("reduction"));
+  if (st.has("reduction")) s.reduction = parseReduction(st.map("reduction"), false);
 }
 
 IrregularitySpectrum spectrumNamed(const std::string& type) {
@@ -528,7 +543,7 @@ void parseSolidBridge(const YamlMap& top, Scenario& s) {
       sb.choice("formulation", {"incompatible_modes", "full_integration"}, "incompatible_modes");
   p.formulation = f == "incompatible_modes" ? HexFormulation::kIncompatibleModes
                                             : HexFormulation::kFullIntegration;
-  if (sb.has("reduction")) spec.reduction = parseReduction(sb.map("reduction"));
+  if (sb.has("reduction")) spec.reduction = parseReduction(sb.map("reduction"), true);
   if (sb.has("train_track")) {
     const int n = static_cast<int>(g.tracks.size());
     if (n == 0) sb.fail("train_track", "the bridge has no track (solid_bridge.tracks is empty)");

@@ -134,6 +134,42 @@ TEST(SolidStepping, ACrawlingVehicleDeflectsTheFullModelAsTheStaticSolve) {
               0.01 * 21500.0 * r.scenario().gravity);
 }
 
+std::string modal(double cutoff_hz, int patterns_per_span = 0) {
+  std::string r = "  reduction: {method: modal, cutoff_hz: " + std::to_string(cutoff_hz);
+  if (patterns_per_span > 0) {
+    r += ", static_correction: {patterns_per_span: " + std::to_string(patterns_per_span) + "}";
+  }
+  return r + "}\n";
+}
+
+TEST(SolidStepping, TheStaticCorrectionGivesTheStaticDeflectionAtALowCutoff) {
+  // The wheelset's weight at midspan, solved statically: the full model against (b) at 60 Hz
+  // (9 modes held at the rails), with and without the static correction. Without it the girder
+  // follows the rails only through modes far above the cut-off, so it deflects too little.
+  const SolidBridgeModel model = scenarioOf(smallBridge()).buildSolidModel();
+  const double weight = 21500.0 * 9.81;
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(model.numDofs());
+  model.trackRow(0, 6.0).scatterAdd(-weight, f);
+  SparseCholesky k;
+  k.compute(model.stiffnessMatrix());
+  const InterpolationRow a2 = model.nodeRow(model.mesh().nearestDeckNode(6.0, 0.0), Axis::kZ);
+  const double full = a2.dot(k.solve(f));
+  ASSERT_LT(full, -1e-4);
+  auto reduced = [&](int patterns_per_span) {
+    const CraigBamptonReduction r =
+        scenarioOf(smallBridge(modal(60.0, patterns_per_span))).buildSolidReduction(model);
+    EXPECT_EQ(r.numCorrectionVectors(), 2 * patterns_per_span);  // two rails, one girder
+    SparseCholesky kr;
+    kr.compute(r.stiffnessMatrix());
+    return r.recover(a2, kr.solve(Eigen::VectorXd(r.transformation().transpose() * f)));
+  };
+  const double plain = reduced(0), corrected = reduced(6);
+  std::printf("static deflection at A2: full %.4e m, 60 Hz %+.2f %%, with 6 patterns a rail "
+              "%+.2f %%\n", full, 100.0 * (plain / full - 1.0), 100.0 * (corrected / full - 1.0));
+  EXPECT_NEAR(corrected / full, 1.0, 0.01);
+  EXPECT_GT(std::abs(plain / full - 1.0), 0.05);
+}
+
 struct Record {
   std::vector<double> t, v, d;  // A2 velocity (m/s) and displacement (m)
   double left_at = 0.0;         // s: the wheel off the bridge
@@ -180,44 +216,53 @@ const Record& fullRecord() {
   return r;
 }
 
-std::string modal(double cutoff_hz) {
-  return "  reduction: {method: modal, cutoff_hz: " + std::to_string(cutoff_hz) + "}\n";
-}
-
 TEST(SolidStepping, TheReducedModelConvergesToTheFullOneAsTheCutoffRises) {
-  // The rails physical, the rest in its modes with the rails held (no constraint modes): held
-  // by 3.5e7 N/m a rail seat, the girder's first such mode is far above its free 15 Hz, so the
-  // cut-off needed is a few hundred Hz. Peak displacement at A2 over the passage converges as
-  // the cut-off rises; the chosen one is the first with both agreement figures under 2 %.
+  // The rails physical, the rest in its modes with the rails held plus the static correction of
+  // 8 patterns a rail (16 vectors). The correction vectors' Ritz frequencies lie above the
+  // cut-off, so a cut-off too close to the wheel's fastener-passing frequency (20 m/s over
+  // 0.625 m: 32 Hz) lets them ring; the chosen cut-off is the first with the three agreement
+  // figures under 2 %, and they stay so above it. Without the correction, that cut-off misses.
   const Record& full = fullRecord();
   const double d_full = peakDuringPassage(full.d, full);
   const double v_full = peakDuringPassage(full.v, full);
   const double f_full = freeDecayHz(full);
   EXPECT_NEAR(f_full, 15.0, 2.0);  // the girder's first vertical bending, with the track
-  const std::vector<double> cutoffs{60.0, 120.0, 250.0};
-  std::vector<double> d_error;
+  struct Errors {
+    double d, v, f;
+    double worst() const { return std::max(d, std::max(v, f)); }
+  };
+  auto errors = [&](const std::string& reduction, double c) {
+    const Record red = run(smallBridge(reduction));
+    EXPECT_LT(red.stepped, full.stepped / 3);
+    const Errors e{std::abs(peakDuringPassage(red.d, red) / d_full - 1.0),
+                   std::abs(peakDuringPassage(red.v, red) / v_full - 1.0),
+                   std::abs(freeDecayHz(red) / f_full - 1.0)};
+    std::printf("%s cut-off %3.0f Hz: %d DOFs stepped (full %d); A2 peak displacement %+.2f %%, "
+                "peak velocity %+.2f %%, free-decay frequency %+.2f %% (full %.3f Hz)\n",
+                reduction.find("static_correction") != std::string::npos ? "corrected" : "modal",
+                c, red.stepped, full.stepped, 100.0 * e.d, 100.0 * e.v, 100.0 * e.f, f_full);
+    return e;
+  };
+  const std::vector<double> cutoffs{30.0, 45.0, 60.0, 90.0};
+  std::vector<Errors> e;
   double chosen = 0.0;
   for (double c : cutoffs) {
-    const Record red = run(smallBridge(modal(c)));
-    EXPECT_LT(red.stepped, full.stepped / 3);
-    d_error.push_back(std::abs(peakDuringPassage(red.d, red) / d_full - 1.0));
-    const double v_error = std::abs(peakDuringPassage(red.v, red) / v_full - 1.0);
-    const double f_error = std::abs(freeDecayHz(red) / f_full - 1.0);
-    std::printf("cut-off %5.0f Hz: %d DOFs stepped (full %d); A2 peak displacement %+.2f %%, "
-                "peak velocity %+.2f %%, free-decay frequency %+.2f %% (full %.3f Hz)\n",
-                c, red.stepped, full.stepped, 100.0 * d_error.back(), 100.0 * v_error,
-                100.0 * f_error, f_full);
-    if (chosen == 0.0 && d_error.back() < 0.02 && v_error < 0.02 && f_error < 0.02) chosen = c;
+    e.push_back(errors(modal(c, 8), c));
+    if (chosen == 0.0 && e.back().worst() < 0.02) chosen = c;
   }
-  for (size_t i = 1; i < d_error.size(); ++i) EXPECT_LT(d_error[i], d_error[i - 1]) << i;
-  EXPECT_GT(d_error.front(), 0.02);  // the lowest cut-off is too low: the study means something
-  EXPECT_EQ(chosen, 250.0);
+  EXPECT_GT(e.front().worst(), 0.02);  // the lowest cut-off is too low: the study means something
+  EXPECT_EQ(chosen, 45.0);
+  for (size_t i = 1; i < cutoffs.size(); ++i) EXPECT_LT(e[i].worst(), 0.02) << cutoffs[i];
+  const Errors plain = errors(modal(chosen), chosen);
+  EXPECT_GT(plain.d, 0.05);
+  EXPECT_GT(plain.v, 0.05);
 }
 
 TEST(SolidStepping, TheReducedModelAtTheChosenCutoffAgreesWithinTwoPercentAtA2) {
   const Record& full = fullRecord();
-  const Record red = run(smallBridge(modal(250.0)));
+  const Record red = run(smallBridge(modal(45.0, 8)));
   EXPECT_NEAR(peakDuringPassage(red.v, red) / peakDuringPassage(full.v, full), 1.0, 0.02);
+  EXPECT_NEAR(peakDuringPassage(red.d, red) / peakDuringPassage(full.d, full), 1.0, 0.02);
   EXPECT_NEAR(freeDecayHz(red) / freeDecayHz(full), 1.0, 0.02);
 }
 
@@ -263,6 +308,15 @@ TEST(SolidStepping, ScenarioKeysAreCheckedAndNamed) {
   EXPECT_NE(message(bad_model).find("'4d'"), std::string::npos) << message(bad_model);
   EXPECT_NE(message(smallBridge("  train_track: 2\n")).find("train_track"), std::string::npos);
   EXPECT_NE(message(smallBridge(modal(-1.0))).find("cutoff_hz"), std::string::npos);
+  // The static correction: a count in range, for the modal reduction only.
+  const std::string zero = message(smallBridge(
+      "  reduction: {method: modal, cutoff_hz: 60, static_correction: {patterns_per_span: 0}}\n"));
+  EXPECT_NE(zero.find("patterns_per_span"), std::string::npos) << zero;
+  const std::string cb = message(smallBridge("  reduction: {method: craig_bampton, cutoff_hz: 60, "
+                                             "static_correction: {patterns_per_span: 4}}\n"));
+  EXPECT_NE(cb.find("static_correction"), std::string::npos) << cb;
+  EXPECT_NE(cb.find("modal only"), std::string::npos) << cb;
+  EXPECT_EQ(message(smallBridge(modal(60.0, 4))), "");
   // A lateral sensor needs the 3D model.
   std::string lateral_2d = smallBridge();
   lateral_2d.replace(lateral_2d.find("model: 3d"), 9, "model: 2d");

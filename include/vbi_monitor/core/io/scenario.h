@@ -130,6 +130,11 @@ struct DesignCheckSpec {
 struct ReductionSpec {
   std::string method = "craig_bampton";  ///< craig_bampton | modal
   double cutoff_hz = 60.0;               ///< Hz, > 0
+  /// solid_bridge.reduction.static_correction.patterns_per_span (modal only; 0: none): the
+  /// structure's static response to K smooth displacement patterns of each rail over each
+  /// girder, sin(k pi (x - x0) / L) for k = 1..K (x0, L: the girder's ends and length), added to
+  /// its modes (CraigBamptonReduction's static correction).
+  int static_patterns_per_span = 0;
 };
 
 /// The bridge's three-dimensional model (YAML solid_bridge), described beside the vertical-plane
