@@ -161,6 +161,6 @@ solid_bridge:                # the paper's bridge (README "The three-dimensional
   rails: {approach_length: 80.0}   # m: the whole train starts on the rails (last wheel at -77.45 m)
   rayleigh_damping: {zeta: 0.01, f1: 3.0, f2: 30.0}
   train_track: 1
-  # 50 modes up to 30 Hz plus the static correction (8 sines a rail and girder: 96 vectors):
+  # 33 modes up to 25 Hz plus the static correction (8 sines a rail and girder: 96 vectors):
   # within 1 % of the full model at A2 and both other midspans (README "Stepping the 3D model")
-  reduction: {method: modal, cutoff_hz: 30, static_correction: {patterns_per_span: 8}}
+  reduction: {method: modal, cutoff_hz: 25, static_correction: {patterns_per_span: 8}}
