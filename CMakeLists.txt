@@ -244,6 +244,9 @@ if(VBI_BUILD_TESTS AND (CATKIN_ENABLE_TESTING OR VBI_CORE_ONLY))
   # The core's folders include only downwards and no ROS header (README "Layout").
   add_test(NAME core_layers
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/check_layers_test.sh)
+  # scripts/compare_reduction.py (README "Stepping the 3D model") on runs with known answers.
+  add_test(NAME compare_reduction_script
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/compare_reduction_test.py)
 endif()
 
 if(VBI_BUILD_TESTS AND CATKIN_ENABLE_TESTING AND NOT VBI_CORE_ONLY)
