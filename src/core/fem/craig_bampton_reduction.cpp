@@ -241,7 +241,7 @@ CraigBamptonReduction::CraigBamptonReduction(const SparseMatrix& m, const Sparse
              : Eigen::MatrixXd();
   const int nx = static_cast<int>(correction.cols());
 
-  // T: identity on the boundary, [Psi Phi] on the interior rows.
+  // T: identity on the boundary, [Psi Phi X] on the interior rows (X: the static correction).
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(static_cast<size_t>(nb) + static_cast<size_t>(ni) * (coupled.size() + kept + nx));
   for (int j = 0; j < nb; ++j) t.emplace_back(boundary_[j], j, 1.0);
