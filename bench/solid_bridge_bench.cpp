@@ -7,9 +7,9 @@
 //   - eigen: the 12 lowest modes (Spectra shift-invert on the CHOLMOD factor of K - sigma M).
 //   - step: one coupled step, VbiSimulation::step(), at the case study's dt = 1 ms (HHT-alpha)
 //     with its train (4 cars, 16 wheels, 60 km/h) on track 1: (a) the full model, factor once
-//     (with the refactor-every-step baseline of (a) as refactor_ratio), (b) reduced (the rails
-//     physical, the structure in its fixed-interface modes up to the cut-off, no constraint
-//     modes: solid_bridge.reduction method modal), with the counters of bench_common.h (rtf,
+//     (with the refactor-every-step baseline of (a) as refactor_ratio), (b) reduced as shipped (the
+//     rails physical, the structure in its fixed-interface modes up to 25 Hz and the static
+//     correction of 8 rail patterns a girder: solid_bridge.reduction method modal), with the counters of bench_common.h (rtf,
 //     base_solves_per_step, ...);
 //   - step against wheels: (b) under n sprung axles (HSLM-A1's axle load), n = 16 to 200,
 //     evenly over the rails (bridge and approaches), on one track (16 to 100) or half on each
@@ -173,11 +173,11 @@ void BM_Eigen(benchmark::State& state) {
 
 constexpr double kGravity = 9.81;
 constexpr double kStepElementSize = 1.5;  // m: the paper's bridge, 37 110 DOFs
-// (b)'s cut-off. The one the convergence study chose on the 12 m test span, 250 Hz, takes the
-// paper's bridge's fixed-interface eigen-analysis many minutes (hundreds of modes); 60 Hz keeps
-// the benchmark's set-up short and the step's cost is nearly that of the rails alone either
-// way (README "Benchmarks").
-constexpr double kCutoffHz = 60.0;
+// (b) as config/solid/paper_case_study_3d.yaml ships it: modes up to 25 Hz plus the static
+// correction of 8 smooth rail patterns a rail and girder (within 1 % of (a) at A2 over the
+// passage: README "Stepping the 3D model").
+constexpr double kCutoffHz = 25.0;
+constexpr int kPatternsPerSpan = 8;
 constexpr long kWarmupSteps = 300;        // 5 m at 60 km/h: the columns under the train reused
 constexpr double kMargin = 0.25;          // m between the outermost wheels and the deck's ends
 
@@ -204,7 +204,8 @@ double& reductionSeconds() {
   return s;
 }
 
-/// (b): every rail DOF physical, the rest in its fixed-interface modes up to kCutoffHz.
+/// (b): every rail DOF physical, the rest in its fixed-interface modes up to kCutoffHz and the
+/// static correction of kPatternsPerSpan patterns a rail and girder.
 const vbi::CraigBamptonReduction& modalReduction(double approach) {
   static std::map<double, std::unique_ptr<vbi::CraigBamptonReduction>> cache;
   auto& r = cache[approach];
@@ -215,10 +216,11 @@ const vbi::CraigBamptonReduction& modalReduction(double approach) {
       const std::vector<int> d = m->lineDofs(l);
       rails.insert(rails.end(), d.begin(), d.end());
     }
+    std::sort(rails.begin(), rails.end());
     const auto t0 = clock_type::now();
-    r = std::make_unique<vbi::CraigBamptonReduction>(m->massMatrix(), m->dampingMatrix(),
-                                                     m->stiffnessMatrix(), rails, kCutoffHz,
-                                                     /*constraint_modes=*/false);
+    r = std::make_unique<vbi::CraigBamptonReduction>(
+        m->massMatrix(), m->dampingMatrix(), m->stiffnessMatrix(), rails, kCutoffHz,
+        /*constraint_modes=*/false, vbi::girderRailPatterns(*m, rails, kPatternsPerSpan));
     reductionSeconds() = std::chrono::duration<double>(clock_type::now() - t0).count();
   }
   return *r;

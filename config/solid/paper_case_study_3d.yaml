@@ -158,7 +158,9 @@ design_check:
 
 model: 3d
 solid_bridge:                # the paper's bridge (README "The three-dimensional bridge")
-  rails: {approach_length: 80.0}   # m: the whole train starts on the rails (last wheel at -77.45 m)
+  # m: the whole train starts on the rails (last wheel at -77.45 m); during the free decay its
+  # cars reach the rails' far end (185 m, from 11.9 s) and are taken off the model there
+  rails: {approach_length: 80.0}
   rayleigh_damping: {zeta: 0.01, f1: 3.0, f2: 30.0}
   train_track: 1
   # 33 modes up to 25 Hz plus the static correction (8 sines a rail and girder: 96 vectors):

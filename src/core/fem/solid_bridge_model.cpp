@@ -305,4 +305,31 @@ double SolidBridgeModel::totalMass() const {
   return m;
 }
 
+Eigen::MatrixXd girderRailPatterns(const SolidBridgeModel& model, const std::vector<int>& rail_dofs,
+                                   int per_span) {
+  const SolidMesh& mesh = model.mesh();
+  const int girders = static_cast<int>(mesh.girder_stations.size());
+  Eigen::MatrixXd u = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rail_dofs.size()),
+                                            per_span * girders * model.numLines());
+  constexpr double kPi = 3.14159265358979323846;
+  int col = 0;
+  for (int r = 0; r < model.numLines(); ++r) {
+    const std::vector<double>& xs = mesh.rails[r].node_x;
+    for (int g = 0; g < girders; ++g) {
+      const double x0 = mesh.girder_stations[g].front();
+      const double length = mesh.girder_stations[g].back() - x0;
+      for (int k = 1; k <= per_span; ++k, ++col) {
+        for (size_t j = 0; j < xs.size(); ++j) {
+          if (xs[j] <= x0 || xs[j] >= x0 + length) continue;
+          const int dof = model.railDof(r, static_cast<int>(j), 0);
+          if (dof < 0) continue;
+          const auto at = std::lower_bound(rail_dofs.begin(), rail_dofs.end(), dof);
+          u(at - rail_dofs.begin(), col) = std::sin(k * kPi * (xs[j] - x0) / length);
+        }
+      }
+    }
+  }
+  return u;
+}
+
 }  // namespace vbi

@@ -196,37 +196,6 @@ CraigBamptonReduction reduceUnderRails(const SparseMatrix& m, const SparseMatrix
   }
 }
 
-/// The static correction's boundary patterns (rows: rail_dofs, sorted): for each rail and each
-/// girder, sin(k pi (x - x0) / L), k = 1..per_span, on the rail's vertical displacements between
-/// the girder's ends x0 and x0 + L (zero elsewhere, and on the rotations: only the vertical
-/// displacements carry fasteners). A rail displaced so holds the girder under it in a smooth
-/// bending shape, whose static response the modes held at the rails lack.
-Eigen::MatrixXd railPatterns(const SolidBridgeModel& model, const std::vector<int>& rail_dofs,
-                             int per_span) {
-  const SolidMesh& mesh = model.mesh();
-  const int girders = static_cast<int>(mesh.girder_stations.size());
-  Eigen::MatrixXd u = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rail_dofs.size()),
-                                            per_span * girders * model.numLines());
-  constexpr double kPi = 3.14159265358979323846;
-  int col = 0;
-  for (int r = 0; r < model.numLines(); ++r) {
-    const std::vector<double>& xs = mesh.rails[r].node_x;
-    for (int g = 0; g < girders; ++g) {
-      const double x0 = mesh.girder_stations[g].front();
-      const double length = mesh.girder_stations[g].back() - x0;
-      for (int k = 1; k <= per_span; ++k, ++col) {
-        for (size_t j = 0; j < xs.size(); ++j) {
-          if (xs[j] <= x0 || xs[j] >= x0 + length) continue;
-          const int dof = model.railDof(r, static_cast<int>(j), 0);
-          if (dof < 0) continue;
-          const auto at = std::lower_bound(rail_dofs.begin(), rail_dofs.end(), dof);
-          u(at - rail_dofs.begin(), col) = std::sin(k * kPi * (xs[j] - x0) / length);
-        }
-      }
-    }
-  }
-  return u;
-}
 }  // namespace
 
 CraigBamptonReduction Scenario::buildSolidReduction(const SolidBridgeModel& model) const {
@@ -244,7 +213,7 @@ CraigBamptonReduction Scenario::buildSolidReduction(const SolidBridgeModel& mode
   const ReductionSpec& spec = *solid_bridge->reduction;
   return reduceUnderRails(model.massMatrix(), model.dampingMatrix(), model.stiffnessMatrix(),
                           rail_dofs, spec, source, "solid_bridge.reduction",
-                          railPatterns(model, rail_dofs, spec.static_patterns_per_span));
+                          girderRailPatterns(model, rail_dofs, spec.static_patterns_per_span));
 }
 
 CraigBamptonReduction Scenario::buildReduction(const StructuralModel& model) const {

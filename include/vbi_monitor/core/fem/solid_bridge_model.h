@@ -6,6 +6,7 @@
 // on the free DOFs.
 #pragma once
 
+#include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <array>
 #include <vector>
@@ -89,5 +90,13 @@ class SolidBridgeModel : public RailBridgeModel {
   SparseMatrix m_, c_, k_;
   Eigen::VectorXd nodal_mass_;
 };
+
+/// The static correction's boundary patterns (rows: rail_dofs, sorted): for each rail and each
+/// girder, sin(k pi (x - x0) / L), k = 1..per_span, on the rail's vertical displacements between
+/// the girder's ends x0 and x0 + L (zero elsewhere, and on the rotations: only the vertical
+/// displacements carry fasteners). A rail displaced so holds the girder under it in a smooth
+/// bending shape, whose static response the modes held at the rails lack.
+Eigen::MatrixXd girderRailPatterns(const SolidBridgeModel& model, const std::vector<int>& rail_dofs,
+                                   int per_span);
 
 }  // namespace vbi
