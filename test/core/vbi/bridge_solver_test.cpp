@@ -126,7 +126,7 @@ TEST(BridgeSolver, BothStrategiesMatchADenseSolveWithASecondRowSet) {
   // per wheel, N and two more rows at the same DOFs (its derivatives along the rail), S is
   // n_wheels x 3 n_wheels and the contact term is not symmetric.
   // Eigen's Random draws from std::rand: seeded here, the matrices do not depend on which tests
-  // ran before (after some, the bit-for-bit comparison below failed at step 3).
+  // ran before.
   std::srand(1);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -158,11 +158,12 @@ TEST(BridgeSolver, BothStrategiesMatchADenseSolveWithASecondRowSet) {
     EXPECT_LT((woodbury->solve(b, rows, s, v_rows, h) - expect).norm(), 1e-12 * scale) << step;
     EXPECT_LT((refactoring->solve(b, rows, s, v_rows, h) - expect).norm(), 1e-12 * scale)
         << step;
-    // V = N gives the symmetric form: bit for bit in the factor-once strategy (the same
-    // gathers), to rounding in the refactor baseline (LU instead of Cholesky).
+    // V = N gives the symmetric form, to rounding in both strategies: the factor-once one sums
+    // the upper half of N Z along the other row's tree path (the symmetric form mirrors the
+    // lower half), the refactor baseline takes LU instead of Cholesky.
     const Eigen::MatrixXd s_sym = s.leftCols(nw);
     const Eigen::VectorXd sym = woodbury->solve(b, rows, s_sym, h);
-    EXPECT_EQ(woodbury->solve(b, rows, s_sym, rows, h), sym) << step;
+    EXPECT_LT((woodbury->solve(b, rows, s_sym, rows, h) - sym).norm(), 1e-13 * sym.norm()) << step;
     EXPECT_LT((refactoring->solve(b, rows, s_sym, rows, h) - sym).norm(), 1e-12 * sym.norm());
   }
   // The symmetric form again after the general one: the refactor baseline analyses anew for
