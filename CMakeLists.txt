@@ -198,10 +198,11 @@ install(TARGETS vbi_monitor_core vbi_monitor_ros vbi_simulate vbi_sweep vbi_simu
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-# Scripts: rosrun vbi_monitor check_bag.py (plot_results.py, soak.sh, load_test.sh) from the
-# install space. plot_results.py imports vbi_plots from its own folder, so the package goes there.
+# Scripts: rosrun vbi_monitor check_bag.py (plot_results.py, compare_reduction.py, soak.sh,
+# load_test.sh) from the install space. plot_results.py imports vbi_plots from its own folder, so
+# the package goes there.
 catkin_install_python(PROGRAMS scripts/check_bag.py scripts/plot_results.py
-  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  scripts/compare_reduction.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY scripts/vbi_plots DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
 install(PROGRAMS scripts/soak.sh scripts/load_test.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
