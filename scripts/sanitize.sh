@@ -11,35 +11,23 @@ cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVBI_CORE_ONLY=ON -D
 cmake --build build/asan -j"${VBI_JOBS:-2}" --target vbi_core_tests vbi_simulate
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:halt_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# Under the sanitizers the tests take minutes, most of them in a few long simulations: those run
-# in a process of their own beside the rest (one after the other with VBI_JOBS=1), each process
-# with its own scratch folder. A name here that matches no test only costs the parallelism.
-long='PaperCaseStudy.SignalOnlyDetectorOpensNoWindowWhileAxlesAreOnTheBridge'
-long+=':PaperCaseStudy.NewmarkAverageAccelerationAgreesWithHhtAlpha'
-filters=("$long" "-$long")
+# Under the sanitizers the tests take minutes on one core: they run in VBI_JOBS shards at once
+# (default 2; gtest deals the tests out in turn, so the long simulations of one suite land in
+# different shards), each its own process with its own scratch folder.
+shards="${VBI_JOBS:-2}"
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
-run_part() {
-  mkdir -p "$scratch/$1"
-  TEST_TMPDIR="$scratch/$1" ./build/asan/vbi_core_tests --gtest_brief=1 --gtest_filter="$2" \
-    >"$scratch/$1.log" 2>&1
-}
 pids=()
-for i in "${!filters[@]}"; do
-  if [ "${VBI_JOBS:-2}" -gt 1 ]; then
-    run_part "$i" "${filters[$i]}" &
-    pids+=($!)
-  else
-    run_part "$i" "${filters[$i]}" && pids+=("") || pids+=(fail)
-  fi
+for ((i = 0; i < shards; ++i)); do
+  mkdir -p "$scratch/$i"
+  GTEST_TOTAL_SHARDS=$shards GTEST_SHARD_INDEX=$i TEST_TMPDIR="$scratch/$i" \
+    ./build/asan/vbi_core_tests --gtest_brief=1 >"$scratch/$i.log" 2>&1 &
+  pids+=($!)
 done
 failed=0
-for i in "${!filters[@]}"; do
-  if [ "${VBI_JOBS:-2}" -gt 1 ]; then
-    wait "${pids[$i]}" || failed=1
-  elif [ "${pids[$i]}" = fail ]; then
-    failed=1
-  fi
+for ((i = 0; i < shards; ++i)); do
+  wait "${pids[$i]}" || failed=1
+  echo "sanitize: shard $((i + 1)) of $shards"
   cat "$scratch/$i.log"
 done
 if [ "$failed" != 0 ]; then
