@@ -221,6 +221,19 @@ void addVehicles(const std::vector<vbi::SnapshotVehicle>& vehicles, double k,
   }
   if (!wheels.points.empty()) out.markers.push_back(wheels);
 }
+/// The picture's caption: its time (s) and the displacement scale, below the bridge at x0 (m).
+visualization_msgs::Marker timeMarker(const std_msgs::Header& header, double x0, double t,
+                                      double scale) {
+  visualization_msgs::Marker time =
+      marker(header, "time", 0, visualization_msgs::Marker::TEXT_VIEW_FACING);
+  time.pose.position = point(x0, -2.0);
+  time.scale.z = 2.0;
+  std::ostringstream label;
+  label << std::fixed << std::setprecision(2) << "t = " << t << " s" << std::defaultfloat
+        << std::setprecision(6) << ", displacements x " << scale;
+  time.text = label.str();
+  return time;
+}
 }  // namespace
 
 visualization_msgs::MarkerArray toMarkers(const vbi::BridgeSnapshot& s, const MarkerStyle& style,
@@ -277,7 +290,6 @@ visualization_msgs::MarkerArray toMarkers(const vbi::BridgeSnapshot& s, const Ma
   }
   if (!sensors.points.empty()) out.markers.push_back(sensors);
 
-  Marker time = marker(header, "time", 0, Marker::TEXT_VIEW_FACING);
   // Under the middle of the sensors (the monitored part), else of the lines.
   double x0 = 0.0;
   if (!s.sensors.empty()) {
@@ -285,13 +297,7 @@ visualization_msgs::MarkerArray toMarkers(const vbi::BridgeSnapshot& s, const Ma
   } else if (!s.lines.empty()) {
     x0 = 0.5 * (s.lines.front().x.front() + s.lines.front().x.back());
   }
-  time.pose.position = point(x0, -2.0);
-  time.scale.z = 2.0;
-  std::ostringstream label;
-  label << std::fixed << std::setprecision(2) << "t = " << s.time << " s" << std::defaultfloat
-        << std::setprecision(6) << ", displacements x " << k;
-  time.text = label.str();
-  out.markers.push_back(time);
+  out.markers.push_back(timeMarker(header, x0, s.time, k));
   return out;
 }
 
@@ -365,14 +371,7 @@ visualization_msgs::MarkerArray toMarkers(const vbi::SolidBridgeSnapshot& s,
   }
   if (!sensors.points.empty()) out.markers.push_back(sensors);
 
-  Marker time = marker(header, "time", 0, Marker::TEXT_VIEW_FACING);
-  time.pose.position = point(x0, -2.0);
-  time.scale.z = 2.0;
-  std::ostringstream label;
-  label << std::fixed << std::setprecision(2) << "t = " << s.time << " s" << std::defaultfloat
-        << std::setprecision(6) << ", displacements x " << k;
-  time.text = label.str();
-  out.markers.push_back(time);
+  out.markers.push_back(timeMarker(header, x0, s.time, k));
   return out;
 }
 

@@ -891,14 +891,6 @@ TEST(Visualization, MarkersShowTheBridgeAndAVehicleAndTfReachesTheSensors) {
   const std::string ns = privateString("ns", "/viz");
   const std::string prefix = privateString("frame_prefix", "viz/");
   const double level = privateDouble("line_level", 2.0);  // m, the beam's drawn height
-  auto spinUntil = [](const std::function<bool()>& done, double wall_s) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_s);
-    while (ros::ok() && !done() && ros::WallTime::now() < end) {
-      ros::spinOnce();
-      ros::WallDuration(0.01).sleep();
-    }
-    return done();
-  };
   // Nobody subscribes yet: the simulator runs (samples published) and draws nothing.
   std::map<std::string, std::string> stats;
   ros::Subscriber diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
@@ -1008,14 +1000,6 @@ TEST(SolidBridge, MarkersDrawThe3dModelAndTfReachesItsSensorFrames) {
   ros::NodeHandle nh;
   const std::string ns = privateString("ns", "/bridge");
   const std::string prefix = privateString("frame_prefix", "bridge/");
-  auto spinUntil = [](const std::function<bool()>& done, double wall_s) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_s);
-    while (ros::ok() && !done() && ros::WallTime::now() < end) {
-      ros::spinOnce();
-      ros::WallDuration(0.01).sleep();
-    }
-    return done();
-  };
   visualization_msgs::MarkerArray::ConstPtr first, with_vehicle;
   ros::Subscriber markers = nh.subscribe<visualization_msgs::MarkerArray>(
       ns + "/visualization/bridge", 10, [&](const visualization_msgs::MarkerArray::ConstPtr& m) {

@@ -197,7 +197,8 @@ void ScenarioRunner::currentRow(std::vector<double>& row) const {
     row.push_back(r.acceleration);
   }
   // Each roster vehicle still on the model (matched by id), or null once it has departed.
-  std::vector<const MovingVehicle*> of_roster(roster_.size(), nullptr);
+  std::vector<const MovingVehicle*>& of_roster = of_roster_;
+  of_roster.assign(roster_.size(), nullptr);
   for (size_t i = 0; i < roster_.size(); ++i) {
     for (const auto& v : sim_->vehicles())
       if (v.id == roster_[i].id) of_roster[i] = &v;

@@ -390,7 +390,6 @@ void VbiSimulation::placeInStaticEquilibrium(const std::vector<int>& ids) {
 bool VbiSimulation::runsOffTrackEnd(const MovingVehicle& v, double t_next, double x_bridge_start,
                                     double x_bridge_end) const {
   const int nw = v.model.numWheels();
-  if (!(v.model.mass().bottomRightCorner(nw, nw).norm() > 0.0)) return false;
   // The track's far end in the vehicle's direction (d = +1 towards +x, -1 back), and the
   // vehicle's axles measured along it: front leading, rear last.
   const std::vector<int>& lines = lines_of_track_.at(v.track);
@@ -405,6 +404,7 @@ bool VbiSimulation::runsOffTrackEnd(const MovingVehicle& v, double t_next, doubl
   for (int j = 0; j < nw; ++j) rear = std::min(rear, d * v.wheelPosition(j, t_next));
   const double bridge_far = d > 0.0 ? x_bridge_end : -x_bridge_start;
   if (!(front > x_far) || !(rear > bridge_far)) return false;
+  if (!(v.model.mass().bottomRightCorner(nw, nw).norm() > 0.0)) return false;  // no mass to ring
   // The jump a wheel meets there: the rail end's deflection (0 at a support).
   constexpr double kNoJump = 1e-9;  // m
   return std::abs(wheelRow(v.track, d * x_far).dot(d_)) > kNoJump;

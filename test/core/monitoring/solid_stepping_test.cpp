@@ -23,6 +23,16 @@
 namespace vbi {
 namespace {
 
+/// The ConfigError of parsing `text` (named small_3d.yaml), or "" if it parsed.
+std::string message(const std::string& text) {
+  try {
+    parseScenario(text, "small_3d.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 /// A 12 m box girder (15 Hz first vertical bending), one track; rails on 25 m approaches so the
 /// wheel stays on them through the free decay. `extra` is appended to the solid_bridge section,
 /// `track_y` is the track's centre line.
@@ -353,14 +363,6 @@ TEST(SolidStepping, TheLiveSimulationPublishesTheModesOfTheBridgeItSteps) {
 }
 
 TEST(SolidStepping, ScenarioKeysAreCheckedAndNamed) {
-  auto message = [](const std::string& text) {
-    try {
-      parseScenario(text, "small_3d.yaml");
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   // 3d without a solid_bridge section.
   std::string no_solid = smallBridge();
   no_solid = no_solid.substr(0, no_solid.find("solid_bridge:"));
@@ -570,14 +572,6 @@ TEST(SolidStepping, AReversedTrainCrossesAsTheMirrorImageOfAForwardOne) {
 }
 
 TEST(SolidStepping, SecondTrainKeysAreCheckedAndNamed) {
-  auto message = [](const std::string& text) {
-    try {
-      parseScenario(text, "small_3d.yaml");
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   const std::string a = forces("train", 1.0e5, -1.0);
   EXPECT_EQ(message(twoTrackScenario(a + forces("second_train", 1e5, 0.0))), "");
   EXPECT_EQ(scenarioOf(twoTrackScenario(a + forces("second_train", 1e5, 0.0)))

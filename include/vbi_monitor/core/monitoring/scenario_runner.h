@@ -115,6 +115,8 @@ class ScenarioRunner {
   Scenario scenario_;
   std::unique_ptr<VbiSimulation> sim_;
   std::vector<VehicleColumns> roster_;
+  // currentRow()'s scratch, kept so that recording a row each step allocates nothing.
+  mutable std::vector<const MovingVehicle*> of_roster_;
   double bridge_start_ = 0.0, bridge_end_ = 0.0;  // m
   std::shared_ptr<const SolidBridgeModel> solid_;  // the 3D model stepped, or null
   std::vector<SensorPoint> sensors_;
